@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(avt_studio LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# Asserts guard internal invariants, so they stay on in every build type.
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# First-party code builds clean with warnings on.
+set(AVT_WARNINGS -Wall -Wextra)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Bullet REQUIRED)
+find_package(assimp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio tracking)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# Paths the binaries need at run time: the asset library and the scenes folder.
+set(AVT_SOURCE_DIR ${CMAKE_SOURCE_DIR})
+
+# The asset generator is only needed to regenerate assets/targets (committed output).
+option(AVT_BUILD_ASSET_GENERATOR "Build assets/generator" OFF)
+if(AVT_BUILD_ASSET_GENERATOR)
+  add_subdirectory(assets/generator)
+endif()
+add_subdirectory(engine)
+add_subdirectory(agents)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,45 @@
+#include "agents/manual/script_agent.h"
+
+#include <algorithm>
+#include <fstream>
+
+#include "engine/env/action_set.h"
+#include "engine/io/input_error.h"
+#include "engine/io/json_reader.h"
+
+namespace avt {
+
+ScriptAgent::ScriptAgent(const std::filesystem::path& file) {
+  const std::string label = file.string();
+  std::ifstream in(file);
+  if (!in) throw InputError(label, "", "cannot open action script");
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(label, "", std::string("malformed JSON: ") + e.what());
+  }
+  JsonReader root(document, label, "$");
+  for (const auto& [element, path] : root.array("actions")) {
+    JsonReader entry_reader(*element, label, path);
+    ScriptEntry entry;
+    entry_reader.integer("from_step", entry.from_step, 0, 100000000);
+    entry_reader.integer("action", entry.action, 0, kActionCount - 1);
+    entry_reader.reject_unknown_keys();
+    entries_.push_back(entry);
+  }
+  root.reject_unknown_keys();
+  if (entries_.empty()) throw InputError(label, "$.actions", "needs at least one entry");
+  std::stable_sort(entries_.begin(), entries_.end(),
+                   [](const ScriptEntry& a, const ScriptEntry& b) { return a.from_step < b.from_step; });
+}
+
+ChaserCommand ScriptAgent::act(const Observation& observation) {
+  // The last entry whose from_step has been reached; action 0 before the first one.
+  int action = 0;
+  for (const ScriptEntry& entry : entries_)
+    if (entry.from_step <= observation.step) action = entry.action;
+  return command_from_action(action, chaser_);
+}
+
+}  // namespace avt

@@ -1,0 +1,30 @@
+#pragma once
+// Replays a scripted list of {from_step, action} entries for headless runs.
+// File: {"actions": [{"from_step": 0, "action": 5}, {"from_step": 30, "action": 0}]}
+#include <filesystem>
+#include <vector>
+
+#include "agents/agent.h"
+
+namespace avt {
+
+struct ScriptEntry {
+  int from_step = 0;  // steps, first step the action applies to
+  int action = 0;     // discrete action 0..10
+};
+
+class ScriptAgent : public Agent {
+ public:
+  // Throws InputError naming the file and field on a bad script.
+  explicit ScriptAgent(const std::filesystem::path& file);
+  std::string name() const override { return "script"; }
+  void reset(const AgentContext& context) override { chaser_ = context.chaser; }
+  ChaserCommand act(const Observation& observation) override;
+  const std::vector<ScriptEntry>& entries() const { return entries_; }
+
+ private:
+  std::vector<ScriptEntry> entries_;  // sorted by from_step
+  ChaserSpec chaser_;
+};
+
+}  // namespace avt

@@ -1,0 +1,73 @@
+#include "app/cli/bench_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "engine/env/action_set.h"
+#include "engine/env/environment.h"
+#include "engine/io/target_library.h"
+
+namespace avt {
+
+namespace {
+
+// The paper's default scene with one library target held at r*, slowly spinning, so every
+// measured frame renders the whole model.
+SceneSpec bench_scene(const LibraryEntry& entry) {
+  SceneSpec scene;
+  scene.name = "bench_" + entry.name;
+  TargetSpec target;
+  target.model = entry.name;
+  target.initial.random = false;
+  target.initial.p_C_T_m = scene.episode.r_star_m;
+  target.initial.w_T_degps = {4, 7, 3};
+  scene.targets.push_back(target);
+  scene.episode.max_steps = 1000000;
+  return scene;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n == 0 ? 0 : (n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2);
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, BenchOptions& o) {
+  CLI::App* bench = app.add_subcommand("bench", "Measure environment steps/s (RGB-D 256x256) for all 18 targets");
+  bench->add_option("--steps", o.steps, "Measured steps per target")->check(CLI::Range(1, 1000000))->capture_default_str();
+  bench->add_option("--warmup", o.warmup, "Unmeasured steps per target")->check(CLI::Range(0, 100000))->capture_default_str();
+  bench->add_flag("--json", o.json, "Print {\"targets\": {name: steps_per_s}, \"median_steps_per_s\": x}");
+}
+
+int bench_command(const BenchOptions& o) {
+  nlohmann::json per_target = nlohmann::json::object();
+  std::vector<double> rates;
+  if (!o.json) std::printf("%-14s %9s %12s\n", "target", "triangles", "steps/s");
+  for (const LibraryEntry& entry : TargetLibrary::shipped().entries()) {
+    const SceneSpec scene = bench_scene(entry);
+    Environment env(scene);
+    env.reset(1);
+    const ChaserCommand idle = command_from_action(0, scene.chaser);
+    for (int i = 0; i < o.warmup; ++i) env.step(idle);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < o.steps; ++i) env.step(idle);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = o.steps / seconds;
+    rates.push_back(rate);
+    per_target[entry.name] = rate;
+    if (!o.json) std::printf("%-14s %9d %12.0f\n", entry.name.c_str(), entry.triangles, rate);
+  }
+  const double median_rate = median(rates);
+  if (o.json) {
+    std::printf("%s\n", nlohmann::json{{"targets", per_target}, {"median_steps_per_s", median_rate}}.dump(2).c_str());
+  } else {
+    std::printf("%-14s %9s %12.0f\n", "median", "", median_rate);
+  }
+  return 0;
+}
+
+}  // namespace avt

@@ -1,0 +1,17 @@
+#pragma once
+// `avt bench`: environment steps per second for each library target with RGB-D rendering at
+// 256x256 (physics, render and read-back together, simulation on one thread).
+#include <CLI/CLI.hpp>
+
+namespace avt {
+
+struct BenchOptions {
+  int steps = 400;     // measured steps per target
+  int warmup = 20;     // unmeasured steps first (JIT shaders, caches)
+  bool json = false;   // print JSON instead of a table
+};
+
+void add_bench_command(CLI::App& app, BenchOptions& options);
+int bench_command(const BenchOptions& options);
+
+}  // namespace avt

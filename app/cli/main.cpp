@@ -1,0 +1,41 @@
+// avt: the AVT Studio command line. Bad input -> message + exit 2; runtime failure -> exit 1.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "app/cli/bench_command.h"
+#include "app/cli/run_command.h"
+#include "app/cli/scene_command.h"
+#include "engine/io/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"AVT Studio: active visual tracking of non-cooperative space objects"};
+  app.require_subcommand(1);
+  avt::RunOptions run;
+  avt::BenchOptions bench;
+  avt::SceneOptions scene;
+  avt::add_run_command(app, run);
+  avt::add_bench_command(app, bench);
+  avt::add_scene_command(app, scene);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return avt::kExitBadInput;
+  }
+  try {
+    if (app.got_subcommand("run")) return avt::run_command(run);
+    if (app.got_subcommand("bench")) return avt::bench_command(bench);
+    if (app.got_subcommand("scene")) return avt::scene_validate_command(scene);
+  } catch (const avt::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return avt::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "runtime error: %s\n", e.what());
+    return avt::kExitRuntimeFailure;
+  }
+  return avt::kExitRuntimeFailure;
+}

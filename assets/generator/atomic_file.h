@@ -1,0 +1,13 @@
+// Files are written under a temporary name and renamed into place, so an interrupted run
+// never leaves a half-written asset that looks whole.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace avt::assets {
+
+// Writes `content` to `path` atomically; throws std::runtime_error on failure.
+void writeFileAtomically(const std::filesystem::path& path, const std::string& content);
+
+}  // namespace avt::assets

@@ -1,0 +1,29 @@
+# avt_engine: scene, physics, render, env and io. Knows nothing of agents or app.
+add_library(avt_engine
+  io/atomic_file.cpp
+  io/json_reader.cpp
+  io/mesh_loader.cpp
+  io/target_library.cpp
+  io/video_writer.cpp
+  io/csv_writer.cpp
+  scene/scene_json.cpp
+  physics/mass_properties.cpp
+  physics/world.cpp
+  render/intrinsics.cpp
+  render/gl_context.cpp
+  render/gpu_mesh.cpp
+  render/render_target.cpp
+  render/renderer.cpp
+  env/action_set.cpp
+  env/reward.cpp
+  env/perturbation.cpp
+  env/initial_state.cpp
+  env/environment.cpp
+)
+target_include_directories(avt_engine PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_options(avt_engine PRIVATE ${AVT_WARNINGS})
+target_compile_definitions(avt_engine PRIVATE AVT_DEFAULT_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
+target_include_directories(avt_engine SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
+target_link_libraries(avt_engine
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+  PRIVATE ${BULLET_LIBRARIES} assimp::assimp PkgConfig::OSMESA)

@@ -1,0 +1,22 @@
+#pragma once
+// The 11 discrete translational actions of SNCOAT/DRLAVT, in the chaser body frame B.
+#include <Eigen/Core>
+#include <array>
+
+#include "engine/env/chaser_command.h"
+#include "engine/scene/scene_spec.h"
+
+namespace avt {
+
+inline constexpr int kActionCount = 11;
+
+// Unit directions: 0 none, 1/2 +-x, 3/4 +-y, 5/6 +-z, 7..10 the xy diagonals (DESIGN.md).
+const std::array<Eigen::Vector3d, kActionCount>& action_directions();
+
+// One unit is the maximum force (force), maximum speed (velocity) or one step (position).
+double action_unit(const ChaserSpec& chaser);
+
+// The command that discrete action `action` (0..10) stands for.
+ChaserCommand command_from_action(int action, const ChaserSpec& chaser);
+
+}  // namespace avt

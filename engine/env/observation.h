@@ -1,0 +1,43 @@
+#pragma once
+// What agents see (camera only) and what they must not (ground truth, in StepInfo).
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "engine/physics/body_state.h"
+
+namespace avt {
+
+// Views into the environment's buffers: valid until the next step() or reset().
+struct Observation {
+  cv::Mat rgb;          // CV_8UC3 H x W, RGB order (blurred when blur is on)
+  cv::Mat depth_m;      // CV_32FC1 H x W, metres along the optical axis, 0 = nothing in range
+  int step = 0;         // steps since reset
+  double time_s = 0;    // s of simulated time since reset
+};
+
+// Ground truth for logging, rewards and oracles; never part of the observation.
+struct StepInfo {
+  Eigen::Vector3d p_C_T = Eigen::Vector3d::Zero();            // m, tracked target in C
+  Eigen::Quaterniond q_C_T = Eigen::Quaterniond::Identity();  // attitude of T in C
+  bool in_view = false;           // centre inside the view pyramid, within the clips
+  double error_m = 0;             // m, e = |p_C_T - r*|
+  bool collision = false;         // chaser touched a target during the step
+  int lost_steps = 0;             // steps, consecutive lost count of the delayed ending
+  double noise_factor = 1;        // unitless actuator factor drawn this step
+  double delay_s = 0;             // s, extra period drawn this step
+  cv::Mat mask;                   // CV_8UC1, 1 on the tracked target, other ids elsewhere
+  cv::Rect bbox;                  // px, bounding box of the tracked target's mask (empty if unseen)
+  BodyState chaser;               // chaser state in I
+  std::vector<BodyState> targets; // target states in I (body frame T)
+};
+
+struct StepResult {
+  Observation observation;
+  double reward = 0;
+  bool terminated = false;  // lost for more than W steps
+  bool truncated = false;   // reached max_steps
+  StepInfo info;
+};
+
+}  // namespace avt

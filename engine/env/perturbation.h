@@ -1,0 +1,36 @@
+#pragma once
+// The three perturbations of paper §II-B: actuator noise, time delay and image blur.
+#include <opencv2/core.hpp>
+#include <random>
+#include <vector>
+
+#include "engine/scene/scene_spec.h"
+
+namespace avt {
+
+// One step's draws; neutral values when a perturbation is off.
+struct PerturbationDraw {
+  double noise_factor = 1.0;  // unitless, f_a ~ N(1, noise_std)
+  double delay_s = 0.0;       // s, D ~ U(0, max_delay_s)
+};
+
+// Draws from the episode's own generator, never a global one (determinism).
+PerturbationDraw draw_perturbation(const PerturbationSpec& spec, std::mt19937_64& rng);
+
+// Mean of the last N = level + 1 frames (level 0 passes frames through unchanged).
+class FrameBlur {
+ public:
+  explicit FrameBlur(int level) : frame_count_(level + 1) {}
+  // Starts a new episode: the history is filled with `first`.
+  void reset(const cv::Mat& first);
+  // Pushes a frame and writes the average of the history to `out` (same type as frames).
+  void push(const cv::Mat& frame, cv::Mat& out);
+
+ private:
+  int frame_count_;
+  std::vector<cv::Mat> history_;  // ring buffer of the last frames
+  std::size_t next_ = 0;          // ring index to overwrite next
+  cv::Mat sum_;                   // running sum in float, so the mean costs O(pixels)
+};
+
+}  // namespace avt

@@ -1,0 +1,24 @@
+#include "engine/io/atomic_file.h"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace avt {
+
+std::filesystem::path partial_path(const std::filesystem::path& path) {
+  return path.string() + ".part";
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& contents) {
+  const std::filesystem::path temporary = partial_path(path);
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+    out << contents;
+    out.flush();
+    if (!out) throw std::runtime_error("failed writing " + temporary.string());
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+}  // namespace avt

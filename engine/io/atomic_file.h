@@ -1,0 +1,14 @@
+#pragma once
+// Crash-safe output: write to "<path>.part", then rename into place, so a half-written
+// report or checkpoint is never taken for a whole one.
+#include <filesystem>
+#include <string>
+
+namespace avt {
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& contents);
+
+// Temporary name used while a file is being written.
+std::filesystem::path partial_path(const std::filesystem::path& path);
+
+}  // namespace avt

@@ -1,0 +1,30 @@
+#pragma once
+// Row-by-row CSV that survives interruption: each row is flushed as it is written to
+// "<path>.part", and close() renames the file into place.
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace avt {
+
+class CsvWriter {
+ public:
+  CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& header);
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  // Appends one row of already formatted cells and flushes it to disk.
+  void write_row(const std::vector<std::string>& cells);
+  void close();
+
+ private:
+  std::filesystem::path path_;
+  std::ofstream out_;
+};
+
+// Formats a number with enough digits to round-trip doubles.
+std::string csv_number(double value);
+
+}  // namespace avt

@@ -1,0 +1,23 @@
+#pragma once
+// A triangle mesh in its own frame M, as loaded from disk: one vertex buffer, one texture.
+#include <Eigen/Core>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace avt {
+
+struct MeshData {
+  std::vector<Eigen::Vector3f> positions;  // m, in M (after the scene's scale)
+  std::vector<Eigen::Vector3f> normals;    // unit, in M
+  std::vector<Eigen::Vector2f> uvs;        // texture coordinates, (0,0) bottom-left
+  std::vector<Eigen::Vector3f> colors;     // linear RGB in [0,1]: material Kd tint
+  std::vector<std::uint32_t> indices;      // 3 per triangle, counter-clockwise outside
+  cv::Mat texture;                         // CV_8UC3 RGB diffuse map, or empty (white)
+  std::string source;                      // file it came from, for messages
+
+  std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+}  // namespace avt

@@ -1,0 +1,89 @@
+#include "engine/io/mesh_loader.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "engine/io/input_error.h"
+
+namespace avt {
+
+namespace {
+
+// Loads the first diffuse texture the materials reference (library models share one atlas).
+cv::Mat load_diffuse_texture(const aiScene& scene, const std::filesystem::path& mesh_path) {
+  for (unsigned m = 0; m < scene.mNumMaterials; ++m) {
+    aiString name;
+    if (scene.mMaterials[m]->GetTexture(aiTextureType_DIFFUSE, 0, &name) != AI_SUCCESS) continue;
+    const std::filesystem::path texture_path = mesh_path.parent_path() / name.C_Str();
+    cv::Mat bgr = cv::imread(texture_path.string(), cv::IMREAD_COLOR);
+    if (bgr.empty())
+      throw InputError(mesh_path.string(), "map_Kd", "cannot read texture " + texture_path.string());
+    cv::Mat rgb;
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    return rgb;
+  }
+  return {};
+}
+
+// Appends one assimp node's meshes, transformed into the root frame.
+void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, float scale,
+                 MeshData& out) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  aiMatrix3x3 normal_transform(transform);
+  normal_transform.Inverse().Transpose();
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
+    aiColor4D kd(1, 1, 1, 1);
+    scene.mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, kd);
+    const auto base = static_cast<std::uint32_t>(out.positions.size());
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      out.positions.emplace_back(p.x * scale, p.y * scale, p.z * scale);
+      aiVector3D n = mesh.HasNormals() ? normal_transform * mesh.mNormals[v] : aiVector3D(0, 0, 1);
+      n.Normalize();
+      out.normals.emplace_back(n.x, n.y, n.z);
+      const aiVector3D uv = mesh.HasTextureCoords(0) ? mesh.mTextureCoords[0][v] : aiVector3D(0, 0, 0);
+      out.uvs.emplace_back(uv.x, uv.y);
+      // Vertex colours (PLY, glTF) win over the material tint when present.
+      if (mesh.HasVertexColors(0)) {
+        const aiColor4D& c = mesh.mColors[0][v];
+        out.colors.emplace_back(c.r, c.g, c.b);
+      } else {
+        out.colors.emplace_back(kd.r, kd.g, kd.b);
+      }
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines left by aiProcess_Triangulate
+      for (int k = 0; k < 3; ++k) out.indices.push_back(base + face.mIndices[k]);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    append_node(scene, *node.mChildren[c], transform, scale, out);
+}
+
+}  // namespace
+
+MeshData load_mesh(const std::filesystem::path& path, double scale, const std::string& field) {
+  const std::string label = path.string();
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError(label, field, "mesh file not found");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      label, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
+                 aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    throw InputError(label, field, std::string("corrupt or unsupported mesh: ") + importer.GetErrorString());
+  MeshData mesh;
+  mesh.source = label;
+  append_node(*scene, *scene->mRootNode, aiMatrix4x4(), static_cast<float>(scale), mesh);
+  if (mesh.indices.empty()) throw InputError(label, field, "mesh has no triangles");
+  mesh.texture = load_diffuse_texture(*scene, path);
+  return mesh;
+}
+
+}  // namespace avt

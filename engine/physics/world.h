@@ -1,0 +1,63 @@
+#pragma once
+// The compiled Bullet world: a free-floating chaser and free-floating targets, no gravity,
+// no damping. Fixed substeps run inside each control period. Physics never renders.
+#include <memory>
+#include <vector>
+
+#include "engine/io/mesh_data.h"
+#include "engine/physics/body_state.h"
+#include "engine/physics/mass_properties.h"
+#include "engine/scene/scene_spec.h"
+
+class btRigidBody;
+class btCollisionShape;
+class btDiscreteDynamicsWorld;
+
+namespace avt {
+
+// What the chaser's actuator does during one period, already in I and saturated.
+struct Actuation {
+  ActuatorMode mode = ActuatorMode::Force;
+  Eigen::Vector3d value_I = Eigen::Vector3d::Zero();  // N (force) or m/s (velocity, position)
+  double active_s = 0;  // s the position servo moves before it holds; ignored otherwise
+};
+
+// A target's compiled physical model. The target frame T has the mesh axes and its origin
+// at the centre of mass; Bullet's body frame is the principal frame P.
+struct TargetModel {
+  std::vector<Eigen::Vector3f> hull_points_T;  // m, collision hull points in T
+  MassProperties mass;                         // from the mesh (frame M)
+  bool tumble = false;                         // gyroscopic terms on (torque-free precession)
+};
+
+class World {
+ public:
+  World(const ChaserSpec& chaser, std::vector<TargetModel> targets);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Rebuilds the dynamics world with these states, so every episode starts bit-identical.
+  // Target states use T as the body frame (q_I_B means q_I_T).
+  void reset(const BodyState& chaser, const std::vector<BodyState>& targets);
+  // Advances `duration_s` in substeps of `substep_s` (the last one may be shorter).
+  // Returns true when the chaser touched any target during the interval.
+  bool advance(const Actuation& actuation, double duration_s, double substep_s);
+
+  BodyState chaser_state() const;
+  BodyState target_state(std::size_t i) const;  // body frame T
+  std::size_t target_count() const { return targets_.size(); }
+  const TargetModel& target_model(std::size_t i) const { return targets_[i]; }
+  double chaser_mass_kg() const { return chaser_spec_.mass_kg; }
+
+ private:
+  struct Bullet;  // the Bullet objects, owned with RAII in world.cpp
+  bool chaser_touches_target() const;
+  void apply_actuation(const Actuation& actuation, double elapsed_s);
+
+  ChaserSpec chaser_spec_;
+  std::vector<TargetModel> targets_;
+  std::unique_ptr<Bullet> bullet_;
+};
+
+}  // namespace avt

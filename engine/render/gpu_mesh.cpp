@@ -1,0 +1,83 @@
+#include "engine/render/gpu_mesh.h"
+
+#include <array>
+#include <vector>
+
+namespace avt {
+
+namespace {
+
+// Interleaved layout: position (3), normal (3), uv (2), colour (3).
+struct Vertex {
+  float position[3];
+  float normal[3];
+  float uv[2];
+  float color[3];
+};
+
+GLuint generate(void (*gen)(GLsizei, GLuint*)) {
+  GLuint name = 0;
+  gen(1, &name);
+  return name;
+}
+
+}  // namespace
+
+GpuMesh::GpuMesh(const MeshData& mesh)
+    : vertex_array_(generate(glGenVertexArrays)),
+      vertices_(generate(glGenBuffers)),
+      indices_(generate(glGenBuffers)),
+      texture_(generate(glGenTextures)),
+      index_count_(static_cast<GLsizei>(mesh.indices.size())) {
+  std::vector<Vertex> interleaved(mesh.positions.size());
+  for (std::size_t i = 0; i < interleaved.size(); ++i) {
+    Vertex& v = interleaved[i];
+    for (int k = 0; k < 3; ++k) {
+      v.position[k] = mesh.positions[i][k];
+      v.normal[k] = mesh.normals[i][k];
+      v.color[k] = mesh.colors[i][k];
+    }
+    v.uv[0] = mesh.uvs[i][0];
+    v.uv[1] = mesh.uvs[i][1];
+  }
+  glBindVertexArray(vertex_array_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
+  glBufferData(GL_ARRAY_BUFFER, interleaved.size() * sizeof(Vertex), interleaved.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(std::uint32_t), mesh.indices.data(),
+               GL_STATIC_DRAW);
+  // Attribute locations match the shader in renderer.cpp.
+  const std::array<std::pair<int, std::size_t>, 4> attributes = {{
+      {3, offsetof(Vertex, position)}, {3, offsetof(Vertex, normal)},
+      {2, offsetof(Vertex, uv)}, {3, offsetof(Vertex, color)}}};
+  for (GLuint location = 0; location < attributes.size(); ++location) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, attributes[location].first, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(attributes[location].second));
+  }
+  glBindVertexArray(0);
+
+  // A mesh without texture samples a single white texel, so one shader serves all.
+  glBindTexture(GL_TEXTURE_2D, texture_.get());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const unsigned char white[3] = {255, 255, 255};
+  const bool textured = !mesh.texture.empty();
+  cv::Mat flipped;
+  if (textured) cv::flip(mesh.texture, flipped, 0);  // image rows run top-down, GL's bottom-up
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, textured ? flipped.cols : 1, textured ? flipped.rows : 1, 0,
+               GL_RGB, GL_UNSIGNED_BYTE, textured ? flipped.data : white);
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+}
+
+void GpuMesh::draw() const {
+  glBindVertexArray(vertex_array_.get());
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture_.get());
+  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+}
+
+}  // namespace avt

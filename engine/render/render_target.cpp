@@ -1,0 +1,66 @@
+#include "engine/render/render_target.h"
+
+#include <stdexcept>
+
+namespace avt {
+
+namespace {
+GLuint generate_framebuffer() {
+  GLuint name = 0;
+  glGenFramebuffers(1, &name);
+  return name;
+}
+GLuint generate_renderbuffer() {
+  GLuint name = 0;
+  glGenRenderbuffers(1, &name);
+  return name;
+}
+}  // namespace
+
+RenderTarget::RenderTarget(int width_px, int height_px)
+    : width_(width_px),
+      height_(height_px),
+      framebuffer_(generate_framebuffer()),
+      color_(generate_renderbuffer()),
+      depth_(generate_renderbuffer()),
+      rgba_(height_px, width_px, CV_8UC4),
+      window_depth_(height_px, width_px, CV_32FC1) {
+  glBindRenderbuffer(GL_RENDERBUFFER, color_.get());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_.get());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width_, height_);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("offscreen framebuffer is incomplete");
+}
+
+void RenderTarget::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+  glViewport(0, 0, width_, height_);
+}
+
+void RenderTarget::read_back(const Intrinsics& k, CameraImages& out) {
+  bind();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // The projection puts image row 0 at GL row 0, so no vertical flip is needed.
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data);
+  glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, window_depth_.data);
+  out.rgb.create(height_, width_, CV_8UC3);
+  out.mask.create(height_, width_, CV_8UC1);
+  out.depth_m.create(height_, width_, CV_32FC1);
+  const int to_rgb[] = {0, 0, 1, 1, 2, 2};
+  cv::mixChannels(&rgba_, 1, &out.rgb, 1, to_rgb, 3);
+  const int to_mask[] = {3, 0};
+  cv::mixChannels(&rgba_, 1, &out.mask, 1, to_mask, 1);
+  // Invert the perspective depth mapping: z = 2fn / ((f + n) - (2d - 1)(f - n)).
+  const float n = static_cast<float>(k.near_m), f = static_cast<float>(k.far_m);
+  const float* d = window_depth_.ptr<float>();
+  float* z = out.depth_m.ptr<float>();
+  for (int i = 0, count = width_ * height_; i < count; ++i) {
+    z[i] = d[i] >= 1.0f ? 0.0f : 2.0f * f * n / ((f + n) - (2.0f * d[i] - 1.0f) * (f - n));
+  }
+}
+
+}  // namespace avt

@@ -1,0 +1,132 @@
+#include "engine/render/renderer.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace avt {
+
+namespace {
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position_M;
+layout(location = 1) in vec3 normal_M;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec3 color;
+uniform mat4 mvp;
+uniform mat3 normal_matrix;
+out vec3 normal_C;
+out vec2 frag_uv;
+out vec3 frag_color;
+void main() {
+  normal_C = normal_matrix * normal_M;
+  frag_uv = uv;
+  frag_color = color;
+  gl_Position = mvp * vec4(position_M, 1.0);
+}
+)";
+
+const char* kFragmentShader = R"(#version 330 core
+in vec3 normal_C;
+in vec2 frag_uv;
+in vec3 frag_color;
+uniform sampler2D diffuse;
+uniform vec3 sun_C;
+uniform float ambient;
+uniform float object_id;
+out vec4 out_color;
+void main() {
+  float lambert = max(dot(normalize(normal_C), -sun_C), 0.0);
+  vec3 albedo = frag_color * texture(diffuse, frag_uv).rgb;
+  out_color = vec4(albedo * (ambient + (1.0 - ambient) * lambert), object_id);
+}
+)";
+
+GLuint compile(GLenum kind, const char* source) {
+  const GLuint shader = glCreateShader(kind);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    glDeleteShader(shader);
+    throw std::runtime_error(std::string("shader compile failed: ") + log);
+  }
+  return shader;
+}
+
+GLuint link_program() {
+  const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fragment = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vertex);
+  glAttachShader(program, fragment);
+  glLinkProgram(program);
+  glDeleteShader(vertex);
+  glDeleteShader(fragment);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("shader link failed");
+  return program;
+}
+
+}  // namespace
+
+Eigen::Matrix4f projection_from_intrinsics(const Intrinsics& k) {
+  // x_ndc = 2u/W - 1 and y_ndc = 2v/H - 1 with u = fx x/z + cx, v = fy y/z + cy; w = z.
+  const double n = k.near_m, f = k.far_m;
+  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  p(0, 0) = 2.0 * k.fx / k.width_px;
+  p(0, 2) = 2.0 * k.cx / k.width_px - 1.0;
+  p(1, 1) = 2.0 * k.fy / k.height_px;
+  p(1, 2) = 2.0 * k.cy / k.height_px - 1.0;
+  p(2, 2) = (f + n) / (f - n);
+  p(2, 3) = -2.0 * f * n / (f - n);
+  p(3, 2) = 1.0;
+  return p.cast<float>();
+}
+
+Renderer::Renderer() : program_(link_program()) {
+  const GLuint program = program_.get();
+  mvp_location_ = glGetUniformLocation(program, "mvp");
+  normal_matrix_location_ = glGetUniformLocation(program, "normal_matrix");
+  sun_location_ = glGetUniformLocation(program, "sun_C");
+  ambient_location_ = glGetUniformLocation(program, "ambient");
+  id_location_ = glGetUniformLocation(program, "object_id");
+  glUseProgram(program);
+  glUniform1i(glGetUniformLocation(program, "diffuse"), 0);
+}
+
+const GpuMesh& Renderer::upload(const MeshData& mesh) {
+  context_.make_current();
+  meshes_.push_back(std::make_unique<GpuMesh>(mesh));
+  return *meshes_.back();
+}
+
+void Renderer::draw(RenderTarget& target, const Intrinsics& k, const std::vector<DrawItem>& items,
+                    const Lighting& lighting) {
+  context_.make_current();
+  target.bind();
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  // The y-down projection mirrors the image, so outward counter-clockwise faces arrive clockwise.
+  glEnable(GL_CULL_FACE);
+  glFrontFace(GL_CW);
+  glUseProgram(program_.get());
+  const Eigen::Vector3f sun = lighting.sun_direction_C.normalized().cast<float>();
+  glUniform3fv(sun_location_, 1, sun.data());
+  glUniform1f(ambient_location_, static_cast<float>(lighting.ambient));
+  const Eigen::Matrix4f projection = projection_from_intrinsics(k);
+  for (const DrawItem& item : items) {
+    const Eigen::Matrix4f mvp = projection * item.T_C_M.matrix().cast<float>();
+    const Eigen::Matrix3f normal_matrix = item.T_C_M.linear().cast<float>();
+    glUniformMatrix4fv(mvp_location_, 1, GL_FALSE, mvp.data());  // Eigen is column-major like GL
+    glUniformMatrix3fv(normal_matrix_location_, 1, GL_FALSE, normal_matrix.data());
+    glUniform1f(id_location_, item.id / 255.0f);
+    item.mesh->draw();
+  }
+}
+
+}  // namespace avt

@@ -1,0 +1,15 @@
+# Tests mirror the source tree: tests/engine/physics/world_test.cpp tests engine/physics/world.cpp.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# avt_test(NAME SOURCE [LIBS...]): one gtest executable, each TEST registered with ctest.
+function(avt_test name source)
+  add_executable(${name} ${source})
+  target_compile_options(${name} PRIVATE ${AVT_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    AVT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AVT_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+avt_test(scene_json_test engine/scene/scene_json_test.cpp avt_engine)

@@ -1,0 +1,97 @@
+#include "engine/scene/scene_json.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "engine/io/input_error.h"
+
+namespace avt {
+namespace {
+
+nlohmann::json minimal() { return nlohmann::json::parse(R"({"targets": [{"model": "asteroid_01"}]})"); }
+
+TEST(SceneJson, DefaultsFollowThePaper) {
+  const SceneSpec s = scene_from_json(minimal(), "mem");
+  EXPECT_DOUBLE_EQ(s.chaser.mass_kg, 113.9);
+  EXPECT_DOUBLE_EQ(s.chaser.max_force_n, 50);
+  EXPECT_EQ(s.camera.width_px, 256);
+  EXPECT_DOUBLE_EQ(s.camera.fov_x_deg, 60);
+  EXPECT_DOUBLE_EQ(s.camera.far_m, 20);
+  EXPECT_EQ(s.episode.r_star_m, Eigen::Vector3d(0, 0, 5));
+  EXPECT_EQ(s.episode.patience_steps, 20);
+  EXPECT_EQ(s.episode.max_steps, 1000);
+}
+
+TEST(SceneJson, SaveLoadRoundTripsWithoutLoss) {
+  nlohmann::json doc = minimal();
+  doc["seed"] = 77;
+  doc["chaser"] = {{"actuator", "velocity"}, {"max_speed_mps", 3.25}};
+  doc["targets"][0]["initial"] = {{"random", false}, {"p_C_T_m", {0.1, -0.2, 4.5}}, {"w_T_degps", {1.5, 0, 2}}};
+  doc["targets"][0]["motion"] = "left";
+  doc["perturbations"] = {{"blur_level", 3}, {"actuator_noise", true}};
+  const SceneSpec a = scene_from_json(doc, "mem");
+  const nlohmann::json saved = scene_to_json(a);
+  const SceneSpec b = scene_from_json(saved, "mem");
+  EXPECT_EQ(scene_to_json(b), saved);
+  EXPECT_EQ(b.chaser.actuator, ActuatorMode::Velocity);
+  EXPECT_EQ(b.targets[0].motion, MotionPreset::Left);
+  EXPECT_EQ(b.targets[0].initial.p_C_T_m, Eigen::Vector3d(0.1, -0.2, 4.5));
+  EXPECT_EQ(b.perturbations.blur_level, 3);
+  EXPECT_EQ(b.seed, 77u);
+}
+
+// Each kind of bad input names the file and the JSON path.
+void expect_error(const nlohmann::json& doc, const std::string& field_part, const std::string& message_part) {
+  try {
+    scene_from_json(doc, "bad.json");
+    FAIL() << "no error for " << doc.dump();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "bad.json");
+    EXPECT_NE(e.field().find(field_part), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneJson, UnknownKeyIsRejectedWithItsPath) {
+  nlohmann::json doc = minimal();
+  doc["camera"] = {{"fov_degrees", 60}};
+  expect_error(doc, "$.camera.fov_degrees", "unknown key");
+}
+
+TEST(SceneJson, OutOfRangeValueNamesTheRange) {
+  nlohmann::json doc = minimal();
+  doc["camera"] = {{"fov_x_deg", 200}};
+  expect_error(doc, "$.camera.fov_x_deg", "not in [1");
+  doc = minimal();
+  doc["episode"] = {{"patience_steps", 5}};
+  expect_error(doc, "$.episode.patience_steps", "[10, 20]");
+  doc = minimal();
+  doc["perturbations"] = {{"blur_level", 5}};
+  expect_error(doc, "$.perturbations.blur_level", "[0, 4]");
+}
+
+TEST(SceneJson, WrongTypesAndEnumsAreRejected) {
+  nlohmann::json doc = minimal();
+  doc["chaser"] = {{"actuator", "thrusters"}};
+  expect_error(doc, "$.chaser.actuator", "force, velocity, position");
+  doc = minimal();
+  doc["targets"][0]["initial"] = {{"p_C_T_m", {1, 2}}};
+  expect_error(doc, "$.targets[0].initial.p_C_T_m", "array of 3");
+  doc = minimal();
+  doc["targets"] = nlohmann::json::array();
+  expect_error(doc, "$.targets", "at least one target");
+  doc = minimal();
+  doc["targets"][0]["mesh_path"] = "x.obj";
+  expect_error(doc, "$.targets[0].model", "exactly one");
+}
+
+TEST(SceneJson, MalformedFileGivesInputError) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "avt_malformed_scene.json";
+  { std::ofstream(path) << "{\"targets\": [ "; }
+  EXPECT_THROW(load_scene(path), InputError);
+  EXPECT_THROW(load_scene("/nonexistent/scene.json"), InputError);
+}
+
+}  // namespace
+}  // namespace avt
