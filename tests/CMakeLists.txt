@@ -13,3 +13,15 @@ function(avt_test name source)
 endfunction()
 
 avt_test(scene_json_test engine/scene/scene_json_test.cpp avt_engine)
+avt_test(mass_properties_test engine/physics/mass_properties_test.cpp avt_engine)
+avt_test(world_test engine/physics/world_test.cpp avt_engine)
+avt_test(intrinsics_test engine/render/intrinsics_test.cpp avt_engine)
+avt_test(camera_render_test engine/render/camera_render_test.cpp avt_engine)
+avt_test(reward_test engine/env/reward_test.cpp avt_engine)
+avt_test(perturbation_test engine/env/perturbation_test.cpp avt_engine)
+avt_test(environment_test engine/env/environment_test.cpp avt_engine)
+avt_test(target_library_test engine/io/target_library_test.cpp avt_engine)
+
+# End-to-end tests of the avt command line (runs build/bin/avt as a child process).
+avt_test(avt_cli_test app/cli/avt_cli_test.cpp avt_engine)
+add_dependencies(avt_cli_test avt)

@@ -17,6 +17,8 @@ add_executable(avt_asset_generator
   noise.cpp
   model.cpp
   mesh_builder.cpp
+  profiles.cpp
+  spacecraft_parts.cpp
   mesh_check.cpp
   texture_atlas.cpp
   texture_painters.cpp

@@ -25,7 +25,7 @@ struct CapsuleLook {
 };
 
 CapsuleLook paintLook(Model& model, Rng& rng, const Rgb& shieldRgb, const Rgb& skinRgb,
-                      const Rgb& lineRgb, const Rgb& plainKd, int windows) {
+                      const Rgb& lineRgb, const Rgb& plainKd, int windows, double stretch) {
   CapsuleLook look;
   const int shield = model.addMaterial("heat_shield", Rgb(1, 1, 1), 0.05, 8);
   const int skin = model.addMaterial("backshell", Rgb(1, 1, 1), 0.35, 40);
@@ -40,8 +40,9 @@ CapsuleLook paintLook(Model& model, Rng& rng, const Rgb& shieldRgb, const Rgb& s
   paintPanelGrid(skinView, skinRgb, lineRgb, 12, 4);
   paintMottle(skinView, rng, 0.06);
   if (windows > 0) {
-    // Windows on one side only (a fifth of the circumference).
-    paintWindows(skinView(cv::Rect(0, 0, 128 / 5 * 2, 128)), 0.55, windows, 0.05, Rgb(0.05, 0.07, 0.12));
+    // Windows on one side only (two fifths of the circumference).
+    paintWindows(skinView(cv::Rect(0, 0, 128 / 5 * 2, 128)), 0.55, windows, 0.08, Rgb(0.05, 0.07, 0.12),
+                 stretch);
   }
   const Region hatchRegion = model.atlas.allocate(64, 64);
   paintConcentric(model.atlas.view(hatchRegion), skinRgb * 0.9, skinRgb * 0.55, 4);
@@ -71,7 +72,7 @@ Model apolloLike(const std::string& name) {
   Rng rng(name);
   Model model(name, 256, 256);
   const CapsuleLook look = paintLook(model, rng, Rgb(0.30, 0.22, 0.16), Rgb(0.78, 0.78, 0.80),
-                                     Rgb(0.55, 0.55, 0.58), Rgb(0.7, 0.7, 0.7), 5);
+                                     Rgb(0.55, 0.55, 0.58), Rgb(0.7, 0.7, 0.7), 5, 3.0);
   MeshBuilder b(model.mesh);
   const int n = 32;
   // Heat shield: 1.95 m across, 0.2 m sag.
@@ -96,7 +97,7 @@ Model soyuzLike(const std::string& name) {
   Rng rng(name);
   Model model(name, 256, 256);
   const CapsuleLook look = paintLook(model, rng, Rgb(0.22, 0.20, 0.18), Rgb(0.45, 0.47, 0.40),
-                                     Rgb(0.30, 0.32, 0.27), Rgb(0.35, 0.35, 0.33), 2);
+                                     Rgb(0.30, 0.32, 0.27), Rgb(0.35, 0.35, 0.33), 2, 3.7);
   MeshBuilder b(model.mesh);
   const int n = 32;
   // Shallow heat shield, 2.1 m across.
@@ -119,7 +120,7 @@ Model sampleReturn(const std::string& name) {
   Rng rng(name);
   Model model(name, 256, 256);
   const CapsuleLook look = paintLook(model, rng, Rgb(0.16, 0.12, 0.10), Rgb(0.88, 0.88, 0.86),
-                                     Rgb(0.6, 0.6, 0.62), Rgb(0.9, 0.45, 0.12), 0);
+                                     Rgb(0.6, 0.6, 0.62), Rgb(0.9, 0.45, 0.12), 0, 1.0);
   MeshBuilder b(model.mesh);
   const int n = 32;
   // Forebody: a 60-degree sphere-cone heat shield, 2.0 m across, nose cap radius 0.4 m.

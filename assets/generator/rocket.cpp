@@ -61,7 +61,7 @@ RocketLook paintLook(Model& model, Rng& rng, const Rgb& lowerRgb, const Rgb& upp
           {engine, nozzle.uv}, {engine, exit.uv}, {base, model.atlas.white().uv}};
 }
 
-// A bell nozzle with its exit at zExit, throat below the attachment point zTop.
+// A bell nozzle hanging below `at`: exit of radius exitR at length m below, throat near the top.
 void nozzle(MeshBuilder& b, const RocketLook& look, const Eigen::Vector3d& at, double exitR,
             double length, int segments) {
   std::vector<ProfilePoint> p;
@@ -77,11 +77,13 @@ Model twoStage(const std::string& name) {
                                     Rgb(0.95, 0.95, 0.95), Rgb(0.08, 0.08, 0.08), true);
   MeshBuilder b(model.mesh);
   const int n = 24;
-  // Skirt, first stage, tapered interstage, second stage, ogive fairing.
+  // Skirt, first stage, tapered interstage, second stage, tangent-ogive fairing.
   std::vector<ProfilePoint> body{{0.36, -1.5, false, 3}, {0.33, -1.35, false, 0}, {0.33, 0.1, false, 3},
                                  {0.27, 0.3, false, 1}, {0.27, 1.05, false, 2}};
-  appendArc(body, 0.27 - 1.4, 1.05, 1.4, 0.95, 0.0, 0.5 * M_PI, 5);
-  body.back().r = 0.0;
+  const double radius = 0.27, length = 0.9;  // m, fairing base radius and length
+  const double ogive = (length * length + radius * radius) / (2.0 * radius);  // m, arc radius
+  appendArc(body, radius - ogive, 1.05, ogive, ogive, 0.0, std::asin(length / ogive), 5);
+  body.back().r = 0.0;  // the pointed tip
   body.back().smooth = false;
   b.lathe("stack", body, n, {look.lower, look.upper, look.nose, look.joint}, look.base, frame({0, 0, 0}));
   nozzle(b, look, {0, 0, -1.5}, 0.3, 0.45, n);
@@ -98,15 +100,11 @@ Model upperStage(const std::string& name) {
   // Aft dome, foam-insulated tank, conical payload adapter with its interface ring on top.
   std::vector<ProfilePoint> body{{0.3, -1.3, false, 3}};
   appendArc(body, 0.0, -1.05, 0.7, 0.25, -0.5 * M_PI + 0.45, 0.0, 3);
-  body.back().smooth = false;
-  body.back().surface = -1;
-  body.push_back({0.7, 1.0, false});
-  body[body.size() - 2].surface = 0;
-  body.push_back({0.46, 1.45, false, 2});
-  body.back().surface = -1;
-  body[body.size() - 2].surface = 2;
-  body.push_back({0.46, 1.55, false, 3});
-  b.lathe("stage", body, n, {look.lower, look.upper, look.nose, look.joint}, look.exit, frame({0, 0, 0}));
+  body.back() = {0.7, -1.05, false, 0};  // crease into the tank
+  body.push_back({0.7, 1.0, false, 2});
+  body.push_back({0.46, 1.45, false, 3});
+  body.push_back({0.46, 1.55});
+  b.lathe("stage", body, n, {look.lower, look.upper, look.nose, look.joint}, look.base, frame({0, 0, 0}));
   nozzle(b, look, {0, 0, -1.3}, 0.42, 0.75, n);
   // Attitude-control thruster pods on opposite sides of the aft skirt.
   for (const double side : {1.0, -1.0}) {
@@ -134,7 +132,7 @@ Model fourEngine(const std::string& name) {
     const double f = k * M_PI / 2;
     const Eigen::Vector3d radial(std::cos(f), std::sin(f), 0);
     b.panel("fin", {0.34, 0.5, 0.04}, frame(radial * 0.56 + Eigen::Vector3d(0, 0, -1.15), radial.cross(Eigen::Vector3d::UnitZ()), radial),
-            look.lower, look.lower, look.base);
+            look.nose, look.nose, look.base);
   }
   return model;
 }

@@ -67,7 +67,7 @@ void paintFoil(cv::Mat roi, const Rgb& colour, Rng& rng) {
 
 void paintSolarCells(cv::Mat roi, int cols, int rows, const Rgb& cell, Rng& rng) {
   const int w = roi.cols, h = roi.rows;
-  roi.setTo(bgr(Rgb(0.72, 0.72, 0.75)));  // substrate showing between the cells
+  roi.setTo(bgr(Rgb(0.6, 0.6, 0.63)));  // substrate showing between the cells
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       // Each cell slightly different, as real strings are.
@@ -79,7 +79,7 @@ void paintSolarCells(cv::Mat roi, int cols, int rows, const Rgb& cell, Rng& rng)
       if (rect.width >= 6) {
         for (int k = 1; k <= 2; ++k) {
           const int x = rect.x + rect.width * k / 3;
-          cv::line(roi, {x, rect.y}, {x, rect.y + rect.height - 1}, bgr(cell, 1.6), 1);
+          cv::line(roi, {x, rect.y}, {x, rect.y + rect.height - 1}, bgr(cell, 1.3), 1);
         }
       }
     }
@@ -181,12 +181,14 @@ void paintConcentric(cv::Mat roi, const Rgb& outer, const Rgb& inner, int rings)
   }
 }
 
-void paintWindows(cv::Mat roi, double t, int count, double radius, const Rgb& glass) {
+void paintWindows(cv::Mat roi, double t, int count, double radius, const Rgb& glass,
+                  double stretch) {
   const int r = std::max(1, px(radius, roi.rows));
+  const int rs = std::max(1, static_cast<int>(std::lround(r / stretch)));
   for (int i = 0; i < count; ++i) {
     const cv::Point c(px((i + 0.5) / count, roi.cols), px(t, roi.rows));
-    cv::circle(roi, c, r + 1, bgr(Rgb(0.8, 0.8, 0.8)), cv::FILLED, cv::LINE_AA);
-    cv::circle(roi, c, r, bgr(glass), cv::FILLED, cv::LINE_AA);
+    cv::ellipse(roi, c, {rs + 1, r + 1}, 0, 0, 360, bgr(Rgb(0.8, 0.8, 0.8)), cv::FILLED, cv::LINE_AA);
+    cv::ellipse(roi, c, {rs, r}, 0, 0, 360, bgr(glass), cv::FILLED, cv::LINE_AA);
   }
 }
 

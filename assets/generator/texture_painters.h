@@ -43,6 +43,9 @@ void paintHeatShield(cv::Mat roi, const Rgb& colour, int cols, int rows, Rng& rn
 // Concentric rings from `outer` at the rim to `inner` at the centre (lens, nozzle exit).
 void paintConcentric(cv::Mat roi, const Rgb& outer, const Rgb& inner, int rings);
 // A row of `count` round windows centred on line t, of radius `radius` (fraction of height).
-void paintWindows(cv::Mat roi, double t, int count, double radius, const Rgb& glass);
+// `stretch` is how many times more metres a texel spans along s than along t on the part,
+// so the windows come out round on the model.
+void paintWindows(cv::Mat roi, double t, int count, double radius, const Rgb& glass,
+                  double stretch = 1.0);
 
 }  // namespace avt::assets

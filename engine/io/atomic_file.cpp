@@ -6,7 +6,10 @@
 namespace avt {
 
 std::filesystem::path partial_path(const std::filesystem::path& path) {
-  return path.string() + ".part";
+  // Keep the extension last so tools that guess formats from it (FFmpeg) still can.
+  std::filesystem::path partial = path;
+  partial.replace_filename(path.stem().string() + ".part" + path.extension().string());
+  return partial;
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& contents) {

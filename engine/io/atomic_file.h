@@ -1,5 +1,5 @@
 #pragma once
-// Crash-safe output: write to "<path>.part", then rename into place, so a half-written
+// Crash-safe output: write to "<stem>.part<ext>", then rename into place, so a half-written
 // report or checkpoint is never taken for a whole one.
 #include <filesystem>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Row-by-row CSV that survives interruption: each row is flushed as it is written to
-// "<path>.part", and close() renames the file into place.
+// "<stem>.part.csv", and close() renames the file into place.
 #include <filesystem>
 #include <fstream>
 #include <string>

@@ -1,6 +1,7 @@
 #include "engine/io/json_reader.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "engine/io/input_error.h"
 
@@ -8,7 +9,9 @@ namespace avt {
 
 namespace {
 std::string range_text(double min, double max) {
-  return "[" + nlohmann::json(min).dump() + ", " + nlohmann::json(max).dump() + "]";
+  char text[64];
+  std::snprintf(text, sizeof text, "[%g, %g]", min, max);
+  return text;
 }
 }  // namespace
 
@@ -51,7 +54,8 @@ void JsonReader::integer(const char* key, int& value, int min, int max) {
 void JsonReader::unsigned_integer(const char* key, std::uint64_t& value) {
   const nlohmann::json* field = find(key);
   if (!field) return;
-  if (!field->is_number_unsigned()) fail(key, "must be a non-negative integer");
+  if (!field->is_number_integer() || (!field->is_number_unsigned() && field->get<long long>() < 0))
+    fail(key, "must be a non-negative integer");
   value = field->get<std::uint64_t>();
 }
 

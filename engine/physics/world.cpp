@@ -149,6 +149,9 @@ bool World::advance(const Actuation& actuation, double duration_s, double subste
     elapsed += h;
     contact = contact || chaser_touches_target();
   }
+  // The position servo has arrived: it holds the chaser still until the next command.
+  if (actuation.mode == ActuatorMode::Position && elapsed >= actuation.active_s - 1e-9)
+    bullet_->chaser->setLinearVelocity(btVector3(0, 0, 0));
   return contact;
 }
 

@@ -1,0 +1,86 @@
+// The rendered mask and depth agree with the mesh projected through the intrinsics.
+#include <gtest/gtest.h>
+
+#include "engine/env/environment.h"
+#include "tests/engine/test_scenes.h"
+
+namespace avt {
+namespace {
+
+// Half extents of tests/testdata/box.obj.
+const Eigen::Vector3d kHalf(1.0, 0.5, 0.25);
+
+struct Pose {
+  Eigen::Vector3d p_C_T;
+  Eigen::Vector3d attitude_deg;
+};
+
+class CameraRender : public ::testing::TestWithParam<Pose> {};
+
+TEST_P(CameraRender, MaskBoxMatchesProjectedVertices) {
+  Environment env(testing::box_scene(GetParam().p_C_T, GetParam().attitude_deg));
+  const StepResult& r = env.reset(0);
+  const Intrinsics& k = env.intrinsics();
+  // The silhouette of a convex box is the hull of its projected corners.
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner_T((i & 1 ? 1 : -1) * kHalf.x(), (i & 2 ? 1 : -1) * kHalf.y(), (i & 4 ? 1 : -1) * kHalf.z());
+    const Eigen::Vector2d uv = k.project(r.info.p_C_T + r.info.q_C_T * corner_T);
+    lo = lo.cwiseMin(uv);
+    hi = hi.cwiseMax(uv);
+  }
+  const cv::Rect box = r.info.bbox;
+  EXPECT_NEAR(box.x, lo.x(), 1.0);
+  EXPECT_NEAR(box.y, lo.y(), 1.0);
+  EXPECT_NEAR(box.x + box.width, hi.x(), 1.0);
+  EXPECT_NEAR(box.y + box.height, hi.y(), 1.0);
+}
+
+TEST_P(CameraRender, DepthBackProjectsOntoTheMeshSurface) {
+  Environment env(testing::box_scene(GetParam().p_C_T, GetParam().attitude_deg));
+  const StepResult& r = env.reset(0);
+  const Intrinsics& k = env.intrinsics();
+  const Eigen::Matrix3d R_T_C = r.info.q_C_T.conjugate().toRotationMatrix();
+  int target_pixels = 0;
+  double worst_m = 0;
+  for (int v = 0; v < r.observation.depth_m.rows; ++v) {
+    for (int u = 0; u < r.observation.depth_m.cols; ++u) {
+      const float z = r.observation.depth_m.at<float>(v, u);
+      const bool on_target = r.info.mask.at<std::uint8_t>(v, u) == 1;
+      ASSERT_EQ(on_target, z > 0) << "mask and depth disagree at " << u << "," << v;
+      if (!on_target) continue;
+      ++target_pixels;
+      // Pixel centres are at (u + 0.5, v + 0.5) in the Eq. 4 convention.
+      const Eigen::Vector3d p_T = R_T_C * (k.back_project(u + 0.5, v + 0.5, z) - r.info.p_C_T);
+      // Distance from the box surface: the largest normalised coordinate should be 1.
+      const double outside = (p_T.cwiseAbs() - kHalf).maxCoeff();
+      worst_m = std::max(worst_m, std::abs(outside));
+    }
+  }
+  EXPECT_GT(target_pixels, 200);
+  EXPECT_LT(worst_m, 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Poses, CameraRender,
+                         ::testing::Values(Pose{{0, 0, 5}, {0, 0, 0}}, Pose{{0.6, -0.4, 6}, {20, 35, -15}},
+                                           Pose{{-1.0, 0.8, 9}, {-40, 10, 70}}));
+
+TEST(CameraRender, NothingBeyondTheFarClip) {
+  Environment env(testing::box_scene({0, 0, 25}));
+  const StepResult& r = env.reset(0);
+  EXPECT_EQ(cv::countNonZero(r.observation.depth_m), 0);
+  EXPECT_EQ(cv::countNonZero(r.info.mask), 0);
+  EXPECT_FALSE(r.info.in_view);
+}
+
+TEST(CameraRender, SunLightsTheTargetOverBlackSky) {
+  Environment env(testing::box_scene({0, 0, 5}, {10, 20, 0}));
+  const StepResult& r = env.reset(0);
+  const cv::Scalar sky = cv::mean(r.observation.rgb, r.info.mask == 0);
+  const cv::Scalar target = cv::mean(r.observation.rgb, r.info.mask == 1);
+  EXPECT_EQ(sky[0] + sky[1] + sky[2], 0);
+  EXPECT_GT(target[0], 60);
+}
+
+}  // namespace
+}  // namespace avt

@@ -1,0 +1,35 @@
+#pragma once
+// Small inline scenes for engine tests: one box target (tests/testdata/box.obj, 2 x 1 x 0.5 m).
+#include <string>
+
+#include "engine/scene/scene_spec.h"
+
+namespace avt::testing {
+
+inline std::string testdata(const std::string& name) { return std::string(AVT_SOURCE_DIR) + "/tests/testdata/" + name; }
+
+// The box held still at p_C_T (m) with attitude rpy (deg) and spin (deg/s), chaser in force mode.
+inline SceneSpec box_scene(Eigen::Vector3d p_C_T = {0, 0, 5}, Eigen::Vector3d attitude_deg = {0, 0, 0},
+                           Eigen::Vector3d spin_degps = {0, 0, 0}) {
+  SceneSpec scene;
+  scene.name = "test_box";
+  scene.source_file = testdata("inline.json");
+  TargetSpec target;
+  target.mesh_path = "box.obj";
+  target.mass_kg = 100;
+  target.initial.random = false;
+  target.initial.p_C_T_m = p_C_T;
+  target.initial.attitude_deg = attitude_deg;
+  target.initial.w_T_degps = spin_degps;
+  scene.targets.push_back(target);
+  return scene;
+}
+
+// The box drawn from the paper's random initial-state distribution.
+inline SceneSpec random_box_scene() {
+  SceneSpec scene = box_scene();
+  scene.targets[0].initial.random = true;
+  return scene;
+}
+
+}  // namespace avt::testing
