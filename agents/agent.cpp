@@ -7,6 +7,7 @@ AgentContext make_agent_context(const SceneSpec& scene, const Intrinsics& intrin
   context.intrinsics = intrinsics;
   context.chaser = scene.chaser;
   context.r_star_m = scene.episode.r_star_m;
+  context.control_period_s = scene.episode.control_period_s;
   context.seed = seed;
   return context;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The Agent interface (DESIGN.md §Agents): reset(context), act(observation) -> command,
-// plus telemetry for the studio and reports. Agents never see the world or ground truth.
+// plus telemetry for the studio and reports. Agents never see the world or ground truth,
+// except an agent explicitly named as an oracle (see needs_ground_truth below).
 #include <Eigen/Core>
 #include <cstdint>
 #include <opencv2/core.hpp>
@@ -19,6 +20,7 @@ struct AgentContext {
   Intrinsics intrinsics;                                   // camera model (Eq. 4)
   ChaserSpec chaser;                                       // actuator mode and bounds
   Eigen::Vector3d r_star_m = Eigen::Vector3d(0, 0, 5);     // m, desired target position in C
+  double control_period_s = 0.1;                           // s, nominal time between act() calls
   std::uint64_t seed = 0;                                  // for the agent's own randomness
 };
 
@@ -41,6 +43,13 @@ class Agent {
   virtual void reset(const AgentContext& context) = 0;
   virtual ChaserCommand act(const Observation& observation) = 0;
   virtual const AgentTelemetry& telemetry() const { return telemetry_; }
+
+  // Ground truth is for oracles only. Only an agent explicitly named as an oracle (its name()
+  // says "oracle" and marks it as an upper bound) may return true here. Callers (run, eval,
+  // studio) then call observe_ground_truth(info) with the current step's info right before
+  // each act(); for every other agent they never call it, so StepInfo cannot leak.
+  virtual bool needs_ground_truth() const { return false; }
+  virtual void observe_ground_truth(const StepInfo&) {}
 
  protected:
   AgentTelemetry telemetry_;

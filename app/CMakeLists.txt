@@ -7,6 +7,7 @@ add_library(avt_cli
   cli/run_command.cpp
   cli/bench_command.cpp
   cli/scene_command.cpp
+  eval/episode_runner.cpp
 )
 target_include_directories(avt_cli PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(avt_cli PRIVATE ${AVT_WARNINGS})

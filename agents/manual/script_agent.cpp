@@ -11,14 +11,8 @@ namespace avt {
 
 ScriptAgent::ScriptAgent(const std::filesystem::path& file) {
   const std::string label = file.string();
-  std::ifstream in(file);
-  if (!in) throw InputError(label, "", "cannot open action script");
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(label, "", std::string("malformed JSON: ") + e.what());
-  }
+  if (label.empty()) throw InputError("command line", "--agent", "script: needs a file, as in script:FILE");
+  const nlohmann::json document = read_json_file(file, "action script");
   JsonReader root(document, label, "$");
   for (const auto& [element, path] : root.array("actions")) {
     JsonReader entry_reader(*element, label, path);

@@ -37,8 +37,9 @@ set_target_properties(avt_asset_generator PROPERTIES CXX_EXTENSIONS OFF)
 target_link_libraries(avt_asset_generator PRIVATE
   Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  # No -ffast-math: reproducible floating point keeps the assets byte-identical.
-  target_compile_options(avt_asset_generator PRIVATE -Wall -Wextra -Wpedantic)
+  # Reproducible floating point keeps the assets byte-identical: no -ffast-math, and no
+  # fused multiply-adds (Clang contracts by default when the target has FMA).
+  target_compile_options(avt_asset_generator PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off)
 endif()
 
 # Rewrites the committed assets in the source tree (assets/targets, assets/chaser).

@@ -35,12 +35,72 @@ struct AsteroidDesign {
 
 AsteroidDesign design(int variant) {
   switch (variant) {
-    case 1: return {2.6, {1.15, 1.0, 0.85}, false, 0.12, 1.3, 7, 70, 0.45, {0.50, 0.48, 0.46}, {0.36, 0.35, 0.33}};
-    case 2: return {3.4, {1.7, 0.9, 0.75}, false, 0.10, 1.5, 6, 60, 0.40, {0.56, 0.45, 0.34}, {0.42, 0.33, 0.25}};
-    case 3: return {2.8, {1.0, 0.95, 0.9}, false, 0.18, 1.8, 10, 90, 0.38, {0.30, 0.29, 0.28}, {0.21, 0.20, 0.19}};
-    case 4: return {3.2, {0.85, 0.8, 0.75}, true, 0.10, 1.6, 6, 70, 0.35, {0.52, 0.48, 0.43}, {0.40, 0.37, 0.34}};
-    case 5: return {2.4, {1.3, 1.05, 0.9}, false, 0.20, 2.2, 8, 80, 0.40, {0.54, 0.41, 0.33}, {0.42, 0.31, 0.24}};
-    default: return {3.0, {1.2, 1.15, 0.7}, false, 0.10, 1.2, 6, 60, 0.75, {0.63, 0.61, 0.58}, {0.48, 0.47, 0.45}};
+    case 1:
+      return {2.6,
+              {1.15, 1.0, 0.85},
+              false,
+              0.12,
+              1.3,
+              7,
+              70,
+              0.45,
+              {0.50, 0.48, 0.46},
+              {0.36, 0.35, 0.33}};
+    case 2:
+      return {3.4,
+              {1.7, 0.9, 0.75},
+              false,
+              0.10,
+              1.5,
+              6,
+              60,
+              0.40,
+              {0.56, 0.45, 0.34},
+              {0.42, 0.33, 0.25}};
+    case 3:
+      return {2.8,
+              {1.0, 0.95, 0.9},
+              false,
+              0.18,
+              1.8,
+              10,
+              90,
+              0.38,
+              {0.30, 0.29, 0.28},
+              {0.21, 0.20, 0.19}};
+    case 4:
+      return {3.2,
+              {0.85, 0.8, 0.75},
+              true,
+              0.10,
+              1.6,
+              6,
+              70,
+              0.35,
+              {0.52, 0.48, 0.43},
+              {0.40, 0.37, 0.34}};
+    case 5:
+      return {2.4,
+              {1.3, 1.05, 0.9},
+              false,
+              0.20,
+              2.2,
+              8,
+              80,
+              0.40,
+              {0.54, 0.41, 0.33},
+              {0.42, 0.31, 0.24}};
+    default:
+      return {3.0,
+              {1.2, 1.15, 0.7},
+              false,
+              0.10,
+              1.2,
+              6,
+              60,
+              0.75,
+              {0.63, 0.61, 0.58},
+              {0.48, 0.47, 0.45}};
   }
 }
 
@@ -56,7 +116,8 @@ double smoothstep(double e0, double e1, double x) {
 }
 
 // Distance from the origin to where the ray along unit d leaves an ellipsoid (0 if never).
-double exitDistance(const Eigen::Vector3d& d, const Eigen::Vector3d& centre, const Eigen::Vector3d& axes) {
+double exitDistance(const Eigen::Vector3d& d, const Eigen::Vector3d& centre,
+                    const Eigen::Vector3d& axes) {
   const Eigen::Vector3d dd = d.cwiseQuotient(axes), cc = centre.cwiseQuotient(axes);
   const double a = dd.squaredNorm(), b = -2.0 * dd.dot(cc), c = cc.squaredNorm() - 1.0;
   const double disc = b * b - 4.0 * a * c;
@@ -65,13 +126,16 @@ double exitDistance(const Eigen::Vector3d& d, const Eigen::Vector3d& centre, con
 
 class AsteroidField {
  public:
-  AsteroidField(const AsteroidDesign& d, Rng& rng) : design_(d), shapeNoise_(rng.raw()), albedoNoise_(rng.raw()) {
+  AsteroidField(const AsteroidDesign& d, Rng& rng)
+      : design_(d), shapeNoise_(rng.raw()), albedoNoise_(rng.raw()) {
     // Big craters first (geometry and texture), then small ones (texture only).
     for (int i = 0; i < d.bigCraters + d.smallCraters; ++i) {
       const bool big = i < d.bigCraters;
       const double radius = big ? d.maxCraterRadius * (i == 0 ? 1.0 : rng.uniform(0.3, 0.75))
                                 : rng.uniform(0.03, 0.12);
-      craters_.push_back({rng.unitVector(), radius, rng.uniform(0.25, 0.4) * radius});
+      const Eigen::Vector3d centre = rng.unitVector();
+      const double depth = rng.uniform(0.25, 0.4) * radius;
+      craters_.push_back({centre, radius, depth});
     }
   }
 
@@ -102,8 +166,10 @@ class AsteroidField {
       // away from the light catches it, as inside a real depression.
       const Eigen::Vector3d across = (d - k.centre) / std::max(1e-9, k.radius);
       const double lit = -across.dot(light - k.centre * k.centre.dot(light));
-      if (x < 1.0) shade *= 0.82 + 0.22 * lit * (1.0 - x * x) + 0.06 * x;
-      else shade *= 1.0 + 0.14 * std::exp(-std::pow((x - 1.05) / 0.2, 2));
+      if (x < 1.0)
+        shade *= 0.82 + 0.22 * lit * (1.0 - x * x) + 0.06 * x;
+      else
+        shade *= 1.0 + 0.14 * std::exp(-std::pow((x - 1.05) / 0.2, 2));
     }
     return c * shade;
   }
@@ -144,7 +210,8 @@ Model buildAsteroid(const std::string& name, int variant) {
   const AsteroidDesign d = design(variant);
   const AsteroidField field(d, rng);
   // The white region and three padded tiles share the first shelf, three tiles the second.
-  Model model(name, 12 + 3 * (kTile + 4), 2 * (kTile + 4));
+  const int padded = kTile + 2 * TextureAtlas::kGutter;
+  Model model(name, TextureAtlas::kWhiteSize + 2 * TextureAtlas::kGutter + 3 * padded, 2 * padded);
   const int rock = model.addMaterial("rock", Rgb(1, 1, 1), 0.03, 8);
 
   // Paint the six cube-map tiles from the albedo field.
@@ -159,8 +226,8 @@ Model buildAsteroid(const std::string& name, int variant) {
         const double fu = (1.0 - 2.0 * y / (kTile - 1)) * kReach;
         const Eigen::Vector3d dir = (axes.normal + fs * axes.s + fu * axes.up).normalized();
         const cv::Scalar c = bgr(field.albedo(dir));
-        view.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(c[0]), static_cast<uchar>(c[1]),
-                                             static_cast<uchar>(c[2]));
+        view.at<cv::Vec3b>(y, x) =
+            cv::Vec3b(static_cast<uchar>(c[0]), static_cast<uchar>(c[1]), static_cast<uchar>(c[2]));
       }
     }
   }
@@ -185,14 +252,16 @@ Model buildAsteroid(const std::string& name, int variant) {
     const CubeFace axes = cubeFace(f);
     std::array<int, 3> face{};
     for (int k = 0; k < 3; ++k) {
-      const auto [it, inserted] = vertexOf.emplace(std::make_pair(t[k], f), static_cast<int>(vertices.size()));
+      const auto [it, inserted] =
+          vertexOf.emplace(std::make_pair(t[k], f), static_cast<int>(vertices.size()));
       if (inserted) {
         const Eigen::Vector3d& dir = dirs[t[k]];
         const double depth = dir.dot(axes.normal);
         const double fs = dir.dot(axes.s) / depth, fu = dir.dot(axes.up) / depth;
         if (depth <= 0.0 || std::abs(fs) > kReach || std::abs(fu) > kReach)
           throw std::runtime_error(name + ": cube-map reach too small");
-        const Eigen::Vector2d uv = tiles[f].uv.at(0.5 * (fs / kReach + 1.0), 0.5 * (1.0 - fu / kReach));
+        const Eigen::Vector2d uv =
+            tiles[f].uv.at(0.5 * (fs / kReach + 1.0), 0.5 * (1.0 - fu / kReach));
         vertices.push_back(Vertex{points[t[k]], normals[t[k]], uv});
       }
       face[k] = it->second;

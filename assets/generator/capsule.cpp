@@ -41,8 +41,8 @@ CapsuleLook paintLook(Model& model, Rng& rng, const Rgb& shieldRgb, const Rgb& s
   paintMottle(skinView, rng, 0.06);
   if (windows > 0) {
     // Windows on one side only (two fifths of the circumference).
-    paintWindows(skinView(cv::Rect(0, 0, 128 / 5 * 2, 128)), 0.55, windows, 0.08, Rgb(0.05, 0.07, 0.12),
-                 stretch);
+    paintWindows(skinView(cv::Rect(0, 0, 128 / 5 * 2, 128)), 0.55, windows, 0.08,
+                 Rgb(0.05, 0.07, 0.12), stretch);
   }
   const Region hatchRegion = model.atlas.allocate(64, 64);
   paintConcentric(model.atlas.view(hatchRegion), skinRgb * 0.9, skinRgb * 0.55, 4);
@@ -62,7 +62,8 @@ void heatShield(MeshBuilder& b, const CapsuleLook& look, double rim, double sag,
   const double sphere = (rim * rim + sag * sag) / (2.0 * sag);
   const double reach = std::asin(rim / sphere);
   std::vector<ProfilePoint> profile;
-  appendArc(profile, 0.0, zPole + sphere, sphere, sphere, -0.5 * M_PI, -0.5 * M_PI + reach, 5, true);
+  appendArc(profile, 0.0, zPole + sphere, sphere, sphere, -0.5 * M_PI, -0.5 * M_PI + reach, 5,
+            true);
   profile.push_back({rim + 0.3 * shoulder, zPole + sag + 0.5 * shoulder, true});
   profile.push_back({rim, zPole + sag + shoulder, false});
   b.lathe("heat_shield", profile, segments, {look.shield}, look.dark, frame({0, 0, 0}));
@@ -78,15 +79,16 @@ Model apolloLike(const std::string& name) {
   // Heat shield: 1.95 m across, 0.2 m sag.
   heatShield(b, look, 0.97, 0.2, -0.8, 0.1, n);
   // Backshell cone (33 degrees) up to the docking tunnel, closed by the hatch.
-  std::vector<ProfilePoint> body{{0.95, -0.5, false, 0}, {0.3, 0.5}, {0.22, 0.56, false, 1},
-                                 {0.22, 0.76}};
+  std::vector<ProfilePoint> body{
+      {0.95, -0.5, false, 0}, {0.3, 0.5}, {0.22, 0.56, false, 1}, {0.22, 0.76}};
   b.lathe("backshell", body, n, {look.body, look.dark}, look.hatch, frame({0, 0, 0}));
   // Four RCS thruster quads on the cone, normal to its surface.
   const double slope = std::atan2(0.65, 1.0);  // cone face tilt from vertical, rad
   for (int k = 0; k < 4; ++k) {
     const double a = M_PI / 4 + k * M_PI / 2;
     const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0.0);
-    const Eigen::Vector3d out = (radial * std::cos(slope) + Eigen::Vector3d::UnitZ() * std::sin(slope)).normalized();
+    const Eigen::Vector3d out =
+        (radial * std::cos(slope) + Eigen::Vector3d::UnitZ() * std::sin(slope)).normalized();
     const Eigen::Vector3d at = radial * 0.7 + Eigen::Vector3d(0, 0, -0.12);
     b.box("rcs_quad", {0.14, 0.14, 0.12}, frame(at, out, Eigen::Vector3d::UnitZ()), look.dark);
   }
@@ -110,7 +112,8 @@ Model soyuzLike(const std::string& name) {
   body.push_back({0.34, body.back().z + 0.1});
   b.lathe("descent_module", body, n, {look.body, look.dark}, look.hatch, frame({0, 0, 0}));
   // Periscope fairing and the parachute container lid on the side.
-  b.box("periscope", {0.16, 0.12, 0.2}, frame({0.0, 0.97, -0.05}, Eigen::Vector3d(0, 0.3, 1)), look.dark);
+  b.box("periscope", {0.16, 0.12, 0.2}, frame({0.0, 0.97, -0.05}, Eigen::Vector3d(0, 0.3, 1)),
+        look.dark);
   b.frustum("chute_lid", 0.22, 0.2, 0.06, 16, look.plain, look.plain,
             frame({-0.93, 0.0, 0.1}, Eigen::Vector3d(-1, 0, 0.45)));
   return model;
@@ -126,20 +129,23 @@ Model sampleReturn(const std::string& name) {
   // Forebody: a 60-degree sphere-cone heat shield, 2.0 m across, nose cap radius 0.4 m.
   std::vector<ProfilePoint> fore;
   const double cone = M_PI / 3;  // half-angle, rad
-  appendArc(fore, 0.0, -0.55 + 0.4, 0.4, 0.4, -0.5 * M_PI, -0.5 * M_PI + (0.5 * M_PI - cone), 3, true);
+  appendArc(fore, 0.0, -0.55 + 0.4, 0.4, 0.4, -0.5 * M_PI, -0.5 * M_PI + (0.5 * M_PI - cone), 3,
+            true);
   fore.push_back({0.96, fore.back().z + (0.96 - fore.back().r) / std::tan(cone), true});
   fore.push_back({1.0, fore.back().z + 0.04, true});
   fore.push_back({0.98, fore.back().z + 0.04, false});
   b.lathe("heat_shield", fore, n, {look.shield}, look.dark, frame({0, 0, 0}));
   // Backshell: a steep cone up to the parachute cover dome.
   const double zBase = fore.back().z;
-  std::vector<ProfilePoint> back{{0.98, zBase, false, 0}, {0.45, zBase + 0.55, false}, {0.42, zBase + 0.55, false, 1}};
+  std::vector<ProfilePoint> back{
+      {0.98, zBase, false, 0}, {0.45, zBase + 0.55, false}, {0.42, zBase + 0.55, false, 1}};
   appendArc(back, 0.0, zBase + 0.55, 0.42, 0.22, 0.0, 0.5 * M_PI, 4);
   b.lathe("backshell", back, n, {look.body, look.plain}, look.dark, frame({0, 0, 0}));
   // Recovery beacon antennas on the backshell.
   for (const double a : {0.3, 0.3 + M_PI}) {
     const Eigen::Vector3d at(0.62 * std::cos(a), 0.62 * std::sin(a), zBase + 0.4);
-    b.frustum("beacon", 0.015, 0.015, 0.3, 6, look.dark, look.dark, frame(at, Eigen::Vector3d(std::cos(a), std::sin(a), 2.0)));
+    b.frustum("beacon", 0.015, 0.015, 0.3, 6, look.dark, look.dark,
+              frame(at, Eigen::Vector3d(std::cos(a), std::sin(a), 2.0)));
   }
   return model;
 }
@@ -148,9 +154,12 @@ Model sampleReturn(const std::string& name) {
 
 Model buildCapsule(const std::string& name, int variant) {
   switch (variant) {
-    case 1: return apolloLike(name);
-    case 2: return soyuzLike(name);
-    default: return sampleReturn(name);
+    case 1:
+      return apolloLike(name);
+    case 2:
+      return soyuzLike(name);
+    default:
+      return sampleReturn(name);
   }
 }
 

@@ -26,8 +26,8 @@ constexpr Budget kChaserBudget{2000, 1.0, 5.0};
 
 void generate(const std::filesystem::path& out) {
   std::vector<ManifestEntry> entries;
-  std::printf("%-14s %-9s %-5s %9s %7s %6s\n", "name", "category", "split", "triangles",
-              "size_m", "parts");
+  std::printf("%-14s %-9s %-5s %9s %7s %6s\n", "name", "category", "split", "triangles", "size_m",
+              "parts");
   for (const TargetSpec& spec : targetCatalog()) {
     // Build, recentre on the bounding box, check, then write.
     Model model = spec.build(spec.name, spec.variant);
@@ -36,8 +36,11 @@ void generate(const std::filesystem::path& out) {
     model.atlas.bleedGutters();
     writeModel(model, out / "targets" / spec.name);
 
-    ManifestEntry entry{spec.name, spec.category, spec.heldOut ? "eval" : "train",
-                        spec.name + "/" + spec.name + ".obj", largestExtent(model.mesh),
+    ManifestEntry entry{spec.name,
+                        spec.category,
+                        spec.heldOut ? "eval" : "train",
+                        spec.name + "/" + spec.name + ".obj",
+                        largestExtent(model.mesh),
                         static_cast<int>(model.mesh.triangles.size())};
     std::printf("%-14s %-9s %-5s %9d %7.3f %6zu\n", entry.name.c_str(), entry.category.c_str(),
                 entry.split.c_str(), entry.triangles, entry.sizeM, model.mesh.shells.size());

@@ -13,8 +13,8 @@ void writeManifest(const std::vector<ManifestEntry>& entries, const std::filesys
     const ManifestEntry& e = entries[i];
     char size[32];
     std::snprintf(size, sizeof size, "%.3f", e.sizeM);
-    out += "    {\"name\": \"" + e.name + "\", \"category\": \"" + e.category + "\", \"split\": \"" +
-           e.split + "\", \"file\": \"" + e.file + "\", \"size_m\": " + size +
+    out += "    {\"name\": \"" + e.name + "\", \"category\": \"" + e.category +
+           "\", \"split\": \"" + e.split + "\", \"file\": \"" + e.file + "\", \"size_m\": " + size +
            ", \"triangles\": " + std::to_string(e.triangles) + "}";
     out += i + 1 < entries.size() ? ",\n" : "\n";
   }

@@ -67,7 +67,8 @@ void MeshBuilder::box(const std::string& label, const Eigen::Vector3d& size,
   // Corners counter-clockwise around each face normal, as (s, up) signs. The axes are unit
   // axis vectors, so every coordinate is exactly +-half: faces sharing a corner produce
   // bit-identical positions and the shell closes exactly.
-  static constexpr std::array<std::array<double, 2>, 4> kCorners{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}};
+  static constexpr std::array<std::array<double, 2>, 4> kCorners{
+      {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}};
   const Eigen::Vector3d half = 0.5 * size;
   beginShell(label);
   for (int f = 0; f < 6; ++f) {
@@ -114,10 +115,12 @@ void MeshBuilder::lathe(const std::string& label, const std::vector<ProfilePoint
   }
   auto ringPoint = [&](int k, int j) {
     const ProfilePoint& p = profile[k];
-    return Eigen::Vector3d(pose * Eigen::Vector3d(p.r * cosTable[j % segments],
-                                                  p.r * sinTable[j % segments], p.z));
+    return Eigen::Vector3d(
+        pose * Eigen::Vector3d(p.r * cosTable[j % segments], p.r * sinTable[j % segments], p.z));
   };
-  auto apexPoint = [&](int k) { return Eigen::Vector3d(pose * Eigen::Vector3d(0, 0, profile[k].z)); };
+  auto apexPoint = [&](int k) {
+    return Eigen::Vector3d(pose * Eigen::Vector3d(0, 0, profile[k].z));
+  };
   auto toModel = [&](const Eigen::Vector2d& rz, double phi) {
     return Eigen::Vector3d(pose.linear() *
                            Eigen::Vector3d(rz.x() * std::cos(phi), rz.x() * std::sin(phi), rz.y()));
@@ -187,12 +190,14 @@ void MeshBuilder::lathe(const std::string& label, const std::vector<ProfilePoint
       const std::vector<int> high = ring(i + 1, tHigh[i], apexHigh);
       for (int j = 0; j < segments; ++j) {
         if (!apexHigh) addTriangle(low[j], high[j + 1], high[j], side.material);
-        if (!apexLow) addTriangle(low[j], low[j + 1], apexHigh ? high[j] : high[j + 1], side.material);
+        if (!apexLow)
+          addTriangle(low[j], low[j + 1], apexHigh ? high[j] : high[j + 1], side.material);
       }
     } else {
       // Faceted: every quad (or apex triangle) gets its own vertices and its flat normal.
       for (int j = 0; j < segments; ++j) {
-        const double s0 = static_cast<double>(j) / segments, s1 = static_cast<double>(j + 1) / segments;
+        const double s0 = static_cast<double>(j) / segments,
+                     s1 = static_cast<double>(j + 1) / segments;
         const Eigen::Vector3d a0 = apexLow ? apexPoint(i) : ringPoint(i, j);
         const Eigen::Vector3d a1 = apexLow ? apexPoint(i) : ringPoint(i, j + 1);
         const Eigen::Vector3d b0 = apexHigh ? apexPoint(i + 1) : ringPoint(i + 1, j);
@@ -220,8 +225,10 @@ void MeshBuilder::lathe(const std::string& label, const std::vector<ProfilePoint
     }
     for (int j = 0; j < segments; ++j) {
       const int a = rim[j], b = rim[(j + 1) % segments];
-      if (normalSign > 0) addTriangle(centre, a, b, cap.material);
-      else addTriangle(centre, b, a, cap.material);
+      if (normalSign > 0)
+        addTriangle(centre, a, b, cap.material);
+      else
+        addTriangle(centre, b, a, cap.material);
     }
   };
   if (profile.front().r > 0.0) disk(0, -1.0);
@@ -241,7 +248,8 @@ void MeshBuilder::sphere(const std::string& label, double radius, int rings, int
   for (int k = 0; k <= rings; ++k) {
     const double theta = -0.5 * M_PI + M_PI * k / rings;
     const bool pole = k == 0 || k == rings;
-    profile[k] = ProfilePoint{pole ? 0.0 : radius * std::cos(theta), radius * std::sin(theta), true};
+    profile[k] =
+        ProfilePoint{pole ? 0.0 : radius * std::cos(theta), radius * std::sin(theta), true};
   }
   lathe(label, profile, segments, {side}, side, pose);
 }
@@ -259,12 +267,12 @@ void unitIcosphere(int subdivisions, std::vector<Eigen::Vector3d>& points,
                    std::vector<std::array<int, 3>>& triangles) {
   // Icosahedron: 12 vertices on three orthogonal golden rectangles.
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
-  points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-            {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  points = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+            {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
   for (auto& p : points) p.normalize();
-  triangles = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-               {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-               {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  triangles = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+               {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+               {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   // Make every face counter-clockwise seen from outside.
   for (auto& t : triangles) {
     const Eigen::Vector3d n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);

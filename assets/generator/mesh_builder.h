@@ -7,12 +7,11 @@
 // pose, so normals stay unit length.
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "model.h"
 
@@ -74,8 +73,8 @@ class MeshBuilder {
   void frustum(const std::string& label, double r0, double r1, double length, int segments,
                const Surface& side, const Surface& cap, const Eigen::Isometry3d& pose);
   // UV sphere of `rings` latitude bands; smooth normals.
-  void sphere(const std::string& label, double radius, int rings, int segments,
-              const Surface& side, const Eigen::Isometry3d& pose);
+  void sphere(const std::string& label, double radius, int rings, int segments, const Surface& side,
+              const Eigen::Isometry3d& pose);
   // Caller-made closed shell (vertices in model frame, triangles counter-clockwise outside).
   void shell(const std::string& label, const std::vector<Vertex>& vertices,
              const std::vector<std::array<int, 3>>& triangles, int material);

@@ -32,8 +32,8 @@ void checkShell(const Model& model, const Shell& shell) {
     const Triangle& tri = mesh.triangles[i];
     std::array<int, 3> w{};
     for (int k = 0; k < 3; ++k) {
-      const auto inserted =
-          welded.emplace(weldKey(mesh.vertices[tri.v[k]].position), static_cast<int>(welded.size()));
+      const auto inserted = welded.emplace(weldKey(mesh.vertices[tri.v[k]].position),
+                                           static_cast<int>(welded.size()));
       w[k] = inserted.first->second;
     }
     if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0])
@@ -82,12 +82,23 @@ void checkModel(const Model& model, const Budget& budget) {
   const double extent = largestExtent(mesh);
   if (extent < budget.minExtent || extent > budget.maxExtent)
     fail(model, "largest extent " + std::to_string(extent) + " m is outside [" +
-                    std::to_string(budget.minExtent) + ", " + std::to_string(budget.maxExtent) + "]");
+                    std::to_string(budget.minExtent) + ", " + std::to_string(budget.maxExtent) +
+                    "]");
 
   // Attributes the writer and the renderer rely on.
   for (const Triangle& tri : mesh.triangles) {
     if (tri.material < 0 || tri.material >= static_cast<int>(model.materials.size()))
       fail(model, "triangle with an unknown material");
+  }
+  for (const Triangle& tri : mesh.triangles) {
+    // Shading normals must agree with the winding, or lit faces would look inside out.
+    const Eigen::Vector3d& a = mesh.vertices[tri.v[0]].position;
+    const Eigen::Vector3d face =
+        (mesh.vertices[tri.v[1]].position - a).cross(mesh.vertices[tri.v[2]].position - a);
+    for (int k : tri.v) {
+      if (face.dot(mesh.vertices[k].normal) <= 0.0)
+        fail(model, "vertex normal points against its triangle's winding");
+    }
   }
   for (const Vertex& v : mesh.vertices) {
     if (!v.position.allFinite() || std::abs(v.normal.norm() - 1.0) > 1e-6)

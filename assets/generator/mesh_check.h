@@ -19,8 +19,8 @@ double signedVolume(const Mesh& mesh, const Shell& shell);
 
 // Throws std::runtime_error naming the model and part on the first violated rule:
 // every shell closed (each edge used once in each direction), outward (volume > 0) and
-// free of degenerate triangles; triangles within budget; size within range; materials,
-// normals and UVs valid.
+// free of degenerate triangles; triangles within budget; size within range; materials
+// and UVs valid; each vertex normal unit length and on the outer side of its triangle.
 void checkModel(const Model& model, const Budget& budget);
 
 }  // namespace avt::assets

@@ -7,10 +7,9 @@ namespace avt::assets {
 Model::Model(std::string modelName, int atlasWidth, int atlasHeight)
     : name(std::move(modelName)), atlas(atlasWidth, atlasHeight) {}
 
-int Model::addMaterial(const std::string& materialName, const Eigen::Vector3d& kd,
-                       double specular, double shininess) {
-  materials.push_back(
-      Material{materialName, kd, Eigen::Vector3d::Constant(specular), shininess});
+int Model::addMaterial(const std::string& materialName, const Eigen::Vector3d& kd, double specular,
+                       double shininess) {
+  materials.push_back(Material{materialName, kd, Eigen::Vector3d::Constant(specular), shininess});
   return static_cast<int>(materials.size()) - 1;
 }
 

@@ -5,12 +5,11 @@
 // seen from outside its shell.
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "texture_atlas.h"
 
@@ -18,10 +17,10 @@ namespace avt::assets {
 
 // One .mtl material. The renderer shades with kd x texel(map_Kd).
 struct Material {
-  std::string name;                           // unique within the model
-  Eigen::Vector3d kd = Eigen::Vector3d::Ones();  // diffuse tint, linear RGB in [0, 1] (3)
+  std::string name;                                     // unique within the model
+  Eigen::Vector3d kd = Eigen::Vector3d::Ones();         // diffuse tint, linear RGB in [0, 1] (3)
   Eigen::Vector3d ks = Eigen::Vector3d::Constant(0.1);  // specular colour, RGB in [0, 1] (3)
-  double ns = 20.0;                           // specular exponent, dimensionless
+  double ns = 20.0;                                     // specular exponent, dimensionless
 };
 
 // What a face looks like: its material and the atlas region its UVs span.
@@ -43,8 +42,8 @@ struct Triangle {
 
 // A closed, outward-facing part: the contiguous triangle range [first, first + count).
 struct Shell {
-  std::string label;       // part name, for error messages
-  int firstTriangle = 0;   // index into Mesh::triangles
+  std::string label;      // part name, for error messages
+  int firstTriangle = 0;  // index into Mesh::triangles
   int triangleCount = 0;
 };
 
@@ -63,8 +62,8 @@ struct Model {
   Model(std::string modelName, int atlasWidth, int atlasHeight);
 
   // Appends a material and returns its index.
-  int addMaterial(const std::string& materialName, const Eigen::Vector3d& kd,
-                  double specular = 0.1, double shininess = 20.0);
+  int addMaterial(const std::string& materialName, const Eigen::Vector3d& kd, double specular = 0.1,
+                  double shininess = 20.0);
 };
 
 // Axis-aligned bounds of all vertices, m.

@@ -4,9 +4,8 @@
 // and is identical on every platform.
 #pragma once
 
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 namespace avt::assets {
 

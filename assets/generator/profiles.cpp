@@ -10,7 +10,8 @@ void appendArc(std::vector<ProfilePoint>& profile, double rc, double zc, double 
     const double a = a0 + (a1 - a0) * k / steps;
     double r = rc + ar * std::cos(a);
     if (std::abs(r) < 1e-6) r = 0.0;
-    profile.push_back(ProfilePoint{r, zc + az * std::sin(a), true, k == (includeStart ? 0 : 1) ? surface : -1});
+    profile.push_back(
+        ProfilePoint{r, zc + az * std::sin(a), true, k == (includeStart ? 0 : 1) ? surface : -1});
   }
 }
 

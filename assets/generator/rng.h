@@ -6,17 +6,18 @@
 // byte-identical on every platform and every run.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <random>
 #include <string_view>
-
-#include <Eigen/Core>
 
 namespace avt::assets {
 
 // 32-bit FNV-1a hash of a string; used to derive a per-model seed from the model's name.
 std::uint32_t hashName(std::string_view name);
 
+// Draw into named locals, one per statement: function arguments are evaluated in an
+// unspecified order, so f(rng.uniform(), rng.uniform()) differs between compilers.
 class Rng {
  public:
   // Seeds the engine from hashName(name), so each model owns an independent stream.

@@ -30,8 +30,10 @@ struct RocketLook {
 // Paints a stage skin: panels, a band or roll pattern, rivet seams.
 void paintSkin(cv::Mat view, Rng& rng, const Rgb& base, const Rgb& accent, bool checker) {
   paintPanelGrid(view, base, base * 0.75, 8, 3);
-  if (checker) paintCheckerBand(view, 0.08, 0.2, 8, accent, base);
-  else paintBand(view, 0.1, 0.16, accent);
+  if (checker)
+    paintCheckerBand(view, 0.08, 0.2, 8, accent, base);
+  else
+    paintBand(view, 0.1, 0.16, accent);
   paintMottle(view, rng, 0.05);
 }
 
@@ -42,7 +44,7 @@ RocketLook paintLook(Model& model, Rng& rng, const Rgb& lowerRgb, const Rgb& upp
   const int engine = model.addMaterial("engine", Rgb(1, 1, 1), 0.6, 60);
   const int base = model.addMaterial("base", Rgb(0.3, 0.3, 0.32), 0.3, 30);
 
-  const Region lower = model.atlas.allocate(96, 128);
+  const Region lower = model.atlas.allocate(96, 112);
   paintSkin(model.atlas.view(lower), rng, lowerRgb, accent, checker);
   const Region upper = model.atlas.allocate(96, 96);
   paintSkin(model.atlas.view(upper), rng, upperRgb, accent, false);
@@ -57,8 +59,13 @@ RocketLook paintLook(Model& model, Rng& rng, const Rgb& lowerRgb, const Rgb& upp
   const Region exit = model.atlas.allocate(48, 48);
   paintConcentric(model.atlas.view(exit), Rgb(0.35, 0.33, 0.3), Rgb(0.02, 0.02, 0.02), 6);
 
-  return {{skin, lower.uv}, {skin, upper.uv}, {skin, nose.uv}, {metal, joint.uv},
-          {engine, nozzle.uv}, {engine, exit.uv}, {base, model.atlas.white().uv}};
+  return {{skin, lower.uv},
+          {skin, upper.uv},
+          {skin, nose.uv},
+          {metal, joint.uv},
+          {engine, nozzle.uv},
+          {engine, exit.uv},
+          {base, model.atlas.white().uv}};
 }
 
 // A bell nozzle hanging below `at`: exit of radius exitR at length m below, throat near the top.
@@ -76,16 +83,20 @@ Model twoStage(const std::string& name) {
   const RocketLook look = paintLook(model, rng, Rgb(0.92, 0.92, 0.9), Rgb(0.92, 0.92, 0.9),
                                     Rgb(0.95, 0.95, 0.95), Rgb(0.08, 0.08, 0.08), true);
   MeshBuilder b(model.mesh);
-  const int n = 24;
+  const int n = 32;
   // Skirt, first stage, tapered interstage, second stage, tangent-ogive fairing.
-  std::vector<ProfilePoint> body{{0.36, -1.5, false, 3}, {0.33, -1.35, false, 0}, {0.33, 0.1, false, 3},
-                                 {0.27, 0.3, false, 1}, {0.27, 1.05, false, 2}};
+  std::vector<ProfilePoint> body{{0.36, -1.5, false, 3},
+                                 {0.33, -1.35, false, 0},
+                                 {0.33, 0.1, false, 3},
+                                 {0.27, 0.3, false, 1},
+                                 {0.27, 1.05, false, 2}};
   const double radius = 0.27, length = 0.9;  // m, fairing base radius and length
   const double ogive = (length * length + radius * radius) / (2.0 * radius);  // m, arc radius
   appendArc(body, radius - ogive, 1.05, ogive, ogive, 0.0, std::asin(length / ogive), 5);
   body.back().r = 0.0;  // the pointed tip
   body.back().smooth = false;
-  b.lathe("stack", body, n, {look.lower, look.upper, look.nose, look.joint}, look.base, frame({0, 0, 0}));
+  b.lathe("stack", body, n, {look.lower, look.upper, look.nose, look.joint}, look.base,
+          frame({0, 0, 0}));
   nozzle(b, look, {0, 0, -1.5}, 0.3, 0.45, n);
   return model;
 }
@@ -96,7 +107,7 @@ Model upperStage(const std::string& name) {
   const RocketLook look = paintLook(model, rng, Rgb(0.80, 0.45, 0.18), Rgb(0.80, 0.45, 0.18),
                                     Rgb(0.3, 0.3, 0.32), Rgb(0.55, 0.3, 0.12), false);
   MeshBuilder b(model.mesh);
-  const int n = 28;
+  const int n = 32;
   // Aft dome, foam-insulated tank, conical payload adapter with its interface ring on top.
   std::vector<ProfilePoint> body{{0.3, -1.3, false, 3}};
   appendArc(body, 0.0, -1.05, 0.7, 0.25, -0.5 * M_PI + 0.45, 0.0, 3);
@@ -104,7 +115,8 @@ Model upperStage(const std::string& name) {
   body.push_back({0.7, 1.0, false, 2});
   body.push_back({0.46, 1.45, false, 3});
   body.push_back({0.46, 1.55});
-  b.lathe("stage", body, n, {look.lower, look.upper, look.nose, look.joint}, look.base, frame({0, 0, 0}));
+  b.lathe("stage", body, n, {look.lower, look.upper, look.nose, look.joint}, look.base,
+          frame({0, 0, 0}));
   nozzle(b, look, {0, 0, -1.3}, 0.42, 0.75, n);
   // Attitude-control thruster pods on opposite sides of the aft skirt.
   for (const double side : {1.0, -1.0}) {
@@ -121,17 +133,21 @@ Model fourEngine(const std::string& name) {
   MeshBuilder b(model.mesh);
   const int n = 24;
   // Stage one, a ribbed interstage band, stage two, and a wider "hammerhead" fairing.
-  std::vector<ProfilePoint> body{{0.4, -1.45, false, 0}, {0.4, 0.15, false, 3}, {0.4, 0.35, false, 1},
-                                 {0.4, 1.0, false, 3}, {0.47, 1.12, false, 2}, {0.47, 1.5, false}};
+  std::vector<ProfilePoint> body{{0.4, -1.45, false, 0}, {0.4, 0.15, false, 3},
+                                 {0.4, 0.35, false, 1},  {0.4, 1.0, false, 3},
+                                 {0.47, 1.12, false, 2}, {0.47, 1.5, false}};
   appendArc(body, 0.0, 1.5, 0.47, 0.5, 0.0, 0.5 * M_PI, 5);
-  b.lathe("stack", body, n, {look.lower, look.upper, look.nose, look.joint}, look.base, frame({0, 0, 0}));
+  b.lathe("stack", body, n, {look.lower, look.upper, look.nose, look.joint}, look.base,
+          frame({0, 0, 0}));
   // Four engines in a square, and four fins between them.
   for (int k = 0; k < 4; ++k) {
     const double a = M_PI / 4 + k * M_PI / 2;
     nozzle(b, look, {0.2 * std::cos(a), 0.2 * std::sin(a), -1.45}, 0.14, 0.35, 16);
     const double f = k * M_PI / 2;
     const Eigen::Vector3d radial(std::cos(f), std::sin(f), 0);
-    b.panel("fin", {0.34, 0.5, 0.04}, frame(radial * 0.56 + Eigen::Vector3d(0, 0, -1.15), radial.cross(Eigen::Vector3d::UnitZ()), radial),
+    b.panel("fin", {0.34, 0.5, 0.04},
+            frame(radial * 0.56 + Eigen::Vector3d(0, 0, -1.15),
+                  radial.cross(Eigen::Vector3d::UnitZ()), radial),
             look.nose, look.nose, look.base);
   }
   return model;
@@ -141,9 +157,12 @@ Model fourEngine(const std::string& name) {
 
 Model buildRocket(const std::string& name, int variant) {
   switch (variant) {
-    case 1: return twoStage(name);
-    case 2: return upperStage(name);
-    default: return fourEngine(name);
+    case 1:
+      return twoStage(name);
+    case 2:
+      return upperStage(name);
+    default:
+      return fourEngine(name);
   }
 }
 

@@ -37,12 +37,13 @@ SatelliteLook paintLook(Model& model, Rng& rng, const Rgb& foilRgb) {
   const Region foilRegion = model.atlas.allocate(128, 128);
   paintFoil(model.atlas.view(foilRegion), foilRgb, rng);
   const Region radiatorRegion = model.atlas.allocate(64, 64);
-  paintSolarCells(model.atlas.view(radiatorRegion), 8, 8, Rgb(0.85, 0.86, 0.9), rng);  // mirror tiles
+  paintSolarCells(model.atlas.view(radiatorRegion), 8, 8, Rgb(0.85, 0.86, 0.9),
+                  rng);  // mirror tiles
   const Region glassRegion = model.atlas.allocate(48, 48);
   paintConcentric(model.atlas.view(glassRegion), Rgb(0.2, 0.2, 0.22), Rgb(0.02, 0.02, 0.05), 5);
   const UvRect& plain = model.atlas.white().uv;
-  return {{foil, foilRegion.uv}, {radiator, radiatorRegion.uv}, {white, plain},
-          {metal, plain}, {dark, plain}, {glass, glassRegion.uv}};
+  return {{foil, foilRegion.uv}, {radiator, radiatorRegion.uv}, {white, plain}, {metal, plain},
+          {dark, plain},         {glass, glassRegion.uv}};
 }
 
 Model communications(const std::string& name) {
@@ -56,13 +57,17 @@ Model communications(const std::string& name) {
         BoxSurfaces{look.radiator, look.radiator, look.foil, look.foil, look.foil, look.foil});
   // Two wings along +-x, cells facing +y.
   const WingShape shape{2, 0.58, 0.9, 0.03, 0.02, 0.2};
-  for (const double side : {1.0, -1.0}) solarWing(b, wings, {side * 0.5, 0, 0}, {side, 0, 0}, Eigen::Vector3d::UnitY(), shape);
+  for (const double side : {1.0, -1.0})
+    solarWing(b, wings, {side * 0.5, 0, 0}, {side, 0, 0}, Eigen::Vector3d::UnitY(), shape);
   // A big dish on a boom off the +y side, a small one on the Earth deck, an omni rod.
   rod(b, "dish_boom", look.metal, {0, 0.5, 0.4}, {0, 0.8, 0.55}, 0.02, 6);
-  dishAntenna(b, look.white, look.metal, look.metal, {0, 0.82, 0.56}, Eigen::Vector3d(0, 0.5, 1), 0.45, 0.1, 16);
-  dishAntenna(b, look.white, look.metal, look.metal, {0.25, -0.2, 0.65}, Eigen::Vector3d(0, -0.2, 1), 0.2, 0.05, 12);
+  dishAntenna(b, look.white, look.metal, look.metal, {0, 0.82, 0.56}, Eigen::Vector3d(0, 0.5, 1),
+              0.45, 0.1, 28);
+  dishAntenna(b, look.white, look.metal, look.metal, {0.25, -0.2, 0.65},
+              Eigen::Vector3d(0, -0.2, 1), 0.2, 0.05, 16);
   rod(b, "omni", look.metal, {-0.3, -0.3, 0.65}, {-0.3, -0.3, 1.0}, 0.012, 6);
-  b.frustum("apogee_engine", 0.08, 0.14, 0.2, 12, look.dark, look.dark, frame({0, 0, -0.75}, -Eigen::Vector3d::UnitZ()));
+  b.frustum("apogee_engine", 0.08, 0.14, 0.2, 12, look.dark, look.dark,
+            frame({0, 0, -0.75}, -Eigen::Vector3d::UnitZ()));
   return model;
 }
 
@@ -78,12 +83,15 @@ Model earthObservation(const std::string& name) {
   const WingShape shape{3, 0.7, 0.8, 0.03, 0.02, 0.3};
   solarWing(b, wings, {-0.45, 0, 0.2}, {-1, 0, 0}, Eigen::Vector3d(0, 0.5, -1), shape);
   // Telescope on the Earth deck: a barrel with a black baffle and a dark aperture.
-  b.lathe("telescope", {{0.26, 0.55}, {0.26, 1.0}, {0.3, 1.1}}, 20, {look.foil}, look.glass, frame({0.1, 0.05, 0}));
+  b.lathe("telescope", {{0.26, 0.55}, {0.26, 1.0}, {0.3, 1.1}}, 20, {look.foil}, look.glass,
+          frame({0.1, 0.05, 0}));
   // Star trackers and S-band rods.
-  b.box("star_tracker", {0.12, 0.12, 0.18}, frame({-0.3, -0.3, 0.6}, Eigen::Vector3d(-0.3, -0.3, 1)), look.dark);
+  b.box("star_tracker", {0.12, 0.12, 0.18},
+        frame({-0.3, -0.3, 0.6}, Eigen::Vector3d(-0.3, -0.3, 1)), look.dark);
   rod(b, "s_band", look.metal, {0.3, -0.4, -0.55}, {0.3, -0.4, -0.9}, 0.012, 6);
   rod(b, "s_band", look.metal, {-0.3, -0.4, -0.55}, {-0.3, -0.4, -0.9}, 0.012, 6);
-  dishAntenna(b, look.white, look.metal, look.metal, {0.45, 0.2, -0.3}, Eigen::Vector3d(1, 0, -0.5), 0.16, 0.04, 12);
+  dishAntenna(b, look.white, look.metal, look.metal, {0.45, 0.2, -0.3}, Eigen::Vector3d(1, 0, -0.5),
+              0.16, 0.04, 16);
   return model;
 }
 
@@ -97,7 +105,8 @@ Model navigation(const std::string& name) {
         BoxSurfaces{look.foil, look.foil, look.radiator, look.radiator, look.foil, look.foil});
   // Two wings of two square panels along +-x, cells facing -y.
   const WingShape shape{2, 0.62, 0.95, 0.03, 0.02, 0.12};
-  for (const double side : {1.0, -1.0}) solarWing(b, wings, {side * 0.55, 0, 0}, {side, 0, 0}, -Eigen::Vector3d::UnitY(), shape);
+  for (const double side : {1.0, -1.0})
+    solarWing(b, wings, {side * 0.55, 0, 0}, {side, 0, 0}, -Eigen::Vector3d::UnitY(), shape);
   // Navigation antenna: a ring of helices around a central horn on the Earth deck.
   b.frustum("horn", 0.12, 0.2, 0.25, 16, look.metal, look.glass, frame({0, 0, 0.725}));
   for (int k = 0; k < 8; ++k) {
@@ -108,7 +117,8 @@ Model navigation(const std::string& name) {
   // Laser retro-reflector and a deployable boom with a small dish on the aft deck.
   b.box("retro_reflector", {0.2, 0.14, 0.05}, frame({0.3, 0.35, 0.625}), look.dark);
   rod(b, "boom", look.metal, {0, 0, -0.6}, {0, 0, -0.95}, 0.02, 6);
-  dishAntenna(b, look.white, look.metal, look.metal, {0, 0, -0.95}, -Eigen::Vector3d::UnitZ(), 0.22, 0.06, 12);
+  dishAntenna(b, look.white, look.metal, look.metal, {0, 0, -0.95}, -Eigen::Vector3d::UnitZ(), 0.22,
+              0.06, 20);
   return model;
 }
 
@@ -116,9 +126,12 @@ Model navigation(const std::string& name) {
 
 Model buildSatellite(const std::string& name, int variant) {
   switch (variant) {
-    case 1: return communications(name);
-    case 2: return earthObservation(name);
-    default: return navigation(name);
+    case 1:
+      return communications(name);
+    case 2:
+      return earthObservation(name);
+    default:
+      return navigation(name);
   }
 }
 

@@ -12,18 +12,20 @@ WingLook makeWingLook(Model& model, Rng& rng, int cols, int rows, const Rgb& cel
 }
 
 double solarWing(MeshBuilder& b, const WingLook& look, const Eigen::Vector3d& root,
-                 const Eigen::Vector3d& along, const Eigen::Vector3d& facing, const WingShape& shape) {
+                 const Eigen::Vector3d& along, const Eigen::Vector3d& facing,
+                 const WingShape& shape) {
   const Eigen::Vector3d u = along.normalized();
   // Yoke: a square rod from the root to the first panel's edge.
   if (shape.yoke > 0.0) {
-    b.box("yoke", {shape.yoke, 0.04, 0.04}, frame(root + 0.5 * shape.yoke * u, facing, u), look.frame);
+    b.box("yoke", {shape.yoke, 0.04, 0.04}, frame(root + 0.5 * shape.yoke * u, facing, u),
+          look.frame);
   }
   // Panels: cells on the local +z face (= facing), length along local x (= along).
   double reach = shape.yoke;
   for (int k = 0; k < shape.panels; ++k) {
     const Eigen::Vector3d centre = root + (reach + 0.5 * shape.panelLength) * u;
-    b.panel("solar_panel", {shape.panelLength, shape.panelWidth, shape.thickness}, frame(centre, facing, u),
-            look.cells, look.back, look.frame);
+    b.panel("solar_panel", {shape.panelLength, shape.panelWidth, shape.thickness},
+            frame(centre, facing, u), look.cells, look.back, look.frame);
     reach += shape.panelLength + (k + 1 < shape.panels ? shape.gap : 0.0);
   }
   return reach;
@@ -50,7 +52,8 @@ void dishAntenna(MeshBuilder& b, const Surface& front, const Surface& back, cons
   const Eigen::Vector3d axis = boresight.normalized();
   const double focus = radius * radius / (4.0 * depth);
   rod(b, "feed_strut", feed, at + lip * axis, at + 0.9 * focus * axis, 0.015, 6);
-  b.frustum("feed_horn", 0.02, 0.05, 0.08, 8, feed, feed, frame(at + (0.9 * focus + 0.04) * axis, -axis));
+  b.frustum("feed_horn", 0.02, 0.05, 0.08, 8, feed, feed,
+            frame(at + (0.9 * focus + 0.04) * axis, -axis));
 }
 
 void rod(MeshBuilder& b, const std::string& label, const Surface& surface,

@@ -31,7 +31,8 @@ struct WingShape {
 // A wing rooted at `root`, stretching along `along`, cells facing `facing` (orthogonal to
 // `along`): a yoke rod, then the panels. Returns the tip distance from the root, m.
 double solarWing(MeshBuilder& b, const WingLook& look, const Eigen::Vector3d& root,
-                 const Eigen::Vector3d& along, const Eigen::Vector3d& facing, const WingShape& shape);
+                 const Eigen::Vector3d& along, const Eigen::Vector3d& facing,
+                 const WingShape& shape);
 
 // Parabolic dish antenna of rim `radius` and `depth` (m) whose vertex sits at `at` and whose
 // concave side looks along `boresight`, with a feed rod on the axis.

@@ -1,10 +1,9 @@
 #include "texture_atlas.h"
 
 #include <algorithm>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
-
-#include <opencv2/imgproc.hpp>
 
 namespace avt::assets {
 
@@ -14,7 +13,7 @@ Eigen::Vector2d UvRect::at(double s, double t) const {
 
 TextureAtlas::TextureAtlas(int width, int height)
     : image_(height, width, CV_8UC3, cv::Scalar(128, 128, 128)) {
-  white_ = allocate(8, 8);
+  white_ = allocate(kWhiteSize, kWhiteSize);
   view(white_).setTo(cv::Scalar(255, 255, 255));
 }
 
@@ -54,8 +53,8 @@ void TextureAtlas::bleedGutters() {
     cv::Mat padded;
     cv::copyMakeBorder(image_(region.pixels), padded, kGutter, kGutter, kGutter, kGutter,
                        cv::BORDER_REPLICATE);
-    const cv::Rect outer(region.pixels.x - kGutter, region.pixels.y - kGutter,
-                         padded.cols, padded.rows);
+    const cv::Rect outer(region.pixels.x - kGutter, region.pixels.y - kGutter, padded.cols,
+                         padded.rows);
     padded.copyTo(image_(outer));
   }
 }

@@ -6,10 +6,9 @@
 // (and the first mip levels) never mixes neighbouring regions.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace avt::assets {
 
@@ -33,6 +32,12 @@ struct Region {
 
 class TextureAtlas {
  public:
+  // Padding on each side of a region, px. Four texels keep neighbours apart down to the
+  // third mip level the renderer samples with trilinear filtering.
+  static constexpr int kGutter = 4;
+  // Edge of the white region reserved first, at the top-left, px.
+  static constexpr int kWhiteSize = 8;
+
   // An empty atlas of width x height px (BGR, 8 bit), with a small white region reserved.
   TextureAtlas(int width, int height);
 
@@ -48,7 +53,6 @@ class TextureAtlas {
   const cv::Mat& image() const { return image_; }
 
  private:
-  static constexpr int kGutter = 2;  // px of padding on each side of a region
 
   cv::Mat image_;                // CV_8UC3, BGR
   std::vector<Region> regions_;  // every allocated region, for bleedGutters()

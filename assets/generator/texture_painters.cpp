@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace avt::assets {
@@ -43,21 +42,27 @@ void paintFoil(cv::Mat roi, const Rgb& colour, Rng& rng) {
   // Facets: overlapping random quadrilaterals, each catching the light differently.
   const int facets = std::max(8, w * h / 300);
   for (int i = 0; i < facets; ++i) {
-    const cv::Point c(rng.integer(0, w - 1), rng.integer(0, h - 1));
+    const int cx = rng.integer(0, w - 1);
+    const int cy = rng.integer(0, h - 1);
+    const cv::Point c(cx, cy);
     const int size = std::max(3, std::min(w, h) / 4);
     std::vector<cv::Point> quad;
     for (int k = 0; k < 4; ++k) {
       const double a = (k + rng.uniform(-0.3, 0.3)) * M_PI / 2.0;
       const double r = size * rng.uniform(0.4, 1.0);
-      quad.emplace_back(c.x + static_cast<int>(r * std::cos(a)), c.y + static_cast<int>(r * std::sin(a)));
+      quad.emplace_back(c.x + static_cast<int>(r * std::cos(a)),
+                        c.y + static_cast<int>(r * std::sin(a)));
     }
     cv::fillConvexPoly(roi, quad, bgr(colour, rng.uniform(0.72, 1.18)), cv::LINE_AA);
   }
   // Creases: short dark and bright strokes.
   const int creases = std::max(6, (w + h) / 8);
   for (int i = 0; i < creases; ++i) {
-    const cv::Point a(rng.integer(0, w - 1), rng.integer(0, h - 1));
-    const cv::Point b(a.x + rng.integer(-w / 4, w / 4), a.y + rng.integer(-h / 4, h / 4));
+    const int ax = rng.integer(0, w - 1);
+    const int ay = rng.integer(0, h - 1);
+    const int dx = rng.integer(-w / 4, w / 4);
+    const int dy = rng.integer(-h / 4, h / 4);
+    const cv::Point a(ax, ay), b(ax + dx, ay + dy);
     cv::line(roi, a, b, bgr(colour, rng.chance(0.6) ? 0.55 : 1.35), 1, cv::LINE_AA);
   }
   cv::GaussianBlur(roi, roi, cv::Size(3, 3), 0.0);
@@ -71,8 +76,10 @@ void paintSolarCells(cv::Mat roi, int cols, int rows, const Rgb& cell, Rng& rng)
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       // Each cell slightly different, as real strings are.
-      const int x0 = px(static_cast<double>(c) / cols, w), x1 = px(static_cast<double>(c + 1) / cols, w);
-      const int y0 = px(static_cast<double>(r) / rows, h), y1 = px(static_cast<double>(r + 1) / rows, h);
+      const int x0 = px(static_cast<double>(c) / cols, w),
+                x1 = px(static_cast<double>(c + 1) / cols, w);
+      const int y0 = px(static_cast<double>(r) / rows, h),
+                y1 = px(static_cast<double>(r + 1) / rows, h);
       const cv::Rect rect(x0 + 1, y0 + 1, std::max(1, x1 - x0 - 1), std::max(1, y1 - y0 - 1));
       roi(rect).setTo(bgr(cell, rng.uniform(0.88, 1.12)));
       // Two thin busbars across the cell.
@@ -100,7 +107,8 @@ void paintRadiator(cv::Mat roi, const Rgb& colour, int tubes) {
 void paintPanelGrid(cv::Mat roi, const Rgb& base, const Rgb& line, int cols, int rows) {
   const int w = roi.cols, h = roi.rows;
   const cv::Scalar ink = bgr(line);
-  const cv::Vec3b rivet(static_cast<uchar>(ink[0]), static_cast<uchar>(ink[1]), static_cast<uchar>(ink[2]));
+  const cv::Vec3b rivet(static_cast<uchar>(ink[0]), static_cast<uchar>(ink[1]),
+                        static_cast<uchar>(ink[2]));
   roi.setTo(bgr(base));
   for (int c = 0; c <= cols; ++c) {
     const int x = std::min(w - 1, px(static_cast<double>(c) / cols, w));
@@ -138,7 +146,8 @@ void paintLattice(cv::Mat roi, int bays, const Rgb& member, const Rgb& backgroun
   cv::line(roi, {0, thickness / 2}, {w - 1, thickness / 2}, bgr(member), thickness);
   cv::line(roi, {0, h - 1 - thickness / 2}, {w - 1, h - 1 - thickness / 2}, bgr(member), thickness);
   for (int i = 0; i <= bays; ++i) {
-    const int x = std::clamp(px(static_cast<double>(i) / bays, w), thickness / 2, w - 1 - thickness / 2);
+    const int x =
+        std::clamp(px(static_cast<double>(i) / bays, w), thickness / 2, w - 1 - thickness / 2);
     cv::line(roi, {x, 0}, {x, h - 1}, bgr(member), thickness);
     if (i < bays) {
       const int x1 = px(static_cast<double>(i + 1) / bays, w);
@@ -155,16 +164,21 @@ void paintHeatShield(cv::Mat roi, const Rgb& colour, int cols, int rows, Rng& rn
   // Tiles, each charred to a slightly different shade, separated by darker joints.
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
-      const int x0 = px(static_cast<double>(c) / cols, w), x1 = px(static_cast<double>(c + 1) / cols, w);
-      const int y0 = px(static_cast<double>(r) / rows, h), y1 = px(static_cast<double>(r + 1) / rows, h);
+      const int x0 = px(static_cast<double>(c) / cols, w),
+                x1 = px(static_cast<double>(c + 1) / cols, w);
+      const int y0 = px(static_cast<double>(r) / rows, h),
+                y1 = px(static_cast<double>(r + 1) / rows, h);
       roi(cv::Rect(x0, y0, x1 - x0, y1 - y0)).setTo(bgr(colour, rng.uniform(0.8, 1.15)));
       cv::rectangle(roi, cv::Rect(x0, y0, x1 - x0, y1 - y0), bgr(colour, 0.6), 1);
     }
   }
   // Soot blotches.
   for (int i = 0; i < (w * h) / 400; ++i) {
-    cv::circle(roi, {rng.integer(0, w - 1), rng.integer(0, h - 1)}, rng.integer(1, 4),
-               bgr(colour, rng.uniform(0.45, 0.75)), cv::FILLED, cv::LINE_AA);
+    const int x = rng.integer(0, w - 1);
+    const int y = rng.integer(0, h - 1);
+    const int radius = rng.integer(1, 4);
+    const double gain = rng.uniform(0.45, 0.75);
+    cv::circle(roi, {x, y}, radius, bgr(colour, gain), cv::FILLED, cv::LINE_AA);
   }
   paintMottle(roi, rng, 0.12);
 }
@@ -187,7 +201,8 @@ void paintWindows(cv::Mat roi, double t, int count, double radius, const Rgb& gl
   const int rs = std::max(1, static_cast<int>(std::lround(r / stretch)));
   for (int i = 0; i < count; ++i) {
     const cv::Point c(px((i + 0.5) / count, roi.cols), px(t, roi.rows));
-    cv::ellipse(roi, c, {rs + 1, r + 1}, 0, 0, 360, bgr(Rgb(0.8, 0.8, 0.8)), cv::FILLED, cv::LINE_AA);
+    cv::ellipse(roi, c, {rs + 1, r + 1}, 0, 0, 360, bgr(Rgb(0.8, 0.8, 0.8)), cv::FILLED,
+                cv::LINE_AA);
     cv::ellipse(roi, c, {rs, r}, 0, 0, 360, bgr(glass), cv::FILLED, cv::LINE_AA);
   }
 }

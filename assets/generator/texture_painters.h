@@ -5,10 +5,9 @@
 // Detail lives here rather than in geometry: the triangle budget is tight.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "rng.h"
 

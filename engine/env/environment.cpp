@@ -30,9 +30,8 @@ CameraSpec observer_camera() {
 }
 
 // Finds the mesh a target asks for: a library model or a path relative to the scene file.
-MeshData load_target_mesh(const SceneSpec& scene, std::size_t i) {
+MeshData find_target_mesh(const SceneSpec& scene, std::size_t i, const std::string& field) {
   const TargetSpec& t = scene.targets[i];
-  const std::string field = "$.targets[" + std::to_string(i) + "]";
   if (!t.model.empty()) {
     const TargetLibrary& library = TargetLibrary::shipped();
     const LibraryEntry* entry = library.find(t.model);
@@ -44,6 +43,18 @@ MeshData load_target_mesh(const SceneSpec& scene, std::size_t i) {
   std::filesystem::path path = t.mesh_path;
   if (path.is_relative()) path = scene.source_file.parent_path() / path;
   return load_mesh(path, t.scale, field + ".mesh_path");
+}
+
+// Any failure to find or read the mesh is reported against the scene field that asked for it.
+MeshData load_target_mesh(const SceneSpec& scene, std::size_t i) {
+  const std::string field = "$.targets[" + std::to_string(i) + "]";
+  try {
+    return find_target_mesh(scene, i, field);
+  } catch (const InputError& e) {
+    if (e.file() == scene.source_file.string()) throw;
+    throw InputError(scene.source_file.string(), field + (scene.targets[i].model.empty() ? ".mesh_path" : ".model"),
+                     e.what());
+  }
 }
 
 // Look-at pose of an OpenCV-convention camera (y down) at `eye` facing `focus`.

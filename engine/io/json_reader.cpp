@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 #include "engine/io/input_error.h"
 
@@ -14,6 +15,18 @@ std::string range_text(double min, double max) {
   return text;
 }
 }  // namespace
+
+nlohmann::json read_json_file(const std::filesystem::path& path, const std::string& what) {
+  const std::string label = path.string();
+  if (std::filesystem::is_directory(path)) throw InputError(label, "", "is a folder, expected a " + what);
+  std::ifstream file(path);
+  if (!file) throw InputError(label, "", "cannot open " + what);
+  try {
+    return nlohmann::json::parse(file);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(label, "", std::string("malformed JSON: ") + e.what());
+  }
+}
 
 JsonReader::JsonReader(const nlohmann::json& object, std::string file, std::string path)
     : object_(object), file_(std::move(file)), path_(std::move(path)) {

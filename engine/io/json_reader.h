@@ -3,6 +3,7 @@
 // range-checked, and any key left unread is reported as unknown. Errors name the file,
 // the JSON path and the allowed range (InputError -> exit code 2).
 #include <Eigen/Core>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -11,6 +12,9 @@
 #include <vector>
 
 namespace avt {
+
+// Parses a JSON file; a missing file, a folder or malformed JSON throws InputError naming it.
+nlohmann::json read_json_file(const std::filesystem::path& path, const std::string& what);
 
 class JsonReader {
  public:

@@ -16,14 +16,7 @@ std::filesystem::path asset_dir() {
 
 TargetLibrary TargetLibrary::load(const std::filesystem::path& manifest) {
   const std::string label = manifest.string();
-  std::ifstream file(manifest);
-  if (!file) throw InputError(label, "", "cannot open target manifest");
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(file);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(label, "", std::string("malformed JSON: ") + e.what());
-  }
+  const nlohmann::json document = read_json_file(manifest, "target manifest");
   TargetLibrary library;
   JsonReader root(document, label, "$");
   for (const auto& [element, path] : root.array("targets")) {

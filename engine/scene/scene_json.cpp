@@ -174,16 +174,7 @@ nlohmann::json scene_to_json(const SceneSpec& s) {
 }
 
 SceneSpec load_scene(const std::filesystem::path& path) {
-  const std::string label = path.string();
-  std::ifstream file(path);
-  if (!file) throw InputError(label, "", "cannot open scene file");
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(file);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(label, "", std::string("malformed JSON: ") + e.what());
-  }
-  SceneSpec scene = scene_from_json(document, label);
+  SceneSpec scene = scene_from_json(read_json_file(path, "scene file"), path.string());
   scene.source_file = path;
   return scene;
 }

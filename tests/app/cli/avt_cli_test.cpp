@@ -17,10 +17,13 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "engine/scene/scene_json.h"
 
 namespace fs = std::filesystem;
 
@@ -335,7 +338,7 @@ TEST_F(AvtCli, RelativeMeshPathResolvesAgainstTheSceneFolder) {
 void check_signal_leaves_playable_outputs(const fs::path& tmp, int signal_number) {
   const fs::path out = tmp / "run";
   {
-    AvtProcess process({"run", kData + "long_box.json", "--agent", "random", "--steps", "100000", "--out", out.string()},
+    AvtProcess process({"run", kData + "long_box.json", "--agent", "idle", "--steps", "100000", "--out", out.string()},
                        tmp / "capture", {});
     // Wait (at least 1.5 s, at most 15 s) until the partial trajectory holds > 10 rows.
     const auto start = std::chrono::steady_clock::now();
@@ -587,6 +590,72 @@ TEST_F(AvtCli, SceneValidateRejectsABadScene) {
   expect_bad_input({"scene", "validate", kData + "bad_missing_mesh.json"},
                    {"no_such_mesh.obj", "$.targets[0].mesh_path"});
   expect_bad_input({"scene", "validate", kData + "bad_corrupt_stl.json"}, {"corrupt.stl"});
+}
+
+// ---------------------------------------------------------------------------------------------
+// docs/scene-format.md
+// ---------------------------------------------------------------------------------------------
+
+// The first ```json block after `marker` in the document.
+std::string json_block_after(const std::string& document, const std::string& marker) {
+  const std::size_t at = document.find(marker);
+  if (at == std::string::npos) return "";
+  const std::size_t open = document.find("```json\n", at);
+  if (open == std::string::npos) return "";
+  const std::size_t begin = open + 8;
+  const std::size_t close = document.find("```", begin);
+  return close == std::string::npos ? "" : document.substr(begin, close - begin);
+}
+
+// Every key path of a JSON value ("$.targets[1].initial.p_C_T_m"), arrays of numbers as leaves.
+void collect_keys(const nlohmann::json& value, const std::string& path, std::set<std::string>& keys) {
+  if (value.is_object()) {
+    for (const auto& [key, child] : value.items()) {
+      keys.insert(path + "." + key);
+      collect_keys(child, path + "." + key, keys);
+    }
+  } else if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) collect_keys(value[i], path + "[" + std::to_string(i) + "]", keys);
+  }
+}
+
+TEST_F(AvtCli, DocsCompleteExampleHoldsEveryKeyAndValidates) {
+  const std::string doc = read_text(kSourceDir / "docs/scene-format.md");
+  const std::string text = json_block_after(doc, "<!-- example-scene");
+  ASSERT_FALSE(text.empty()) << "no example-scene block in docs/scene-format.md";
+  nlohmann::json example = nlohmann::json::parse(text);
+
+  // Complete: the example has exactly the keys a saved scene has.
+  const nlohmann::json saved = avt::scene_to_json(avt::scene_from_json(example, "docs/scene-format.md"));
+  std::set<std::string> example_keys, saved_keys;
+  collect_keys(example, "$", example_keys);
+  collect_keys(saved, "$", saved_keys);
+  EXPECT_EQ(example_keys, saved_keys);
+
+  // Valid, models and meshes included, once pointed at the test library and the test box.
+  ASSERT_EQ(example["targets"].size(), 2u);
+  example["targets"][0]["model"] = "test_box";
+  example["targets"][1]["mesh_path"] = (kSourceDir / "tests/testdata/box.obj").string();
+  const fs::path scene = tmp_ / "example.json";
+  std::ofstream(scene) << example.dump(2);
+  const Result r = avt({"scene", "validate", scene.string()}, test_library());
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+TEST_F(AvtCli, DocsActionScriptExampleRuns) {
+  const std::string doc = read_text(kSourceDir / "docs/scene-format.md");
+  const std::string text = json_block_after(doc, "## Action scripts");
+  ASSERT_FALSE(text.empty()) << "no action-script block in docs/scene-format.md";
+  const fs::path script = tmp_ / "script.json";
+  std::ofstream(script) << text;
+  const fs::path out = tmp_ / "run";
+  const Result r = avt({"run", kData + "forward_box.json", "--agent", "script:" + script.string(), "--steps", "32",
+                        "--no-video", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Csv csv = read_csv(out / "trajectory.csv");
+  ASSERT_EQ(csv.rows.size(), 33u);
+  EXPECT_EQ(csv.rows[30].at("action"), "5");  // decided at step 29
+  EXPECT_EQ(csv.rows[31].at("action"), "0");  // decided at step 30
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,0 +1,54 @@
+#include "agents/pbvs/pbvs_agent.h"
+
+#include "agents/pbvs/frustum_average.h"
+#include "agents/pbvs/initial_box.h"
+
+namespace avt {
+
+std::string PbvsAgent::name() const { return std::string("pbvs-") + to_string(tracker_.kind()); }
+
+void PbvsAgent::reset(const AgentContext& context) {
+  context_ = context;
+  servo_.reset(context);
+  phase_ = Phase::WaitingForTarget;
+  telemetry_ = AgentTelemetry{};
+}
+
+bool PbvsAgent::locate(const Observation& observation) {
+  switch (phase_) {
+    // The first box comes from depth; the tracker starts on it (and is never restarted).
+    case Phase::WaitingForTarget: {
+      const std::optional<cv::Rect> box = initial_box(observation.depth_m, context_.intrinsics.far_m);
+      if (!box) return false;
+      tracker_.init(observation.rgb, *box);
+      telemetry_.box = *box;
+      phase_ = Phase::Tracking;
+      return true;
+    }
+    case Phase::Tracking:
+      if (tracker_.update(observation.rgb, telemetry_.box)) return true;
+      phase_ = Phase::Lost;
+      return false;
+    case Phase::Lost:
+      return false;
+  }
+  return false;
+}
+
+ChaserCommand PbvsAgent::act(const Observation& observation) {
+  // 2-D tracking, then the frustum average of the depth inside the box (Eq. 10-11).
+  const bool located = locate(observation);
+  telemetry_.tracker_ok = phase_ == Phase::Tracking;
+  const std::optional<Eigen::Vector3d> p_C_T =
+      located ? frustum_average(observation.depth_m, cv::Rect(telemetry_.box), context_.intrinsics) : std::nullopt;
+  telemetry_.has_estimate = p_C_T.has_value();
+  if (!p_C_T) return servo_.hold();
+
+  // PID on the estimate; the estimate and the terms go to the telemetry.
+  telemetry_.p_C_T_estimate = *p_C_T;
+  const ChaserCommand command = servo_.command(*p_C_T, observation.step);
+  servo_.report(telemetry_);
+  return command;
+}
+
+}  // namespace avt
