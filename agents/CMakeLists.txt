@@ -5,7 +5,18 @@ add_library(avt_agents
   idle/idle_agent.cpp
   random/random_agent.cpp
   manual/script_agent.cpp
+  manual/manual_agent.cpp
+  pbvs/initial_box.cpp
+  pbvs/frustum_average.cpp
+  pbvs/pid_controller.cpp
+  pbvs/pbvs_gains.cpp
+  pbvs/position_servo.cpp
+  pbvs/visual_tracker.cpp
+  pbvs/pbvs_agent.cpp
+  oracle/oracle_agent.cpp
 )
 target_include_directories(avt_agents PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(avt_agents PRIVATE ${AVT_WARNINGS})
-target_link_libraries(avt_agents PUBLIC avt_engine)
+# The PBVS trackers use OpenCV's tracking module (KCF, CSRT, legacy MOSSE; it brings the video
+# module, home of MIL), which is in ${OpenCV_LIBS}; named here because the agents call it directly.
+target_link_libraries(avt_agents PUBLIC avt_engine PRIVATE ${OpenCV_LIBS})

@@ -1,19 +1,35 @@
 #include "agents/registry.h"
 
 #include "agents/idle/idle_agent.h"
+#include "agents/manual/manual_agent.h"
 #include "agents/manual/script_agent.h"
+#include "agents/oracle/oracle_agent.h"
+#include "agents/pbvs/pbvs_agent.h"
 #include "agents/random/random_agent.h"
 #include "engine/io/input_error.h"
 
 namespace avt {
 
-std::string agent_specs_help() { return "idle, random, script:FILE"; }
+std::string agent_specs_help() {
+  return "idle, random, script:FILE, manual, pbvs:kcf, pbvs:csrt, pbvs:mosse, pbvs:mil, "
+         "oracle (upper bound: reads ground truth)";
+}
 
 std::unique_ptr<Agent> make_agent(const std::string& spec) {
+  // Specs without an argument.
   if (spec == "idle") return std::make_unique<IdleAgent>();
   if (spec == "random") return std::make_unique<RandomAgent>();
+  if (spec == "manual") return std::make_unique<ManualAgent>();
+  if (spec == "oracle") return std::make_unique<OracleAgent>();
+
+  // Specs of the form kind:ARGUMENT.
   const std::string script_prefix = "script:";
   if (spec.rfind(script_prefix, 0) == 0) return std::make_unique<ScriptAgent>(spec.substr(script_prefix.size()));
+  const std::string pbvs_prefix = "pbvs:";
+  if (spec.rfind(pbvs_prefix, 0) == 0)
+    if (const std::optional<TrackerKind> kind = tracker_kind_from_name(spec.substr(pbvs_prefix.size())))
+      return std::make_unique<PbvsAgent>(*kind);
+
   throw InputError("command line", "--agent", "unknown agent \"" + spec + "\" (valid: " + agent_specs_help() + ")");
 }
 

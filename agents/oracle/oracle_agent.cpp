@@ -10,9 +10,15 @@ void OracleAgent::reset(const AgentContext& context) {
   telemetry_ = AgentTelemetry{};
 }
 
+void OracleAgent::observe_ground_truth(const StepInfo& info) {
+  p_C_T_true_m_ = info.p_C_T;
+  true_box_ = info.bbox;
+}
+
 ChaserCommand OracleAgent::act(const Observation& observation) {
   // The caller must have handed over this step's ground truth (needs_ground_truth()).
   assert(p_C_T_true_m_ && "OracleAgent::act without observe_ground_truth");
+  telemetry_.box = true_box_;
   telemetry_.tracker_ok = true;
   telemetry_.has_estimate = true;
   telemetry_.p_C_T_estimate = *p_C_T_true_m_;

@@ -15,12 +15,13 @@ class OracleAgent : public Agent {
   void reset(const AgentContext& context) override;
   // The one agent allowed ground truth (agent.h): callers pass each step's info before act().
   bool needs_ground_truth() const override { return true; }
-  void observe_ground_truth(const StepInfo& info) override { p_C_T_true_m_ = info.p_C_T; }
+  void observe_ground_truth(const StepInfo& info) override;
   ChaserCommand act(const Observation& observation) override;
 
  private:
   PositionServo servo_;
   std::optional<Eigen::Vector3d> p_C_T_true_m_;  // m, target in C at the current step
+  cv::Rect true_box_;                            // px, box of the target's mask (for overlays)
 };
 
 }  // namespace avt

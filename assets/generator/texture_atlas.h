@@ -53,7 +53,6 @@ class TextureAtlas {
   const cv::Mat& image() const { return image_; }
 
  private:
-
   cv::Mat image_;                // CV_8UC3, BGR
   std::vector<Region> regions_;  // every allocated region, for bleedGutters()
   Region white_;

@@ -560,14 +560,14 @@ TEST_F(AvtCli, BadInputWritesNoOutputFiles) {
 
 // Known bugs, disabled until fixed (see the test names):
 // `--seed -3` is accepted and wraps to 18446744073709551613 (CLI11 converts to uint64).
-TEST_F(AvtCli, DISABLED_NegativeSeedExitsTwoNamingTheFlag) {
+TEST_F(AvtCli, NegativeSeedExitsTwoNamingTheFlag) {
   expect_bad_input({"run", "tests/testdata/box_scene.json", "--seed", "-3", "--steps", "1", "--no-video", "--out",
                     (tmp_ / "o").string()},
                    {"--seed"});
 }
 
 // A folder given as the scene exits 1 with "basic_filebuf::underflow error reading the file".
-TEST_F(AvtCli, DISABLED_SceneThatIsAFolderExitsTwoNamingIt) {
+TEST_F(AvtCli, SceneThatIsAFolderExitsTwoNamingIt) {
   expect_bad_input({"scene", "validate", kData + "assets"}, {"assets"});
 }
 
