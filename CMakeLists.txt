@@ -12,7 +12,8 @@ string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # First-party code builds clean with warnings on.
-set(AVT_WARNINGS -Wall -Wextra)
+# -Wno-restrict: GCC 12 reports false positives inside std::string's operator+ (GCC bug 105329).
+set(AVT_WARNINGS -Wall -Wextra -Wno-restrict)
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Bullet REQUIRED)
@@ -27,7 +28,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 set(AVT_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
 # The asset generator is only needed to regenerate assets/targets (committed output).
-option(AVT_BUILD_ASSET_GENERATOR "Build assets/generator" OFF)
+option(AVT_BUILD_ASSET_GENERATOR "Build assets/generator (and test that it reproduces assets/)" ON)
 if(AVT_BUILD_ASSET_GENERATOR)
   add_subdirectory(assets/generator)
 endif()

@@ -8,6 +8,14 @@ add_library(avt_cli
   cli/bench_command.cpp
   cli/scene_command.cpp
   eval/episode_runner.cpp
+  eval/metrics.cpp
+  eval/perturbation_list.cpp
+  eval/paper_reference.cpp
+  eval/evaluation.cpp
+  eval/eval_command.cpp
+  report/gnuplot.cpp
+  report/eval_plots.cpp
+  report/eval_report.cpp
 )
 target_include_directories(avt_cli PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(avt_cli PRIVATE ${AVT_WARNINGS})

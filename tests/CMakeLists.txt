@@ -25,3 +25,17 @@ avt_test(target_library_test engine/io/target_library_test.cpp avt_engine)
 # End-to-end tests of the avt command line (runs build/bin/avt as a child process).
 avt_test(avt_cli_test app/cli/avt_cli_test.cpp avt_engine)
 add_dependencies(avt_cli_test avt)
+
+# Agents: tests/agents mirrors agents/.
+avt_test(frustum_average_test agents/pbvs/frustum_average_test.cpp avt_agents)
+avt_test(initial_box_test agents/pbvs/initial_box_test.cpp avt_agents)
+avt_test(pid_controller_test agents/pbvs/pid_controller_test.cpp avt_agents)
+avt_test(oracle_agent_test agents/oracle/oracle_agent_test.cpp avt_agents)
+avt_test(pbvs_agent_test agents/pbvs/pbvs_agent_test.cpp avt_agents)
+
+# The committed library is exactly what the deterministic generator writes.
+if(TARGET avt_asset_generator)
+  add_test(NAME AssetGenerator.ReproducesTheCommittedLibraryByteForByte
+    COMMAND ${CMAKE_COMMAND} -E env bash -c
+      "out=$(mktemp -d) && $<TARGET_FILE:avt_asset_generator> $out >/dev/null && diff -r $out/targets ${CMAKE_SOURCE_DIR}/assets/targets && diff -r $out/chaser ${CMAKE_SOURCE_DIR}/assets/chaser && rm -rf $out")
+endif()

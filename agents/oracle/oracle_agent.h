@@ -11,6 +11,8 @@ namespace avt {
 
 class OracleAgent : public Agent {
  public:
+  // `gains` replaces the fixed PBVS gains; only for gain studies, never from the registry.
+  explicit OracleAgent(std::optional<PidGains> gains = std::nullopt) : servo_(gains) {}
   std::string name() const override { return "oracle (upper bound)"; }
   void reset(const AgentContext& context) override;
   // The one agent allowed ground truth (agent.h): callers pass each step's info before act().

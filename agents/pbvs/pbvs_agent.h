@@ -17,7 +17,9 @@ namespace avt {
 
 class PbvsAgent : public Agent {
  public:
-  explicit PbvsAgent(TrackerKind kind) : tracker_(kind) {}
+  // `gains` replaces the fixed gains; only for gain studies, never from the registry.
+  explicit PbvsAgent(TrackerKind kind, std::optional<PidGains> gains = std::nullopt)
+      : tracker_(kind), servo_(gains) {}
   std::string name() const override;  // "pbvs-kcf", ...
   void reset(const AgentContext& context) override;
   ChaserCommand act(const Observation& observation) override;

@@ -26,7 +26,10 @@ void PositionServo::reset(const AgentContext& context) {
   chaser_ = context.chaser;
   r_star_m_ = context.r_star_m;
   period_s_ = context.control_period_s;
-  pid_ = PidController(pbvs_gains(chaser_));
+  // The saturation is always the actuator's, whoever chose the gains.
+  PidGains gains = gains_override_.value_or(pbvs_gains(chaser_));
+  gains.output_limit = action_unit(chaser_);
+  pid_ = PidController(gains);
   last_step_ = -1;
 }
 

@@ -5,6 +5,7 @@
 #include "app/cli/bench_command.h"
 #include "app/cli/run_command.h"
 #include "app/cli/scene_command.h"
+#include "app/eval/eval_command.h"
 #include "engine/io/input_error.h"
 
 int main(int argc, char** argv) {
@@ -13,9 +14,11 @@ int main(int argc, char** argv) {
   avt::RunOptions run;
   avt::BenchOptions bench;
   avt::SceneOptions scene;
+  avt::EvalOptions eval;
   avt::add_run_command(app, run);
   avt::add_bench_command(app, bench);
   avt::add_scene_command(app, scene);
+  avt::add_eval_command(app, eval);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -30,6 +33,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("run")) return avt::run_command(run);
     if (app.got_subcommand("bench")) return avt::bench_command(bench);
     if (app.got_subcommand("scene")) return avt::scene_validate_command(scene);
+    if (app.got_subcommand("eval")) return avt::eval_command(eval);
   } catch (const avt::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return avt::kExitBadInput;

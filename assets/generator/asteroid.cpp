@@ -29,79 +29,25 @@ struct AsteroidDesign {
   int bigCraters;          // craters carved into the geometry
   int smallCraters;        // craters painted into the texture only
   double maxCraterRadius;  // rad, angular radius of the largest big crater
-  Rgb tone;                // main albedo
-  Rgb tone2;               // secondary albedo, mixed in by noise
+  Rgb tone;                // main albedo, linear RGB in [0, 1] (3)
+  Rgb tone2;               // secondary albedo mixed in by noise, linear RGB (3)
 };
 
+// One row per design: size, axes, bilobed, lumpiness, frequency, big and small craters,
+// largest crater, tones. 1 grey rounded, 2 brown elongated, 3 dark carbonaceous and lumpy,
+// 4 contact binary, 5 reddish and angular, 6 pale, flattened, with one giant crater.
 AsteroidDesign design(int variant) {
-  switch (variant) {
-    case 1:
-      return {2.6,
-              {1.15, 1.0, 0.85},
-              false,
-              0.12,
-              1.3,
-              7,
-              70,
-              0.45,
-              {0.50, 0.48, 0.46},
-              {0.36, 0.35, 0.33}};
-    case 2:
-      return {3.4,
-              {1.7, 0.9, 0.75},
-              false,
-              0.10,
-              1.5,
-              6,
-              60,
-              0.40,
-              {0.56, 0.45, 0.34},
-              {0.42, 0.33, 0.25}};
-    case 3:
-      return {2.8,
-              {1.0, 0.95, 0.9},
-              false,
-              0.18,
-              1.8,
-              10,
-              90,
-              0.38,
-              {0.30, 0.29, 0.28},
-              {0.21, 0.20, 0.19}};
-    case 4:
-      return {3.2,
-              {0.85, 0.8, 0.75},
-              true,
-              0.10,
-              1.6,
-              6,
-              70,
-              0.35,
-              {0.52, 0.48, 0.43},
-              {0.40, 0.37, 0.34}};
-    case 5:
-      return {2.4,
-              {1.3, 1.05, 0.9},
-              false,
-              0.20,
-              2.2,
-              8,
-              80,
-              0.40,
-              {0.54, 0.41, 0.33},
-              {0.42, 0.31, 0.24}};
-    default:
-      return {3.0,
-              {1.2, 1.15, 0.7},
-              false,
-              0.10,
-              1.2,
-              6,
-              60,
-              0.75,
-              {0.63, 0.61, 0.58},
-              {0.48, 0.47, 0.45}};
-  }
+  // clang-format off
+  static const AsteroidDesign kDesigns[] = {
+      {2.6, {1.15, 1.0, 0.85}, false, 0.12, 1.3, 7, 70, 0.45, {0.50, 0.48, 0.46}, {0.36, 0.35, 0.33}},
+      {3.4, {1.7, 0.9, 0.75},  false, 0.10, 1.5, 6, 60, 0.40, {0.56, 0.45, 0.34}, {0.42, 0.33, 0.25}},
+      {2.8, {1.0, 0.95, 0.9},  false, 0.18, 1.8, 10, 90, 0.38, {0.30, 0.29, 0.28}, {0.21, 0.20, 0.19}},
+      {3.2, {0.85, 0.8, 0.75}, true,  0.10, 1.6, 6, 70, 0.35, {0.52, 0.48, 0.43}, {0.40, 0.37, 0.34}},
+      {2.4, {1.3, 1.05, 0.9},  false, 0.20, 2.2, 8, 80, 0.40, {0.54, 0.41, 0.33}, {0.42, 0.31, 0.24}},
+      {3.0, {1.2, 1.15, 0.7},  false, 0.10, 1.2, 6, 60, 0.75, {0.63, 0.61, 0.58}, {0.48, 0.47, 0.45}},
+  };
+  // clang-format on
+  return kDesigns[std::clamp(variant, 1, 6) - 1];
 }
 
 struct Crater {

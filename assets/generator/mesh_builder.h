@@ -30,9 +30,9 @@ using BoxSurfaces = std::array<Surface, 6>;
 // (t runs against it), with s x up = normal so textures read unmirrored from outside:
 // +x:(+y,+z) -x:(-y,+z) +y:(-x,+z) -y:(+x,+z) +z:(+x,+y) -z:(-x,+y).
 struct CubeFace {
-  Eigen::Vector3d normal;
-  Eigen::Vector3d s;
-  Eigen::Vector3d up;
+  Eigen::Vector3d normal;  // unit axis, outward (3)
+  Eigen::Vector3d s;       // unit axis along texture s (3)
+  Eigen::Vector3d up;      // unit axis against texture t (3)
 };
 CubeFace cubeFace(int face);
 BoxSurfaces allFaces(const Surface& surface);

@@ -1,0 +1,42 @@
+#include "app/eval/eval_command.h"
+
+#include <cstdio>
+
+#include "agents/registry.h"
+
+namespace avt {
+
+void add_eval_command(CLI::App& app, EvalOptions& o) {
+  CLI::App* eval = app.add_subcommand(
+      "eval", "One-shot evaluation: N targets x R repeats -> results.csv, summary.json, report.md, plots");
+  eval->add_option("--agent", o.agent, "Agent spec: " + agent_specs_help())->capture_default_str();
+  eval->add_option("--actuator", o.actuator, "Actuator mode")
+      ->check(CLI::IsMember({"force", "velocity", "position"}))
+      ->capture_default_str();
+  eval->add_option("--split", o.split, "Targets: eval (6 held out), train (12) or all (18)")
+      ->check(CLI::IsMember({"eval", "train", "all"}))
+      ->capture_default_str();
+  eval->add_option("--targets", o.targets, "Comma-separated library models (overrides --split)");
+  eval->add_option("--repeats", o.repeats, "Repeats R per target")->check(CLI::Range(1, 100000))->capture_default_str();
+  eval->add_option("--perturb", o.perturb, "none, noise, delay, blur1..blur4, or a comma list")->capture_default_str();
+  eval->add_option("--seed", o.seed, "Base seed of the fixed episode seeds")->check(CLI::NonNegativeNumber)->capture_default_str();
+  eval->add_option("--out", o.out, "Output folder")->capture_default_str();
+  eval->add_option("--scene", o.scene, "Base scene (chaser, camera, episode rules)")->capture_default_str();
+  eval->add_option("--max-steps", o.max_steps, "Episode step limit (0: the scene's)")->check(CLI::Range(0, 1000000));
+  eval->add_option("--video-every", o.video_every, "Record every K-th episode to videos/ (0: none)")
+      ->check(CLI::Range(0, 1000000));
+  eval->add_option("--plot-episodes", o.plot_episodes, "Episodes traced in the plots")->check(CLI::Range(1, 20))
+      ->capture_default_str();
+  eval->add_flag("--quick", o.quick, "2 repeats and 300-step episodes: checks the plumbing in minutes");
+}
+
+int eval_command(const EvalOptions& o) {
+  const EvalResult r = run_evaluation(o);
+  const Aggregate all = aggregate(r.rows);
+  std::printf("%s %s %s: %d episodes, AEL %.2f, AER %.2f, %.0f decisions/s, %.0f env steps/s -> %s\n",
+              r.agent_name.c_str(), o.actuator.c_str(), r.perturbations.c_str(), all.episodes, all.ael, all.aer,
+              all.decisions_per_s, all.env_steps_per_s, o.out.c_str());
+  return r.interrupted ? 130 : 0;
+}
+
+}  // namespace avt

@@ -1,0 +1,61 @@
+#pragma once
+// The one-shot evaluation protocol (paper §II-C): N targets x R repeats with fixed seeds,
+// one agent, one actuator mode, one perturbation set.
+#include <cstdint>
+#include <Eigen/Core>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "app/eval/metrics.h"
+#include "engine/scene/scene_spec.h"
+
+namespace avt {
+
+struct EvalOptions {
+  std::string agent = "random";                     // agent spec
+  std::string actuator = "force";                   // force | velocity | position
+  std::string split = "eval";                       // eval | train | all
+  std::string targets;                              // comma list of names, overrides split
+  int repeats = 20;                                 // R
+  std::string perturb = "none";                     // none | noise | delay | blur1..4 | list
+  std::uint64_t seed = 0;                           // base of the fixed episode seeds
+  std::string out = "out/eval";                     // output folder
+  std::string scene = "scenes/experiments/base.json";  // base scene: chaser, camera, episode
+  int max_steps = 0;                                // 0: the scene's max_steps
+  int video_every = 0;                              // record every K-th episode (0: none)
+  int plot_episodes = 3;                            // episodes traced for the plots
+  bool quick = false;                               // 2 repeats, 300 steps: plumbing check
+  bool quiet = false;                               // no progress line
+};
+
+// Per-step trace of an episode, for the tracking-error and trajectory plots.
+struct EpisodeTrace {
+  std::string label;                 // "target #repeat"
+  std::vector<double> time_s;        // s
+  std::vector<double> error_m;       // m, e
+  std::vector<Eigen::Vector3d> chaser_I;  // m, chaser position in I
+  std::vector<Eigen::Vector3d> target_I;  // m, target position in I
+};
+
+struct EvalResult {
+  EvalOptions options;
+  std::string agent_name;            // the agent's own label (oracle says "upper bound")
+  std::string perturbations;         // canonical perturbation text
+  std::vector<EpisodeRow> rows;      // finished episodes only
+  std::vector<EpisodeTrace> traces;  // the first plot_episodes episodes
+  std::vector<cv::Mat> frame_strip;  // RGB frames of episode 0 with the tracker box drawn
+  int planned_episodes = 0;
+  bool interrupted = false;
+  double wall_s = 0;                 // s
+};
+
+// Seed of episode (target index, repeat): fixed, so every run of the protocol is identical.
+std::uint64_t episode_seed(std::uint64_t base, std::size_t target_index, int repeat);
+
+// Runs the protocol and writes results.csv (row by row), summary.json, report.md, plots and
+// videos into options.out. Throws InputError on bad options.
+EvalResult run_evaluation(EvalOptions options);
+
+}  // namespace avt

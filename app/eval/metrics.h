@@ -1,0 +1,38 @@
+#pragma once
+// AEL, AER and speeds (paper §II-C): means over the evaluated episodes.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace avt {
+
+// One finished episode of an evaluation, as written to results.csv.
+struct EpisodeRow {
+  std::string target;            // library model name
+  int repeat = 0;                // repetition index
+  unsigned long long seed = 0;   // episode seed
+  int length = 0;                // steps
+  double episode_return = 0;     // sum of rewards
+  double decisions_per_s = 0;    // agent decisions per second (Agent::act only)
+  double env_steps_per_s = 0;    // environment steps per second (Environment::step only)
+  bool terminated = false;       // lost for more than W steps
+  bool truncated = false;        // reached max_steps
+  int collisions = 0;            // steps with chaser-target contact
+};
+
+struct Aggregate {
+  int episodes = 0;
+  double ael = 0;                // mean episode length, steps
+  double aer = 0;                // mean episode return
+  double ael_std = 0;            // population std of the length, steps
+  double aer_std = 0;            // population std of the return
+  double decisions_per_s = 0;    // mean agent decisions per second
+  double env_steps_per_s = 0;    // mean environment steps per second
+  double truncated_share = 0;    // share of episodes that lasted to max_steps
+};
+
+Aggregate aggregate(const std::vector<EpisodeRow>& rows);
+// The same, per target name.
+std::map<std::string, Aggregate> aggregate_by_target(const std::vector<EpisodeRow>& rows);
+
+}  // namespace avt

@@ -1,0 +1,37 @@
+#include "app/eval/perturbation_list.h"
+
+#include <sstream>
+
+#include "engine/io/input_error.h"
+
+namespace avt {
+
+PerturbationSpec parse_perturbations(const std::string& list, PerturbationSpec spec) {
+  std::stringstream stream(list);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    if (item == "none") continue;
+    if (item == "noise") {
+      spec.actuator_noise = true;
+    } else if (item == "delay") {
+      spec.time_delay = true;
+    } else if (item.size() == 5 && item.rfind("blur", 0) == 0 && item[4] >= '1' && item[4] <= '4') {
+      spec.blur_level = item[4] - '0';
+    } else {
+      throw InputError("command line", "--perturb",
+                       "unknown perturbation \"" + item + "\" (valid: none, noise, delay, blur1..blur4, comma-separated)");
+    }
+  }
+  return spec;
+}
+
+std::string describe_perturbations(const PerturbationSpec& spec) {
+  std::string text;
+  const auto add = [&](const std::string& part) { text += (text.empty() ? "" : "+") + part; };
+  if (spec.actuator_noise) add("noise");
+  if (spec.time_delay) add("delay");
+  if (spec.blur_level > 0) add("blur" + std::to_string(spec.blur_level));
+  return text.empty() ? "none" : text;
+}
+
+}  // namespace avt

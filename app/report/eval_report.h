@@ -1,0 +1,19 @@
+#pragma once
+// summary.json and report.md of an evaluation: our AEL/AER beside the paper's, with the
+// reward written out so the numbers can be read without the code.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "app/eval/evaluation.h"
+
+namespace avt {
+
+nlohmann::json eval_summary_json(const EvalResult& result);
+void write_eval_summary(const EvalResult& result, const std::filesystem::path& path);
+void write_eval_report(const EvalResult& result, const std::filesystem::path& path);
+
+// "| a | b |" rows shared with the experiment reports.
+std::string markdown_number(double value, int decimals = 2);
+std::string reward_description(const EpisodeSpec& episode);
+
+}  // namespace avt
