@@ -13,6 +13,7 @@ add_library(avt_cli
   eval/paper_reference.cpp
   eval/evaluation.cpp
   eval/eval_command.cpp
+  eval/experiment.cpp
   report/gnuplot.cpp
   report/eval_plots.cpp
   report/eval_report.cpp

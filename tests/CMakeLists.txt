@@ -39,3 +39,6 @@ if(TARGET avt_asset_generator)
     COMMAND ${CMAKE_COMMAND} -E env bash -c
       "out=$(mktemp -d) && $<TARGET_FILE:avt_asset_generator> $out >/dev/null && diff -r $out/targets ${CMAKE_SOURCE_DIR}/assets/targets && diff -r $out/chaser ${CMAKE_SOURCE_DIR}/assets/chaser && rm -rf $out")
 endif()
+avt_test(gain_search_test agents/pbvs/gain_search_test.cpp avt_agents)
+avt_test(manual_agent_test agents/manual/manual_agent_test.cpp avt_agents)
+avt_test(registry_test agents/registry_test.cpp avt_agents)

@@ -4,6 +4,10 @@
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "agents/registry.h"
+#include "app/eval/episode_runner.h"
 
 #include "engine/env/action_set.h"
 #include "engine/env/environment.h"
@@ -41,9 +45,39 @@ void add_bench_command(CLI::App& app, BenchOptions& o) {
   bench->add_option("--steps", o.steps, "Measured steps per target")->check(CLI::Range(1, 1000000))->capture_default_str();
   bench->add_option("--warmup", o.warmup, "Unmeasured steps per target")->check(CLI::Range(0, 100000))->capture_default_str();
   bench->add_flag("--json", o.json, "Print {\"targets\": {name: steps_per_s}, \"median_steps_per_s\": x}");
+  bench->add_option("--agents", o.agents,
+                    "Instead, measure these agents' decisions/s (Agent::act only), e.g. pbvs:kcf,pbvs:csrt");
 }
 
+namespace {
+
+// Decisions per second of each agent on the held-out targets at r*, apart from the simulator.
+int bench_agents(const BenchOptions& o) {
+  nlohmann::json per_agent = nlohmann::json::object();
+  if (!o.json) std::printf("%-22s %14s %14s\n", "agent", "decisions/s", "env steps/s");
+  std::stringstream list(o.agents);
+  std::string spec;
+  while (std::getline(list, spec, ',')) {
+    std::unique_ptr<Agent> agent = make_agent(spec);
+    std::vector<double> decision_rates, env_rates;
+    for (const LibraryEntry& entry : TargetLibrary::shipped().split("eval")) {
+      Environment env(bench_scene(entry));
+      const EpisodeStats stats = run_episode(env, *agent, 1, o.warmup + o.steps);
+      decision_rates.push_back(stats.decisions_per_s());
+      env_rates.push_back(stats.env_steps_per_s());
+    }
+    const double rate = median(decision_rates);
+    per_agent[spec] = rate;
+    if (!o.json) std::printf("%-22s %14.0f %14.0f\n", spec.c_str(), rate, median(env_rates));
+  }
+  if (o.json) std::printf("%s\n", nlohmann::json{{"agents", per_agent}}.dump(2).c_str());
+  return 0;
+}
+
+}  // namespace
+
 int bench_command(const BenchOptions& o) {
+  if (!o.agents.empty()) return bench_agents(o);
   nlohmann::json per_target = nlohmann::json::object();
   std::vector<double> rates;
   if (!o.json) std::printf("%-14s %9s %12s\n", "target", "triangles", "steps/s");

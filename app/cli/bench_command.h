@@ -2,6 +2,7 @@
 // `avt bench`: environment steps per second for each library target with RGB-D rendering at
 // 256x256 (physics, render and read-back together, simulation on one thread).
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace avt {
 
@@ -9,6 +10,7 @@ struct BenchOptions {
   int steps = 400;     // measured steps per target
   int warmup = 20;     // unmeasured steps first (JIT shaders, caches)
   bool json = false;   // print JSON instead of a table
+  std::string agents;  // comma list of agent specs: measure their decisions/s instead
 };
 
 void add_bench_command(CLI::App& app, BenchOptions& options);

@@ -6,6 +6,7 @@
 #include "app/cli/run_command.h"
 #include "app/cli/scene_command.h"
 #include "app/eval/eval_command.h"
+#include "app/eval/experiment.h"
 #include "engine/io/input_error.h"
 
 int main(int argc, char** argv) {
@@ -15,10 +16,12 @@ int main(int argc, char** argv) {
   avt::BenchOptions bench;
   avt::SceneOptions scene;
   avt::EvalOptions eval;
+  avt::ExperimentOptions experiment;
   avt::add_run_command(app, run);
   avt::add_bench_command(app, bench);
   avt::add_scene_command(app, scene);
   avt::add_eval_command(app, eval);
+  avt::add_experiment_command(app, experiment);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,6 +37,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("bench")) return avt::bench_command(bench);
     if (app.got_subcommand("scene")) return avt::scene_validate_command(scene);
     if (app.got_subcommand("eval")) return avt::eval_command(eval);
+    if (app.got_subcommand("experiment")) return avt::experiment_command(experiment);
   } catch (const avt::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return avt::kExitBadInput;

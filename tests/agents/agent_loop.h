@@ -8,10 +8,8 @@
 
 namespace avt::testing {
 
-// Runs up to `steps` steps from reset(seed); after each one calls visit(agent, p_C_T_seen,
-// result), where p_C_T_seen (m) is the true target position in the frame act() saw and result
-// the step's outcome. visit may return false to stop; so does the episode's end. Returns the
-// steps taken.
+// Runs up to `steps` steps from reset(seed); after each one calls visit(result), which may
+// return false to stop; so does the episode's end. Returns the steps taken.
 template <class Visit>
 int run_agent(Environment& env, Agent& agent, std::uint64_t seed, int steps, Visit visit) {
   const StepResult* result = &env.reset(seed);
@@ -19,10 +17,9 @@ int run_agent(Environment& env, Agent& agent, std::uint64_t seed, int steps, Vis
   int taken = 0;
   while (taken < steps) {
     if (agent.needs_ground_truth()) agent.observe_ground_truth(result->info);
-    const Eigen::Vector3d p_C_T_seen = result->info.p_C_T;
     result = &env.step(agent.act(result->observation));
     ++taken;
-    if (!visit(agent, p_C_T_seen, *result) || result->terminated || result->truncated) break;
+    if (!visit(*result) || result->terminated || result->truncated) break;
   }
   return taken;
 }

@@ -24,7 +24,7 @@ StepResponse step_response(ActuatorMode mode, int steps) {
   OracleAgent oracle;
   const Eigen::Vector3d start_error = Eigen::Vector3d(0.5, -0.3, 7) - kRStar;
   StepResponse response;
-  testing::run_agent(env, oracle, 0, steps, [&](const Agent&, const Eigen::Vector3d&, const StepResult& r) {
+  testing::run_agent(env, oracle, 0, steps, [&](const StepResult& r) {
     const Eigen::Vector3d error = r.info.p_C_T - kRStar;
     for (int axis = 0; axis < 3; ++axis)
       response.overshoot_m = std::max(response.overshoot_m, -error[axis] * (start_error[axis] > 0 ? 1 : -1));
@@ -70,7 +70,7 @@ TEST(OracleAgent, PositionModeStepsToWithinHalfAStep) {
   Environment env(scene);
   OracleAgent oracle;
   Eigen::Vector3d error = Eigen::Vector3d::Zero();
-  testing::run_agent(env, oracle, 0, 30, [&](const Agent&, const Eigen::Vector3d&, const StepResult& r) {
+  testing::run_agent(env, oracle, 0, 30, [&](const StepResult& r) {
     error = r.info.p_C_T - kRStar;
     return true;
   });
@@ -86,7 +86,7 @@ TEST(OracleAgent, HoldsASlowlyDriftingTargetNearRStar) {
     Environment env(scene);
     OracleAgent oracle;
     double worst_m = 0;
-    const int steps = testing::run_agent(env, oracle, 0, 1000, [&](const Agent&, const Eigen::Vector3d&, const StepResult& r) {
+    const int steps = testing::run_agent(env, oracle, 0, 1000, [&](const StepResult& r) {
       worst_m = std::max(worst_m, r.info.error_m);
       return true;
     });
