@@ -38,7 +38,8 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
         known += (known.empty() ? "" : ", ") + entry.path().stem().string();
     throw InputError("command line", "experiment", "unknown experiment \"" + o.name + "\" (known: " + known + ")");
   }
-  JsonReader in(read_json_file(file, "experiment file"), file.string(), "$");
+  const nlohmann::json document = read_json_file(file, "experiment file");  // JsonReader keeps a reference
+  JsonReader in(document, file.string(), "$");
   Experiment experiment;
   std::string name, split = "eval", scene = "scenes/experiments/base.json";
   int repeats = 20, quick_repeats = 2, quick_max_steps = 300;
