@@ -58,10 +58,13 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
     run.string("agent", row.eval.agent);
     run.string("actuator", row.eval.actuator);
     run.string("perturb", row.eval.perturb);
+    // A slow agent (CSRT at ~40 decisions/s) may run fewer repeats; the report says how many.
+    int run_repeats = repeats;
+    run.integer("repeats", run_repeats, 1, 100000);
     run.reject_unknown_keys();
     row.eval.split = split;
     row.eval.scene = scene;
-    row.eval.repeats = o.quick ? quick_repeats : repeats;
+    row.eval.repeats = o.quick ? std::min(quick_repeats, run_repeats) : run_repeats;
     row.eval.max_steps = o.quick ? quick_max_steps : 0;
     char folder[32];
     std::snprintf(folder, sizeof folder, "%02d_", index++);
@@ -95,8 +98,8 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
   std::ostringstream md;
   md << "# " << experiment.title << (o.quick ? " (quick)" : "") << "\n\n"
      << "- Command: `avt experiment " << o.name << (o.quick ? " --quick" : "") << "`\n"
-     << "- Protocol: one-shot, " << experiment.rows.front().eval.split << " split, "
-     << experiment.rows.front().eval.repeats << " repeats per target, fixed seeds.\n"
+     << "- Protocol: one-shot, " << experiment.rows.front().eval.split
+     << " split, fixed seeds; repeats per target as in the episodes column (targets x repeats).\n"
      << "- Reward: " << reward_description(base.episode) << ".\n\n"
      << "| row | actuator | perturbations | episodes | AEL | AER | decisions/s | env steps/s | paper AEL | paper AER |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";

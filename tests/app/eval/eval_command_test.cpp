@@ -1,0 +1,94 @@
+// `avt eval --quick` end to end, as a user runs it, and its bad-input exits.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& arguments, const fs::path& log) {
+  const std::string command = std::string(AVT_BINARY_DIR) + "/bin/avt " + arguments + " >" + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("avt_eval_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(EvalCommand, QuickRunProducesEveryFile) {
+  const fs::path dir = fresh_dir("quick");
+  const int code = run("eval --agent random --actuator force --quick --max-steps 40 --targets asteroid_05,capsule_03 "
+                       "--video-every 3 --out " + (dir / "out").string(), dir / "log.txt");
+  ASSERT_EQ(code, 0) << read(dir / "log.txt");
+  const fs::path out = dir / "out";
+  for (const char* file : {"results.csv", "summary.json", "report.md", "tracking_error.png", "trajectories.png",
+                           "ael_by_target.png", "frames.png"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  EXPECT_TRUE(fs::exists(out / "videos" / "asteroid_05_r0.mp4"));
+  // Two targets x two quick repeats: four rows after the header.
+  std::ifstream csv(out / "results.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 5);
+  const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_EQ(summary["overall"]["episodes"], 4);
+  EXPECT_LE(summary["overall"]["ael"].get<double>(), 40.0);
+  EXPECT_EQ(summary["paper"]["ael"], 60.72);
+  const std::string report = read(out / "report.md");
+  EXPECT_NE(report.find("paper Table 2"), std::string::npos);
+  EXPECT_NE(report.find("r = (1 in view, -5 out of view)"), std::string::npos);
+  for (const auto& entry : fs::recursive_directory_iterator(out))
+    EXPECT_EQ(entry.path().string().find(".part"), std::string::npos) << entry.path();
+}
+
+TEST(EvalCommand, SameOptionsGiveTheSameResults) {
+  const fs::path dir = fresh_dir("repeat");
+  const std::string options = "eval --agent random --repeats 2 --max-steps 30 --targets rocket_03 --seed 4 --out ";
+  ASSERT_EQ(run(options + (dir / "a").string(), dir / "a.txt"), 0);
+  ASSERT_EQ(run(options + (dir / "b").string(), dir / "b.txt"), 0);
+  // Everything but the two timing columns (decisions/s, env steps/s) must match.
+  const auto untimed = [](const fs::path& csv) {
+    std::string text, line;
+    std::ifstream in(csv);
+    while (std::getline(in, line)) {
+      std::stringstream cells(line);
+      std::string cell;
+      for (int column = 0; std::getline(cells, cell, ','); ++column)
+        if (column != 5 && column != 6) text += cell + ",";
+      text += "\n";
+    }
+    return text;
+  };
+  EXPECT_EQ(untimed(dir / "a" / "results.csv"), untimed(dir / "b" / "results.csv"));
+}
+
+TEST(EvalCommand, BadAgentActuatorPerturbationOrTargetExitsTwo) {
+  const fs::path dir = fresh_dir("bad");
+  const std::string out = " --out " + (dir / "out").string();
+  EXPECT_EQ(run("eval --agent pbvs:siamrpn" + out, dir / "1.txt"), 2);
+  EXPECT_NE(read(dir / "1.txt").find("pbvs:kcf"), std::string::npos) << "lists the valid specs";
+  EXPECT_EQ(run("eval --actuator thrust" + out, dir / "2.txt"), 2);
+  EXPECT_EQ(run("eval --perturb blur9" + out, dir / "3.txt"), 2);
+  EXPECT_NE(read(dir / "3.txt").find("--perturb"), std::string::npos);
+  EXPECT_EQ(run("eval --targets asteroid_99" + out, dir / "4.txt"), 2);
+  EXPECT_EQ(run("eval --repeats 0" + out, dir / "5.txt"), 2);
+  EXPECT_EQ(run("experiment table9" + out, dir / "6.txt"), 2);
+  EXPECT_NE(read(dir / "6.txt").find("table2"), std::string::npos) << "lists the known experiments";
+}
+
+}  // namespace
