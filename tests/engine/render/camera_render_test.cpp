@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "engine/env/environment.h"
+#include "engine/io/mesh_loader.h"
+#include "engine/io/target_library.h"
+#include "engine/physics/mass_properties.h"
 #include "tests/engine/test_scenes.h"
 
 namespace avt {
@@ -64,6 +67,31 @@ TEST_P(CameraRender, DepthBackProjectsOntoTheMeshSurface) {
 INSTANTIATE_TEST_SUITE_P(Poses, CameraRender,
                          ::testing::Values(Pose{{0, 0, 5}, {0, 0, 0}}, Pose{{0.6, -0.4, 6}, {20, 35, -15}},
                                            Pose{{-1.0, 0.8, 9}, {-40, 10, 70}}));
+
+// Every library model: the silhouette's extremes are mesh vertices, so the mask's bounding box
+// equals the box of all vertices projected through the intrinsics.
+TEST(CameraRender, LibraryMasksMatchProjectedVertices) {
+  for (const LibraryEntry& entry : TargetLibrary::shipped().entries()) {
+    SceneSpec scene = testing::box_scene({0.3, -0.2, 6}, {25, -40, 60});
+    scene.targets[0].mesh_path.clear();
+    scene.targets[0].model = entry.name;
+    Environment env(scene);
+    const StepResult& r = env.reset(0);
+    const MeshData mesh = load_mesh(entry.file, 1.0);
+    const Eigen::Vector3d com_M = compute_mass_properties(mesh, 1.0).com_M;
+    Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+    for (const Eigen::Vector3f& p_M : mesh.positions) {
+      const Eigen::Vector2d uv = env.intrinsics().project(r.info.p_C_T + r.info.q_C_T * (p_M.cast<double>() - com_M));
+      lo = lo.cwiseMin(uv);
+      hi = hi.cwiseMax(uv);
+    }
+    const cv::Rect box = r.info.bbox;
+    EXPECT_NEAR(box.x, lo.x(), 1.0) << entry.name;
+    EXPECT_NEAR(box.y, lo.y(), 1.0) << entry.name;
+    EXPECT_NEAR(box.x + box.width, hi.x(), 1.0) << entry.name;
+    EXPECT_NEAR(box.y + box.height, hi.y(), 1.0) << entry.name;
+  }
+}
 
 TEST(CameraRender, NothingBeyondTheFarClip) {
   Environment env(testing::box_scene({0, 0, 25}));
