@@ -65,6 +65,7 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
     row.eval.split = split;
     row.eval.scene = scene;
     row.eval.repeats = o.quick ? std::min(quick_repeats, run_repeats) : run_repeats;
+    if (o.max_repeats > 0) row.eval.repeats = std::min(row.eval.repeats, o.max_repeats);
     row.eval.max_steps = o.quick ? quick_max_steps : 0;
     char folder[32];
     std::snprintf(folder, sizeof folder, "%02d_", index++);
@@ -97,7 +98,8 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
   const SceneSpec base = load_scene(experiment.rows.front().eval.scene);
   std::ostringstream md;
   md << "# " << experiment.title << (o.quick ? " (quick)" : "") << "\n\n"
-     << "- Command: `avt experiment " << o.name << (o.quick ? " --quick" : "") << "`\n"
+     << "- Command: `avt experiment " << o.name << (o.quick ? " --quick" : "")
+     << (o.max_repeats > 0 ? " --max-repeats " + std::to_string(o.max_repeats) : "") << "`\n"
      << "- Protocol: one-shot, " << experiment.rows.front().eval.split
      << " split, fixed seeds; repeats per target as in the episodes column (targets x repeats).\n"
      << "- Reward: " << reward_description(base.episode) << ".\n\n"
@@ -135,6 +137,8 @@ void add_experiment_command(CLI::App& app, ExperimentOptions& o) {
   experiment->add_option("--folder", o.folder, "Folder of experiment files")->capture_default_str();
   experiment->add_flag("--quick", o.quick, "Fewer repeats and shorter episodes, to check the plumbing in minutes");
   experiment->add_flag("--fresh", o.fresh, "Rerun rows that already finished instead of reusing them");
+  experiment->add_option("--max-repeats", o.max_repeats, "Cap every row's repeats (a shorter, still full-length run)")
+      ->check(CLI::Range(1, 100000));
 }
 
 int experiment_command(const ExperimentOptions& o) {

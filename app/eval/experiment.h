@@ -12,6 +12,7 @@ struct ExperimentOptions {
   std::string out;                           // default out/experiments/NAME
   bool quick = false;                        // fewer repeats, shorter episodes
   bool fresh = false;                        // rerun rows that already finished
+  int max_repeats = 0;                       // caps every row's repeats (0: as in the file)
 };
 
 void add_experiment_command(CLI::App& app, ExperimentOptions& options);
