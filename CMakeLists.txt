@@ -23,6 +23,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# LibTorch (Debian's libtorch-dev, CPU). Linked only by targets that run a Q-network: its
+# headers are included only from agents/dqn/*.cpp and the tests of those files.
+find_package(Torch REQUIRED)
 
 # Paths the binaries need at run time: the asset library and the scenes folder.
 set(AVT_SOURCE_DIR ${CMAKE_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include "agents/registry.h"
 
+#include "agents/dqn/dqn_agent.h"
 #include "agents/idle/idle_agent.h"
 #include "agents/manual/manual_agent.h"
 #include "agents/manual/script_agent.h"
@@ -12,7 +13,7 @@ namespace avt {
 
 std::string agent_specs_help() {
   return "idle, random, script:FILE, manual, pbvs:kcf, pbvs:csrt, pbvs:mosse, pbvs:mil, "
-         "oracle (upper bound: reads ground truth)";
+         "oracle (upper bound: reads ground truth), dqn:PATH (a file written by avt train)";
 }
 
 std::unique_ptr<Agent> make_agent(const std::string& spec) {
@@ -29,6 +30,9 @@ std::unique_ptr<Agent> make_agent(const std::string& spec) {
   if (spec.rfind(pbvs_prefix, 0) == 0)
     if (const std::optional<TrackerKind> kind = tracker_kind_from_name(spec.substr(pbvs_prefix.size())))
       return std::make_unique<PbvsAgent>(*kind);
+  const std::string dqn_prefix = "dqn:";
+  if (spec.rfind(dqn_prefix, 0) == 0 && spec.size() > dqn_prefix.size())
+    return std::make_unique<DqnAgent>(spec.substr(dqn_prefix.size()));
 
   throw InputError("command line", "--agent", "unknown agent \"" + spec + "\" (valid: " + agent_specs_help() + ")");
 }

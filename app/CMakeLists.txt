@@ -21,7 +21,31 @@ add_library(avt_cli
 target_include_directories(avt_cli PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(avt_cli PRIVATE ${AVT_WARNINGS})
 target_link_libraries(avt_cli PUBLIC avt_agents CLI11::CLI11)
+# `avt train` (app/train): DQN training over the environment; no LibTorch include here.
+target_sources(avt_cli PRIVATE
+  train/reward_variant.cpp
+  train/training_scene.cpp
+  train/epsilon_greedy_agent.cpp
+  train/experience_recorder.cpp
+  train/resumable_csv.cpp
+  train/training_plots.cpp
+  train/trainer.cpp
+  train/train_command.cpp
+  train/network_bench.cpp
+  train/training_jobs.cpp
+)
+# `avt study qmap|motion` (app/study): what an agent learnt (paper §V-B).
+target_sources(avt_cli PRIVATE
+  study/held_chaser_agent.cpp
+  study/motion_study.cpp
+  study/qmap_study.cpp
+  study/study_command.cpp
+)
 
 add_executable(avt cli/main.cpp)
 target_compile_options(avt PRIVATE ${AVT_WARNINGS})
 target_link_libraries(avt PRIVATE avt_cli)
+
+# `avt studio` (app/studio has its own list): the only target that links GLFW and ImGui.
+add_subdirectory(studio)
+target_link_libraries(avt PRIVATE avt_studio)

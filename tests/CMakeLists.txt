@@ -46,3 +46,33 @@ avt_test(metrics_test app/eval/metrics_test.cpp avt_cli)
 avt_test(eval_command_test app/eval/eval_command_test.cpp nlohmann_json::nlohmann_json)
 add_dependencies(eval_command_test avt)
 avt_test(mesh_loader_test engine/io/mesh_loader_test.cpp avt_engine assimp::assimp)
+
+# The studio: tests/app/studio mirrors app/studio.
+avt_test(studio_ui_model_test app/studio/model/ui_model_test.cpp avt_studio)
+avt_test(studio_orbit_camera_test app/studio/model/orbit_camera_test.cpp avt_studio)
+avt_test(studio_agent_choices_test app/studio/model/agent_choices_test.cpp avt_studio)
+avt_test(studio_sim_session_test app/studio/sim/sim_session_test.cpp avt_studio)
+avt_test(studio_sim_thread_test app/studio/sim/sim_thread_test.cpp avt_studio)
+avt_test(studio_ui_script_test app/studio/script/ui_script_test.cpp avt_studio)
+avt_test(studio_offscreen_test app/studio/studio_offscreen_test.cpp avt_studio)
+add_dependencies(studio_offscreen_test avt)
+avt_test(studio_window_test app/studio/studio_window_test.cpp avt_studio)
+add_dependencies(studio_window_test avt)
+# The UI draws only through looked-up GL entry points (app/studio/gl/ui_gl.h): no studio object
+# may reference a gl* symbol, except the thumbnail worker, which drives the engine's renderer on
+# its own OSMesa thread.
+add_test(NAME Studio.UiCodeReferencesNoGlSymbolDirectly
+  COMMAND ${CMAKE_COMMAND} -E env bash -c
+    "! nm -A -u $<TARGET_FILE:avt_studio> | grep -v 'thumbnail_worker\\.cpp\\.o' | grep -E ' U gl[A-Z]'")
+
+# DRLAVT: tests/agents/dqn mirrors agents/dqn (the torch-level tests include LibTorch headers).
+avt_test(q_network_test agents/dqn/q_network_test.cpp avt_agents ${TORCH_LIBRARIES})
+avt_test(replay_buffer_test agents/dqn/replay_buffer_test.cpp avt_agents)
+avt_test(td_target_test agents/dqn/td_target_test.cpp avt_agents ${TORCH_LIBRARIES})
+avt_test(checkpoint_test agents/dqn/checkpoint_test.cpp avt_agents ${TORCH_LIBRARIES})
+avt_test(frame_encoder_test agents/dqn/frame_encoder_test.cpp avt_agents)
+# `avt train` and `avt study` end to end (run build/bin/avt as a child process).
+avt_test(train_command_test app/train/train_command_test.cpp avt_agents nlohmann_json::nlohmann_json)
+add_dependencies(train_command_test avt)
+avt_test(study_command_test app/study/study_command_test.cpp avt_agents nlohmann_json::nlohmann_json)
+add_dependencies(study_command_test avt)

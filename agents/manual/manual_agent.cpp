@@ -39,8 +39,8 @@ void ManualAgent::release(ManualKey key) { std::erase(held_keys_, key); }
 
 void ManualAgent::set_held_action(int action) {
   if (action < 0 || action >= kActionCount)
-    throw InputError("manual control", "action", "must be in 0.." + std::to_string(kActionCount - 1) + ", got " +
-                                                     std::to_string(action));
+    throw InputError("manual control", "action",
+                     "must be in 0.." + std::to_string(kActionCount - 1) + ", got " + std::to_string(action));
   button_action_ = action;
 }
 

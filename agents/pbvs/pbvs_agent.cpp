@@ -29,8 +29,7 @@ bool PbvsAgent::locate(const Observation& observation) {
       if (tracker_.update(observation.rgb, telemetry_.box)) return true;
       phase_ = Phase::Lost;
       return false;
-    case Phase::Lost:
-      return false;
+    case Phase::Lost: return false;
   }
   return false;
 }

@@ -18,8 +18,7 @@ namespace avt {
 class PbvsAgent : public Agent {
  public:
   // `gains` replaces the fixed gains; only for gain studies, never from the registry.
-  explicit PbvsAgent(TrackerKind kind, std::optional<PidGains> gains = std::nullopt)
-      : tracker_(kind), servo_(gains) {}
+  explicit PbvsAgent(TrackerKind kind, std::optional<PidGains> gains = std::nullopt) : tracker_(kind), servo_(gains) {}
   std::string name() const override;  // "pbvs-kcf", ...
   void reset(const AgentContext& context) override;
   ChaserCommand act(const Observation& observation) override;

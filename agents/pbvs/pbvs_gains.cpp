@@ -19,15 +19,15 @@ PidGains pbvs_gains(const ChaserSpec& chaser) {
     // Single integrator (x' = u): P sets the pull-in rate, a small I removes the lag behind a
     // drifting target (v/kp otherwise).
     case ActuatorMode::Velocity:
-      g.kp = 1.0;                   // (m/s)/m
-      g.ki = 0.1;                   // (m/s)/(m s)
-      g.kd = 0;                     // (m/s)/(m/s)
-      g.integral_limit = 1.0;       // m/s
+      g.kp = 1.0;              // (m/s)/m
+      g.ki = 0.1;              // (m/s)/(m s)
+      g.kd = 0;                // (m/s)/(m/s)
+      g.integral_limit = 1.0;  // m/s
       break;
     // Displacement per period, quantised to a discrete action by the servo: move the whole
     // error in one period (dead-beat), at most one 0.5 m step.
     case ActuatorMode::Position:
-      g.kp = 1.0;                   // m/m
+      g.kp = 1.0;  // m/m
       break;
   }
   g.output_limit = action_unit(chaser);

@@ -38,9 +38,9 @@ class PidController {
  private:
   PidGains gains_;
   PidTerms terms_;
-  Eigen::Vector3d integral_ms_ = Eigen::Vector3d::Zero();    // m s, integrated error
-  Eigen::Vector3d previous_error_m_ = Eigen::Vector3d::Zero();// m
-  Eigen::Vector3d rate_mps_ = Eigen::Vector3d::Zero();       // m/s, filtered error rate
+  Eigen::Vector3d integral_ms_ = Eigen::Vector3d::Zero();       // m s, integrated error
+  Eigen::Vector3d previous_error_m_ = Eigen::Vector3d::Zero();  // m
+  Eigen::Vector3d rate_mps_ = Eigen::Vector3d::Zero();          // m/s, filtered error rate
   bool has_previous_ = false;
 };
 

@@ -31,7 +31,7 @@ class PositionServo {
   double period_s_ = 0.1;                                // s, nominal control period
   std::optional<PidGains> gains_override_;
   PidController pid_;
-  int last_step_ = -1;                                   // steps, of the last update (-1: none)
+  int last_step_ = -1;  // steps, of the last update (-1: none)
 };
 
 }  // namespace avt

@@ -8,6 +8,7 @@
 
 #include "agents/registry.h"
 #include "app/eval/episode_runner.h"
+#include "app/train/network_bench.h"
 
 #include "engine/env/action_set.h"
 #include "engine/env/environment.h"
@@ -47,9 +48,23 @@ void add_bench_command(CLI::App& app, BenchOptions& o) {
   bench->add_flag("--json", o.json, "Print {\"targets\": {name: steps_per_s}, \"median_steps_per_s\": x}");
   bench->add_option("--agents", o.agents,
                     "Instead, measure these agents' decisions/s (Agent::act only), e.g. pbvs:kcf,pbvs:csrt");
+  bench->add_flag("--dqn", o.dqn,
+                  "Instead, measure each Q-network at its default resolution: forward and update ms, decisions/s");
 }
 
 namespace {
+
+// Median over the held-out targets at r* of an agent's decisions/s and the env's steps/s.
+std::pair<double, double> agent_rates(Agent& agent, const BenchOptions& o) {
+  std::vector<double> decision_rates, env_rates;
+  for (const LibraryEntry& entry : TargetLibrary::shipped().split("eval")) {
+    Environment env(bench_scene(entry));
+    const EpisodeStats stats = run_episode(env, agent, 1, o.warmup + o.steps);
+    decision_rates.push_back(stats.decisions_per_s());
+    env_rates.push_back(stats.env_steps_per_s());
+  }
+  return {median(decision_rates), median(env_rates)};
+}
 
 // Decisions per second of each agent on the held-out targets at r*, apart from the simulator.
 int bench_agents(const BenchOptions& o) {
@@ -59,24 +74,41 @@ int bench_agents(const BenchOptions& o) {
   std::string spec;
   while (std::getline(list, spec, ',')) {
     std::unique_ptr<Agent> agent = make_agent(spec);
-    std::vector<double> decision_rates, env_rates;
-    for (const LibraryEntry& entry : TargetLibrary::shipped().split("eval")) {
-      Environment env(bench_scene(entry));
-      const EpisodeStats stats = run_episode(env, *agent, 1, o.warmup + o.steps);
-      decision_rates.push_back(stats.decisions_per_s());
-      env_rates.push_back(stats.env_steps_per_s());
-    }
-    const double rate = median(decision_rates);
+    const auto [rate, env_rate] = agent_rates(*agent, o);
     per_agent[spec] = rate;
-    if (!o.json) std::printf("%-22s %14.0f %14.0f\n", spec.c_str(), rate, median(env_rates));
+    if (!o.json) std::printf("%-22s %14.0f %14.0f\n", spec.c_str(), rate, env_rate);
   }
   if (o.json) std::printf("%s\n", nlohmann::json{{"agents", per_agent}}.dump(2).c_str());
+  return 0;
+}
+
+// Each Q-network (RGB-D, history 4, its default resolution, untrained weights): forward and
+// update cost, then decisions/s through the dqn:PATH agent (encode, forward, argmax).
+int bench_dqn(const BenchOptions& o) {
+  const std::vector<NetworkCost> costs =
+      measure_network_costs(std::filesystem::temp_directory_path() / "avt_bench_dqn", std::max(20, o.steps / 2));
+  nlohmann::json per_network = nlohmann::json::object();
+  if (!o.json)
+    std::printf("%-10s %6s %11s %11s %16s %14s\n", "network", "input", "parameters", "forward ms", "update ms (b32)",
+                "decisions/s");
+  for (const NetworkCost& c : costs) {
+    std::unique_ptr<Agent> agent = make_agent("dqn:" + c.model.string());
+    const double rate = agent_rates(*agent, o).first;
+    per_network[c.net] = {{"resolution_px", c.resolution_px}, {"parameters", c.parameters},
+                          {"forward_ms", c.forward_ms}, {"update_ms", c.update_ms}, {"decisions_per_s", rate}};
+    if (!o.json)
+      std::printf("%-10s %3dx%-3d %11ld %11.2f %16.1f %14.0f\n", c.net.c_str(), c.resolution_px, c.resolution_px,
+                  c.parameters, c.forward_ms, c.update_ms, rate);
+    std::fflush(stdout);  // one line per network as it finishes: ResNet-50 takes minutes
+  }
+  if (o.json) std::printf("%s\n", nlohmann::json{{"networks", per_network}}.dump(2).c_str());
   return 0;
 }
 
 }  // namespace
 
 int bench_command(const BenchOptions& o) {
+  if (o.dqn) return bench_dqn(o);
   if (!o.agents.empty()) return bench_agents(o);
   nlohmann::json per_target = nlohmann::json::object();
   std::vector<double> rates;

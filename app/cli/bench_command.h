@@ -11,6 +11,7 @@ struct BenchOptions {
   int warmup = 20;     // unmeasured steps first (JIT shaders, caches)
   bool json = false;   // print JSON instead of a table
   std::string agents;  // comma list of agent specs: measure their decisions/s instead
+  bool dqn = false;    // measure each Q-network's cost and decisions/s instead
 };
 
 void add_bench_command(CLI::App& app, BenchOptions& options);

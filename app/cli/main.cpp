@@ -7,6 +7,9 @@
 #include "app/cli/scene_command.h"
 #include "app/eval/eval_command.h"
 #include "app/eval/experiment.h"
+#include "app/study/study_command.h"
+#include "app/train/train_command.h"
+#include "app/studio/studio_command.h"
 #include "engine/io/input_error.h"
 
 int main(int argc, char** argv) {
@@ -17,11 +20,17 @@ int main(int argc, char** argv) {
   avt::SceneOptions scene;
   avt::EvalOptions eval;
   avt::ExperimentOptions experiment;
+  avt::TrainOptions train;
+  avt::StudyOptions study;
+  avt::StudioOptions studio;
   avt::add_run_command(app, run);
   avt::add_bench_command(app, bench);
   avt::add_scene_command(app, scene);
   avt::add_eval_command(app, eval);
   avt::add_experiment_command(app, experiment);
+  avt::add_train_command(app, train);
+  avt::add_study_command(app, study);
+  avt::add_studio_command(app, studio);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -38,6 +47,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("scene")) return avt::scene_validate_command(scene);
     if (app.got_subcommand("eval")) return avt::eval_command(eval);
     if (app.got_subcommand("experiment")) return avt::experiment_command(experiment);
+    if (app.got_subcommand("train")) return avt::train_command(train);
+    if (app.got_subcommand("study")) return avt::study_command(app, study);
+    if (app.got_subcommand("studio")) return avt::studio_command(studio);
   } catch (const avt::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return avt::kExitBadInput;

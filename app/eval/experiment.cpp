@@ -1,5 +1,6 @@
 #include "app/eval/experiment.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,8 @@
 #include "app/eval/paper_reference.h"
 #include "app/eval/perturbation_list.h"
 #include "app/report/eval_report.h"
+#include "app/study/motion_study.h"
+#include "app/train/training_jobs.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
@@ -22,11 +25,16 @@ namespace {
 struct ExperimentRow {
   std::string label;             // row name in the table
   EvalOptions eval;              // the evaluation it runs
+  std::string study;             // "" (evaluation) or "motion" (paper Fig. 16, same agent and targets)
+  std::optional<PaperFigure> paper;  // the file's paper_ael/paper_aer, else the built-in tables
 };
 
 struct Experiment {
   std::string title;
   std::vector<ExperimentRow> rows;
+  std::vector<TrainingJob> training;  // trainings the rows' dqn:@ID agents need (Tables 5, 6)
+  bool per_target = false;            // report each target's AEL/AER too (Table 5)
+  nlohmann::json paper_per_target = nlohmann::json::object();  // {row label: {target: [AEL, AER]}} from the file, for those tables
 };
 
 Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::path& out) {
@@ -50,6 +58,9 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
   in.integer("repeats", repeats, 1, 100000);
   in.integer("quick_repeats", quick_repeats, 1, 100000);
   in.integer("quick_max_steps", quick_max_steps, 1, 1000000);
+  in.boolean("per_target", experiment.per_target);
+  if (in.object("paper_per_target")) experiment.paper_per_target = document.at("paper_per_target");
+  experiment.training = read_training_jobs(in, out, o.quick);
   int index = 0;
   for (const auto& [element, path] : in.array("runs")) {
     JsonReader run(*element, file.string(), path);
@@ -58,6 +69,13 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
     run.string("agent", row.eval.agent);
     run.string("actuator", row.eval.actuator);
     run.string("perturb", row.eval.perturb);
+    run.string("study", row.study);
+    if (!row.study.empty() && row.study != "motion") run.fail("study", "must be \"motion\" when given");
+    if (run.has("paper_ael") || run.has("paper_aer")) {
+      row.paper = PaperFigure{row.label, 0, 0, 0};
+      run.number("paper_ael", row.paper->ael, 0, 1e6);
+      run.number("paper_aer", row.paper->aer, -1e9, 1e9);
+    }
     // A slow agent (CSRT at ~40 decisions/s) may run fewer repeats; the report says how many.
     int run_repeats = repeats;
     run.integer("repeats", run_repeats, 1, 100000);
@@ -73,6 +91,7 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
     for (char& c : slug)
       if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     row.eval.out = (out / (folder + slug)).string();
+    row.eval.agent = resolve_trained_agent(row.eval.agent, experiment.training, file.string());
     experiment.rows.push_back(row);
   }
   in.reject_unknown_keys();
@@ -93,6 +112,47 @@ std::optional<nlohmann::json> finished_summary(const EvalOptions& eval) {
   }
 }
 
+// A Fig. 16 row: the motion-pattern study of the row's agent on the row's split.
+nlohmann::json run_motion_row(const ExperimentRow& row, bool quick) {
+  MotionStudyOptions m;
+  m.agent = row.eval.agent;
+  m.targets = row.eval.split;
+  m.actuator = row.eval.actuator;
+  m.scene = row.eval.scene;
+  m.out = row.eval.out;
+  m.quick = quick;
+  return motion_summary_json(run_motion_study(m), m);
+}
+
+// Table 5's per-target rows: each evaluation's AEL and AER per target (paper figures from the file).
+void write_per_target(std::ostringstream& md, const ExperimentRow& row, const nlohmann::json& summary,
+                      const nlohmann::json& paper_per_target) {
+  md << "\n### " << row.label << " per target\n\n| target | episodes | AEL | AER | paper AEL | paper AER |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const auto& [target, a] : summary.at("per_target").items()) {
+    const nlohmann::json paper = paper_per_target.value(row.label, nlohmann::json::object()).value(target, nlohmann::json());
+    md << "| " << target << " | " << a.at("episodes").get<int>() << " | " << markdown_number(a.at("ael")) << " | "
+       << markdown_number(a.at("aer")) << " | " << (paper.is_array() ? markdown_number(paper[0]) : "-") << " | "
+       << (paper.is_array() ? markdown_number(paper[1]) : "-") << " |\n";
+  }
+}
+
+// Fig. 16 rows: agreement of the chosen actions with each motion pattern.
+void write_motion_rows(std::ostringstream& md, const Experiment& experiment, const std::vector<nlohmann::json>& summaries) {
+  md << "| row | agent | left | right | up | down | forward | backward | overall |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    if (experiment.rows[i].study != "motion") continue;
+    const nlohmann::json& s = summaries[i];
+    md << "| " << experiment.rows[i].label << " | " << s.at("agent_name").get<std::string>();
+    for (const char* pattern : {"left", "right", "up", "down", "forward", "backward"})
+      md << " | " << markdown_number(s.at("agreement_per_pattern").at(pattern));
+    md << " | " << markdown_number(s.at("agreement")) << " |\n";
+  }
+  md << "\nAgreement: share of the chosen actions whose translation has a positive component along the "
+        "target's motion relative to the (held) chaser; action 0 never agrees. Each row's folder holds "
+        "motion_actions.csv, motion_agreement.csv and the figures actions_by_pattern.png, agreement.png.\n";
+}
+
 void write_experiment_report(const ExperimentOptions& o, const Experiment& experiment,
                              const std::vector<nlohmann::json>& summaries, const std::filesystem::path& out) {
   const SceneSpec base = load_scene(experiment.rows.front().eval.scene);
@@ -102,27 +162,39 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
      << (o.max_repeats > 0 ? " --max-repeats " + std::to_string(o.max_repeats) : "") << "`\n"
      << "- Protocol: one-shot, " << experiment.rows.front().eval.split
      << " split, fixed seeds; repeats per target as in the episodes column (targets x repeats).\n"
-     << "- Reward: " << reward_description(base.episode) << ".\n\n"
-     << "| row | actuator | perturbations | episodes | AEL | AER | decisions/s | env steps/s | paper AEL | paper AER |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
-  for (std::size_t i = 0; i < summaries.size(); ++i) {
-    const ExperimentRow& row = experiment.rows[i];
-    const nlohmann::json& s = summaries[i];
-    const nlohmann::json& a = s.at("overall");
-    const std::string perturbations = s.at("perturbations");
-    const std::optional<PaperFigure> paper = perturbations == "none" ? paper_table2(row.eval.agent, row.eval.actuator)
-                                                                     : paper_table3(perturbations);
-    md << "| " << row.label << " | " << row.eval.actuator << " | " << perturbations << " | "
-       << a.at("episodes").get<int>() << " | " << markdown_number(a.at("ael")) << " | "
-       << markdown_number(a.at("aer")) << " | " << markdown_number(a.at("decisions_per_s"), 0) << " | "
-       << markdown_number(a.at("env_steps_per_s"), 0) << " | " << (paper ? markdown_number(paper->ael) : "-")
-       << " | " << (paper ? markdown_number(paper->aer) : "-") << " |\n";
+     << "- Reward: " << reward_description(base.episode) << ".\n\n";
+  const bool motion_only = std::all_of(experiment.rows.begin(), experiment.rows.end(),
+                                       [](const ExperimentRow& r) { return r.study == "motion"; });
+  if (motion_only) {
+    write_motion_rows(md, experiment, summaries);
+  } else {
+    md << "| row | actuator | perturbations | episodes | AEL | AER | decisions/s | env steps/s | paper AEL | paper AER |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < summaries.size(); ++i) {
+      const ExperimentRow& row = experiment.rows[i];
+      if (row.study == "motion") continue;
+      const nlohmann::json& s = summaries[i];
+      const nlohmann::json& a = s.at("overall");
+      const std::string perturbations = s.at("perturbations");
+      const std::optional<PaperFigure> paper = row.paper                  ? row.paper
+                                               : perturbations == "none" ? paper_table2(row.eval.agent, row.eval.actuator)
+                                                                          : paper_table3(perturbations);
+      md << "| " << row.label << " | " << row.eval.actuator << " | " << perturbations << " | "
+         << a.at("episodes").get<int>() << " | " << markdown_number(a.at("ael")) << " | "
+         << markdown_number(a.at("aer")) << " | " << markdown_number(a.at("decisions_per_s"), 0) << " | "
+         << markdown_number(a.at("env_steps_per_s"), 0) << " | " << (paper ? markdown_number(paper->ael) : "-")
+         << " | " << (paper ? markdown_number(paper->aer) : "-") << " |\n";
+    }
+    for (std::size_t i = 0; experiment.per_target && i < summaries.size(); ++i)
+      if (experiment.rows[i].study.empty())
+        write_per_target(md, experiment.rows[i], summaries[i], experiment.paper_per_target);
+    md << "\nPaper references: Table 2 rows for Random and PBVS (KCF); PBVS rows of other trackers and all "
+          "Table 3 rows are set beside the paper's PBVS (SiamRPN) figures, the nearest it publishes; rows of "
+          "trained agents carry the figures their experiment file gives. The paper's PBVS AER values exceed "
+          "AEL x 1, which its stated reward cannot give: compare orderings. The oracle reads the true p_C_T and "
+          "is an upper bound, not a baseline.\n\nEach row's folder holds its results.csv, summary.json, "
+          "report.md and figures.\n";
   }
-  md << "\nPaper references: Table 2 rows for Random and PBVS (KCF); PBVS rows of other trackers and all "
-        "Table 3 rows are set beside the paper's PBVS (SiamRPN) figures, the nearest it publishes. The paper's "
-        "PBVS AER values exceed AEL x 1, which its stated reward cannot give: compare orderings. The oracle "
-        "reads the true p_C_T and is an upper bound, not a baseline.\n\nEach row's folder holds its "
-        "results.csv, summary.json, report.md and figures.\n";
   write_file_atomically(out / "report.md", md.str());
   write_file_atomically(out / "summary.json", nlohmann::json{{"experiment", o.name}, {"quick", o.quick},
                                                              {"rows", summaries}}.dump(2) + "\n");
@@ -149,6 +221,7 @@ int experiment_command(const ExperimentOptions& o) {
   std::filesystem::create_directories(out);
   install_interrupt_handler();
   std::vector<nlohmann::json> summaries;
+  if (!run_training_jobs(experiment.training)) return 130;
   for (std::size_t i = 0; i < experiment.rows.size() && !interrupted(); ++i) {
     const ExperimentRow& row = experiment.rows[i];
     std::fprintf(stderr, "[%zu/%zu] %s, %s, %s\n", i + 1, experiment.rows.size(), row.label.c_str(),
@@ -156,6 +229,10 @@ int experiment_command(const ExperimentOptions& o) {
     if (auto done = o.fresh ? std::nullopt : finished_summary(row.eval)) {
       std::fprintf(stderr, "  reusing %s\n", row.eval.out.c_str());
       summaries.push_back(*done);
+      continue;
+    }
+    if (row.study == "motion") {
+      summaries.push_back(run_motion_row(row, o.quick));
       continue;
     }
     const EvalResult result = run_evaluation(row.eval);

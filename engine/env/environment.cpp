@@ -244,14 +244,19 @@ void Environment::observe(bool first_frame) {
 }
 
 const CameraImages& Environment::render_observer() {
-  Compiled& k = *compiled_;
   const BodyState chaser = world_->chaser_state();
   const BodyState& target = result_.info.targets.at(0);
   // Over the chaser's shoulder, far enough back to frame both bodies.
   const Eigen::Vector3d focus = (chaser.p_I_m + target.p_I_m) / 2;
   const double separation = (target.p_I_m - chaser.p_I_m).norm();
   const Eigen::Vector3d eye = chaser.p_I_m + Eigen::Vector3d(-0.55, -0.45, -0.7).normalized() * std::max(6.0, 0.9 * separation + 4.0);
-  const Eigen::Isometry3d T_O_I = look_at(eye, focus).inverse();
+  return render_observer(look_at(eye, focus));
+}
+
+const CameraImages& Environment::render_observer(const Eigen::Isometry3d& T_I_O) {
+  Compiled& k = *compiled_;
+  const BodyState chaser = world_->chaser_state();
+  const Eigen::Isometry3d T_O_I = T_I_O.inverse();
   k.draw_items.clear();
   if (k.chaser_mesh) k.draw_items.push_back({k.chaser_mesh, T_O_I * pose(chaser), kChaserId});
   for (std::size_t i = 0; i < world_->target_count(); ++i)

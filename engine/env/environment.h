@@ -26,6 +26,9 @@ class Environment {
 
   // Third-person view of chaser and targets for videos and the studio.
   const CameraImages& render_observer();
+  // The same view from a caller-chosen observer pose O in I (OpenCV axes: x right, y down,
+  // z forward), e.g. the studio's orbit camera. Uses observer_intrinsics().
+  const CameraImages& render_observer(const Eigen::Isometry3d& T_I_O);
 
   const SceneSpec& scene() const { return scene_; }
   const Intrinsics& intrinsics() const { return intrinsics_; }

@@ -12,10 +12,10 @@ constexpr const char* kValidSpecs[] = {"idle",      "random",     "script:FILE",
                                        "pbvs:csrt", "pbvs:mosse", "pbvs:mil",    "oracle"};
 
 TEST(Registry, MakesEveryListedAgent) {
-  const std::pair<std::string, std::string> specs[] = {
-      {"idle", "idle"},           {"random", "random"},         {"manual", "manual"},
-      {"pbvs:kcf", "pbvs-kcf"},   {"pbvs:csrt", "pbvs-csrt"},   {"pbvs:mosse", "pbvs-mosse"},
-      {"pbvs:mil", "pbvs-mil"},   {"oracle", "oracle (upper bound)"}};
+  const std::pair<std::string, std::string> specs[] = {{"idle", "idle"},           {"random", "random"},
+                                                       {"manual", "manual"},       {"pbvs:kcf", "pbvs-kcf"},
+                                                       {"pbvs:csrt", "pbvs-csrt"}, {"pbvs:mosse", "pbvs-mosse"},
+                                                       {"pbvs:mil", "pbvs-mil"},   {"oracle", "oracle (upper bound)"}};
   for (const auto& [spec, name] : specs) {
     const std::unique_ptr<Agent> agent = make_agent(spec);
     ASSERT_TRUE(agent) << spec;
@@ -43,7 +43,8 @@ TEST(Registry, UnknownSpecIsAnInputErrorListingTheValidOnes) {
     } catch (const InputError& e) {
       const std::string message = e.what();
       EXPECT_EQ(e.field(), "--agent");
-      for (const char* valid : kValidSpecs) EXPECT_NE(message.find(valid), std::string::npos) << valid << " missing from: " << message;
+      for (const char* valid : kValidSpecs)
+        EXPECT_NE(message.find(valid), std::string::npos) << valid << " missing from: " << message;
     }
   }
 }

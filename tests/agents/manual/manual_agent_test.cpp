@@ -42,10 +42,9 @@ TEST(ManualAgent, HeldKeyRepeatsItsActionEveryStepUntilReleased) {
 
 TEST(ManualAgent, KeysMapToTheDocumentedDirections) {
   const std::pair<ManualKey, Eigen::Vector3d> expected[] = {
-      {ManualKey::W, {0, 0, 1}},  {ManualKey::S, {0, 0, -1}}, {ManualKey::D, {1, 0, 0}},
-      {ManualKey::A, {-1, 0, 0}}, {ManualKey::F, {0, 1, 0}},  {ManualKey::R, {0, -1, 0}},
-      {ManualKey::C, {1, 1, 0}},  {ManualKey::Z, {-1, 1, 0}}, {ManualKey::E, {1, -1, 0}},
-      {ManualKey::Q, {-1, -1, 0}}};
+      {ManualKey::W, {0, 0, 1}},  {ManualKey::S, {0, 0, -1}}, {ManualKey::D, {1, 0, 0}}, {ManualKey::A, {-1, 0, 0}},
+      {ManualKey::F, {0, 1, 0}},  {ManualKey::R, {0, -1, 0}}, {ManualKey::C, {1, 1, 0}}, {ManualKey::Z, {-1, 1, 0}},
+      {ManualKey::E, {1, -1, 0}}, {ManualKey::Q, {-1, -1, 0}}};
   std::set<int> actions;
   for (const auto& [key, direction] : expected) {
     const int action = action_for_key(key);

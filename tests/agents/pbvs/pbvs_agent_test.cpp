@@ -13,12 +13,12 @@ namespace {
 
 // How a PBVS agent did over a run.
 struct TrackingRecord {
-  int steps = 0;                  // steps run
-  int tracked_steps = 0;          // steps with tracker_ok and an estimate
-  double worst_vs_ideal_m = 0;    // m, largest |estimate - Eq. 11 on the true mask's box|
-  double worst_lateral_m = 0;     // m, largest |x, y of estimate - true p_C_T|
-  double worst_vs_truth_m = 0;    // m, largest |estimate - true p_C_T|
-  double act_seconds = 0;         // s, wall time spent inside the agent's act()
+  int steps = 0;                // steps run
+  int tracked_steps = 0;        // steps with tracker_ok and an estimate
+  double worst_vs_ideal_m = 0;  // m, largest |estimate - Eq. 11 on the true mask's box|
+  double worst_lateral_m = 0;   // m, largest |x, y of estimate - true p_C_T|
+  double worst_vs_truth_m = 0;  // m, largest |estimate - true p_C_T|
+  double act_seconds = 0;       // s, wall time spent inside the agent's act()
 };
 
 // Wraps the agent under test for the harness: the wrapper takes the ground truth (the wrapped
@@ -159,8 +159,8 @@ TEST(PbvsAgent, HoldsWithoutReinitialisingOnceTheTrackerFails) {
 
 TEST(PbvsAgent, KcfDecisionRateOn256x256) {
   // act() alone over 300 steps, printed for the benchmark table and asserted only loosely.
-  const SceneSpec scene = testing::library_available() ? testing::library_scene("satellite_01", kStart_m)
-                                                       : testing::box_scene(kStart_m);
+  const SceneSpec scene =
+      testing::library_available() ? testing::library_scene("satellite_01", kStart_m) : testing::box_scene(kStart_m);
   PbvsAgent agent(TrackerKind::Kcf);
   const TrackingRecord r = track(slow_motion(scene), agent, 300);
   RecordProperty("decisions_per_second", std::to_string(r.steps / r.act_seconds));

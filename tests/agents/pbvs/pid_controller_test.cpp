@@ -41,8 +41,8 @@ TEST(PidController, IntegralIsClampedAgainstWindup) {
 
 TEST(PidController, DerivativeFollowsTheErrorRateAndStartsAtZero) {
   PidController pid(gains(0, 0, 100));
-  EXPECT_DOUBLE_EQ(pid.update({0, 0, 1}, 0.1).z(), 0);         // no previous error yet
-  EXPECT_NEAR(pid.update({0, 0, 1.02}, 0.1).z(), 20, 1e-9);    // 0.2 m/s * 100
+  EXPECT_DOUBLE_EQ(pid.update({0, 0, 1}, 0.1).z(), 0);       // no previous error yet
+  EXPECT_NEAR(pid.update({0, 0, 1.02}, 0.1).z(), 20, 1e-9);  // 0.2 m/s * 100
   pid.reset();
   EXPECT_DOUBLE_EQ(pid.update({0, 0, 5}, 0.1).z(), 0);
 }

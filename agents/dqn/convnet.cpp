@@ -1,0 +1,42 @@
+#include "agents/dqn/convnet.h"
+
+namespace avt {
+
+namespace {
+// Widths chosen for CPU cost (agents/dqn/README.md, "Network size").
+constexpr int kMergeChannels = 8;
+constexpr int kConv1Channels = 16;
+constexpr int kConv2Channels = 32;
+constexpr int kConv3Channels = 32;
+constexpr int kFc1Units = 256;
+constexpr int kFc2Units = 128;
+// Each conv-pool stage halves the side twice (stride-2 conv) or once (stride-1 conv).
+constexpr int kTotalDownsampling = 16;
+}  // namespace
+
+ConvNetImpl::ConvNetImpl(const NetworkSpec& spec) {
+  using torch::nn::Conv2dOptions;
+  merge = register_module("merge", torch::nn::Conv2d(Conv2dOptions(spec.input_channels(), kMergeChannels, 1)));
+  conv1 = register_module("conv1", torch::nn::Conv2d(Conv2dOptions(kMergeChannels, kConv1Channels, 4).stride(2).padding(1)));
+  conv2 = register_module("conv2", torch::nn::Conv2d(Conv2dOptions(kConv1Channels, kConv2Channels, 3).padding(1)));
+  conv3 = register_module("conv3", torch::nn::Conv2d(Conv2dOptions(kConv2Channels, kConv3Channels, 3).padding(1)));
+  const int side = spec.resolution_px / kTotalDownsampling;
+  fc1 = register_module("fc1", torch::nn::Linear(kConv3Channels * side * side, kFc1Units));
+  fc2 = register_module("fc2", torch::nn::Linear(kFc1Units, kFc2Units));
+  head = register_module("head", torch::nn::Linear(kFc2Units, spec.actions));
+  dropout = register_module("dropout", torch::nn::Dropout(spec.dropout));
+}
+
+torch::Tensor ConvNetImpl::forward(torch::Tensor x) {
+  // Merge channels per pixel, then conv -> ReLU -> max-pool three times.
+  x = torch::relu(merge(x));
+  x = torch::max_pool2d(torch::relu(conv1(x)), 2);
+  x = torch::max_pool2d(torch::relu(conv2(x)), 2);
+  x = torch::max_pool2d(torch::relu(conv3(x)), 2);
+  // Two hidden FC layers (dropout after the first) and the action values.
+  x = dropout(torch::relu(fc1(x.flatten(1))));
+  x = torch::relu(fc2(x));
+  return head(x);
+}
+
+}  // namespace avt

@@ -1,0 +1,34 @@
+#pragma once
+// DRLAVT at run time (paper §IV): the last k camera frames through a trained Q-network, and
+// the greedy action. Loads any file avt train writes (model file or training checkpoint).
+#include <filesystem>
+#include <memory>
+
+#include "agents/agent.h"
+#include "agents/dqn/frame_encoder.h"
+#include "agents/dqn/frame_history.h"
+#include "agents/dqn/q_model.h"
+
+namespace avt {
+
+class DqnAgent : public Agent {
+ public:
+  // Loads now, so a bad file is an InputError before any episode starts.
+  explicit DqnAgent(const std::filesystem::path& model_file);
+  std::string name() const override;  // "dqn-convnet-rgbd", ...
+  void reset(const AgentContext& context) override;
+  // Greedy on Q; the 11 values go to telemetry().q_values.
+  ChaserCommand act(const Observation& observation) override;
+
+  const QModel& model() const { return *model_; }
+
+ private:
+  std::unique_ptr<QModel> model_;
+  FrameEncoder encoder_;
+  FrameHistory history_;
+  Frame frame_;
+  ChaserSpec chaser_;
+  bool fresh_episode_ = true;  // the next frame starts the history
+};
+
+}  // namespace avt

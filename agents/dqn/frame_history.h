@@ -1,0 +1,29 @@
+#pragma once
+// The last k frames as one network state (oldest first). After reset the first frame fills
+// every slot, exactly as the replay buffer pads states at an episode's start.
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "agents/dqn/frame_encoder.h"
+
+namespace avt {
+
+class FrameHistory {
+ public:
+  explicit FrameHistory(const NetworkSpec& spec) : spec_(spec) {}
+  // Starts an episode: every slot holds `first`.
+  void reset(const Frame& first);
+  void push(const Frame& frame);
+  // spec.state_bytes() bytes: k frames of planar uint8, oldest first.
+  const std::vector<std::uint8_t>& state() const { return state_; }
+
+ private:
+  void rebuild();
+
+  NetworkSpec spec_;
+  std::deque<Frame> frames_;
+  std::vector<std::uint8_t> state_;
+};
+
+}  // namespace avt

@@ -1,0 +1,67 @@
+#include "agents/dqn/network_spec.h"
+
+#include <nlohmann/json.hpp>
+
+#include "engine/io/input_error.h"
+
+namespace avt {
+
+const char* to_string(QNetKind kind) {
+  switch (kind) {
+    case QNetKind::ConvNet: return "convnet";
+    case QNetKind::ResNet18: return "resnet18";
+    case QNetKind::ResNet34: return "resnet34";
+    case QNetKind::ResNet50: return "resnet50";
+  }
+  return "?";
+}
+
+const char* to_string(QInput input) { return input == QInput::Rgbd ? "rgbd" : "color"; }
+
+QNetKind parse_net_kind(const std::string& name, const std::string& field) {
+  for (QNetKind kind : {QNetKind::ConvNet, QNetKind::ResNet18, QNetKind::ResNet34, QNetKind::ResNet50})
+    if (name == to_string(kind)) return kind;
+  throw InputError("command line", field, "must be convnet, resnet18, resnet34 or resnet50 (got \"" + name + "\")");
+}
+
+QInput parse_input(const std::string& name, const std::string& field) {
+  if (name == "rgbd") return QInput::Rgbd;
+  if (name == "color") return QInput::Color;
+  throw InputError("command line", field, "must be color or rgbd (got \"" + name + "\")");
+}
+
+int default_resolution_px(QNetKind) { return 64; }
+
+nlohmann::json to_json(const NetworkSpec& s) {
+  return {{"net", to_string(s.net)},         {"input", to_string(s.input)},
+          {"history", s.history},            {"resolution_px", s.resolution_px},
+          {"depth_far_m", s.depth_far_m},    {"dropout", s.dropout},
+          {"actions", s.actions}};
+}
+
+NetworkSpec network_spec_from_json(const nlohmann::json& j, const std::string& file) {
+  NetworkSpec s;
+  try {
+    s.net = parse_net_kind(j.at("net").get<std::string>(), "network.net");
+    s.input = parse_input(j.at("input").get<std::string>(), "network.input");
+    s.history = j.at("history").get<int>();
+    s.resolution_px = j.at("resolution_px").get<int>();
+    s.depth_far_m = j.at("depth_far_m").get<double>();
+    s.dropout = j.at("dropout").get<double>();
+    s.actions = j.at("actions").get<int>();
+  } catch (const InputError& e) {
+    throw InputError(file, e.field(), "unknown value in the checkpoint header");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, "network", std::string("malformed network description: ") + e.what());
+  }
+  // The ranges the networks are built for; a header outside them is not one of ours.
+  if (s.history < 1 || s.history > 16) throw InputError(file, "network.history", "must be in [1, 16]");
+  if (s.resolution_px < 32 || s.resolution_px > 256)
+    throw InputError(file, "network.resolution_px", "must be in [32, 256]");
+  if (!(s.depth_far_m > 0)) throw InputError(file, "network.depth_far_m", "must be > 0");
+  if (s.dropout < 0 || s.dropout >= 1) throw InputError(file, "network.dropout", "must be in [0, 1)");
+  if (s.actions != 11) throw InputError(file, "network.actions", "must be 11 (the discrete action set)");
+  return s;
+}
+
+}  // namespace avt

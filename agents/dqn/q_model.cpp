@@ -1,0 +1,68 @@
+#include "agents/dqn/q_model.h"
+
+#include <nlohmann/json.hpp>
+
+#include "agents/dqn/checkpoint_file.h"
+#include "agents/dqn/q_network.h"
+#include "agents/dqn/torch_runtime.h"
+#include "engine/io/input_error.h"
+
+namespace avt {
+
+struct QModel::Impl {
+  NetworkSpec spec;
+  QNetworkPtr network;
+};
+
+QModel::QModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+QModel::QModel(const NetworkSpec& spec, std::uint64_t seed) : impl_(std::make_unique<Impl>()) {
+  ensure_torch_runtime();
+  torch::manual_seed(seed);
+  impl_->spec = spec;
+  impl_->network = make_q_network(spec);
+  impl_->network->eval();
+}
+
+QModel::~QModel() = default;
+
+std::unique_ptr<QModel> QModel::load(const std::filesystem::path& path) {
+  ensure_torch_runtime();
+  const CheckpointFile file = read_checkpoint_file(path);
+  auto impl = std::make_unique<Impl>();
+  impl->spec = network_spec_from_json(file.header.at("network"), path.string());
+  impl->network = make_q_network(impl->spec);
+  load_network(impl->network, checkpoint_section(file, "online", path), path.string(), "online");
+  impl->network->eval();
+  return std::unique_ptr<QModel>(new QModel(std::move(impl)));
+}
+
+const NetworkSpec& QModel::spec() const { return impl_->spec; }
+
+long QModel::parameter_count() const {
+  long count = 0;
+  for (const torch::Tensor& p : impl_->network->parameters()) count += p.numel();
+  return count;
+}
+
+std::vector<float> QModel::q_values(const std::uint8_t* states, int n) const {
+  torch::InferenceMode inference;
+  const torch::Tensor q = impl_->network->forward(states_to_tensor(states, n, impl_->spec)).contiguous();
+  return std::vector<float>(q.data_ptr<float>(), q.data_ptr<float>() + q.numel());
+}
+
+void QModel::save(const std::filesystem::path& path, const nlohmann::json& info) const {
+  CheckpointFile file;
+  file.header = {{"kind", "model"}, {"network", to_json(impl_->spec)}, {"info", info}};
+  file.sections["online"] = serialize_network(impl_->network);
+  write_checkpoint_file(path, file);
+}
+
+int greedy_action(const float* q, int actions) {
+  int best = 0;
+  for (int a = 1; a < actions; ++a)
+    if (q[a] > q[best]) best = a;
+  return best;
+}
+
+}  // namespace avt

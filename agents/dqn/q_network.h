@@ -1,0 +1,36 @@
+#pragma once
+// The torch side of the Q-networks. This header pulls in LibTorch: include it only from
+// agents/dqn/*.cpp and tests, never from a header the rest of the project sees.
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "agents/dqn/network_spec.h"
+
+namespace avt {
+
+// A Q-network: a batch of states (B x C x H x W, floats in [0, 1]) -> Q-values (B x 11).
+struct QNetworkImpl : torch::nn::Module {
+  virtual torch::Tensor forward(torch::Tensor states) = 0;
+};
+using QNetworkPtr = std::shared_ptr<QNetworkImpl>;
+
+// Builds the network `spec` describes, freshly initialised.
+QNetworkPtr make_q_network(const NetworkSpec& spec);
+
+// uint8 states as stored (n x spec.state_bytes(), planar frames oldest first) -> n x C x H x W floats / 255.
+torch::Tensor states_to_tensor(const std::uint8_t* states, int n, const NetworkSpec& spec);
+
+// The network's weights as bytes (torch's archive format), and back. Loading checks every
+// parameter and buffer against the network `spec` describes, so a checkpoint of another
+// shape is an InputError naming `file` and the first mismatching tensor, never a crash.
+std::string serialize_network(const QNetworkPtr& network);
+void load_network(const QNetworkPtr& network, const std::string& bytes, const std::string& file,
+                  const std::string& section);
+
+// Copies every parameter and buffer (the target-network update).
+void copy_network(const QNetworkPtr& from, const QNetworkPtr& to);
+
+}  // namespace avt

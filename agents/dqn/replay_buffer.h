@@ -1,0 +1,68 @@
+#pragma once
+// Experience replay that stores every camera frame once (uint8, planar), not every stacked
+// copy: a transition is (frames j-k+1..j, action, reward, terminal, frames j-k+2..j+1) and the
+// stacks are assembled at sampling time. At an episode's start a stack repeats the episode's
+// first frame, as FrameHistory does when acting, so training and acting see the same states.
+#include <cstddef>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "agents/dqn/frame_encoder.h"
+#include "agents/dqn/network_spec.h"
+
+namespace avt {
+
+// A sampled minibatch, laid out as the networks take it.
+struct ReplayBatch {
+  int size = 0;                            // transitions
+  std::vector<std::uint8_t> states;        // size x spec.state_bytes()
+  std::vector<std::uint8_t> next_states;   // size x spec.state_bytes()
+  std::vector<std::int64_t> actions;       // size, 0..10
+  std::vector<float> rewards;              // size
+  std::vector<float> terminal;             // size, 1 when the episode was terminated there (no bootstrap)
+};
+
+class ReplayBuffer {
+ public:
+  // `capacity` frames; an episode of L steps takes L + 1 (its final frame too).
+  ReplayBuffer(const NetworkSpec& spec, std::size_t capacity);
+
+  // The first observation of an episode.
+  void begin_episode(const Frame& first);
+  // The step taken from the last frame: its action and reward, whether it terminated the
+  // episode (a truncation is not terminal: its next state is bootstrapped), and the next frame.
+  void add_step(int action, float reward, bool terminated, const Frame& next);
+
+  // Transitions that can be sampled now.
+  std::size_t size() const { return transitions_; }
+  std::size_t capacity() const { return capacity_; }
+  // Bytes held: frames plus per-frame bookkeeping.
+  std::size_t memory_bytes() const;
+  // Uniform over the stored transitions (with replacement). Requires size() > 0.
+  void sample(int batch, std::mt19937_64& rng, ReplayBatch& out) const;
+
+ private:
+  // Per stored frame: where it sits in its episode and the step taken from it.
+  struct Slot {
+    std::int32_t episode_step = 0;  // steps since the episode's first frame
+    std::int8_t action = -1;        // action taken from this frame (-1: none yet / final frame)
+    std::uint8_t terminated = 0;    // 1 when that action ended the episode by termination
+    float reward = 0;               // reward of that action
+  };
+  void push_frame(const Frame& frame, std::int32_t episode_step);
+  bool sampleable(std::uint64_t id) const;
+  // Copies the k-frame stack ending at frame `id` into `out`.
+  void copy_stack(std::uint64_t id, std::uint8_t* out) const;
+  std::uint64_t oldest_id() const { return written_ > capacity_ ? written_ - capacity_ : 0; }
+
+  NetworkSpec spec_;
+  std::size_t capacity_;
+  std::size_t frame_bytes_;
+  std::vector<std::uint8_t> frames_;  // capacity x frame_bytes, ring
+  std::vector<Slot> slots_;           // capacity, ring (same index as frames_)
+  std::uint64_t written_ = 0;         // frames pushed since construction (ids 0..written_-1)
+  std::size_t transitions_ = 0;       // slots holding a recorded step
+};
+
+}  // namespace avt

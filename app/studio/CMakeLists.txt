@@ -1,0 +1,66 @@
+# avt_studio: the Dear ImGui studio (docs/studio.md). The only library that links GLFW and
+# ImGui; its UI draws through GL entry points looked up at run time (gl/ui_gl.h), never
+# through the gl* symbols libOSMesa exports for the engine.
+find_package(glfw3 REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_library(avt_studio
+  rate_meter.cpp
+  world_textures.cpp
+  studio_app.cpp
+  studio_command.cpp
+  gl/ui_gl.cpp
+  gl/ui_gl_name.cpp
+  gl/ui_texture.cpp
+  gl/imgui_renderer.cpp
+  gl/frame_readback.cpp
+  platform/key_names.cpp
+  platform/window_platform.cpp
+  platform/offscreen_platform.cpp
+  input/keyboard_shortcuts.cpp
+  model/orbit_camera.cpp
+  model/scene_edits.cpp
+  model/agent_choices.cpp
+  model/ui_model.cpp
+  sim/session_stats.cpp
+  sim/episode_history.cpp
+  sim/step_pacer.cpp
+  sim/depth_colormap.cpp
+  sim/sim_session.cpp
+  sim/sim_thread.cpp
+  sim/thread_priority.cpp
+  sim/thumbnail_worker.cpp
+  widgets/widget_registry.cpp
+  widgets/named_widgets.cpp
+  widgets/flow_layout.cpp
+  panels/layout.cpp
+  panels/panel_window.cpp
+  panels/view_projector.cpp
+  panels/edit_fields.cpp
+  panels/controls_panel.cpp
+  panels/status_bar.cpp
+  panels/camera_panel.cpp
+  panels/observer_panel.cpp
+  panels/plots_panel.cpp
+  panels/teleop_panel.cpp
+  panels/agent_panel.cpp
+  panels/recording_panel.cpp
+  panels/help_overlay.cpp
+  panels/target_editor.cpp
+  panels/scene_params_editor.cpp
+  panels/library_browser.cpp
+  panels/editor_panel.cpp
+  script/ui_script.cpp
+  script/script_player.cpp
+  recording/window_recorder.cpp
+  recording/status_file.cpp
+)
+target_include_directories(avt_studio PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_options(avt_studio PRIVATE ${AVT_WARNINGS})
+# OSMesa: the offscreen UI context (platform/offscreen_platform.cpp) and the engine's renderer
+# for thumbnails; GLFW: the window. Neither libGL nor libOpenGL is linked: a window's GL comes
+# from glfwGetProcAddress at run time.
+target_link_libraries(avt_studio
+  PUBLIC avt_cli PkgConfig::IMGUI
+  PRIVATE glfw PkgConfig::OSMESA Threads::Threads)

@@ -1,0 +1,119 @@
+#include "app/studio/panels/editor_panel.h"
+
+#include <imgui_stdlib.h>
+
+#include <random>
+
+#include "app/studio/model/scene_edits.h"
+#include "app/studio/panels/edit_fields.h"
+#include "app/studio/panels/panel_window.h"
+#include "app/studio/panels/scene_params_editor.h"
+#include "app/studio/panels/target_editor.h"
+#include "app/studio/widgets/named_widgets.h"
+
+namespace avt {
+
+namespace {
+const ImVec4 kErrorColour(1.0f, 0.4f, 0.35f, 1);
+const ImVec4 kPendingColour(1.0f, 0.8f, 0.3f, 1);
+
+// A collapsible section with its own ID scope (sections share labels such as "mass kg");
+// true when `edit` changed something.
+template <typename Edit>
+bool section(const char* title, ImGuiTreeNodeFlags flags, Edit&& edit) {
+  if (!ImGui::CollapsingHeader(title, flags)) return false;
+  ImGui::PushID(title);
+  const bool changed = edit();
+  ImGui::PopID();
+  return changed;
+}
+}  // namespace
+
+void EditorPanel::draw(const PanelContext& ctx, const PanelRect& rect) {
+  PanelWindow window("Scene editor", rect);
+  if (!window.visible()) return;
+  const UiModel& m = ctx.model;
+  if (!scene_path_set_) {
+    scene_path_ = m.draft().source_file.string();
+    scene_path_set_ = true;
+  }
+  draw_file(ctx);
+
+  // The engine's verdict on the edits, and whether a reset is needed to apply them.
+  if (!m.draft_refusal().empty())
+    ImGui::TextColored(kErrorColour, "%s", m.draft_refusal().c_str());
+  else if (m.draft_pending())
+    ImGui::TextColored(kPendingColour, "edited: Reset (Backspace) applies the changes");
+
+  // Every section edits one copy; any change is emitted once, whole.
+  SceneSpec scene = m.draft();
+  bool changed = draw_targets(ctx, scene);
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
+  // The seed of the random initial state and perturbations; "new" draws one.
+  changed |= section("Seed", ImGuiTreeNodeFlags_DefaultOpen, [&] {
+    bool edited = edit_seed("seed", scene.seed);
+    ImGui::SameLine();
+    if (named_button(ctx.widgets, "editor/new-seed", "new")) {
+      set_seed(scene, std::random_device{}());
+      edited = true;
+    }
+    return edited;
+  });
+  changed |= section("Perturbations", 0, [&] { return edit_perturbations(ctx.widgets, scene.perturbations); });
+  changed |= section("Chaser", 0, [&] { return edit_chaser(scene.chaser); });
+  changed |= section("Camera", 0, [&] { return edit_camera(scene.camera); });
+  changed |= section("Episode", 0, [&] { return edit_episode(scene.episode); });
+  ImGui::PopItemWidth();
+  if (changed) ctx.emit(ui::EditScene{scene});
+}
+
+void EditorPanel::draw_file(const PanelContext& ctx) {
+  SceneSpec scene = ctx.model.draft();
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
+  if (ImGui::InputText("name", &scene.name)) ctx.emit(ui::EditScene{scene});
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+  ImGui::InputTextWithHint("##scene-path", "scene file (JSON)", &scene_path_);
+  ctx.widgets.mark("editor/scene-path");
+  if (named_button(ctx.widgets, "editor/load", "Load") && !scene_path_.empty())
+    ctx.emit(ui::LoadScene{scene_path_});
+  ImGui::SameLine();
+  if (named_button(ctx.widgets, "editor/save", "Save") && !scene_path_.empty())
+    ctx.emit(ui::SaveScene{scene_path_});
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!ctx.model.draft_pending());
+  if (named_button(ctx.widgets, "editor/revert", "Revert edits")) ctx.emit(ui::RevertScene{});
+  ImGui::EndDisabled();
+}
+
+bool EditorPanel::draw_targets(const PanelContext& ctx, SceneSpec& scene) {
+  bool changed = false;
+  if (ImGui::CollapsingHeader("Targets", ImGuiTreeNodeFlags_DefaultOpen)) {
+    // The list; the first target is the tracked one.
+    const int selected = ctx.model.selection();
+    for (int i = 0; i < static_cast<int>(scene.targets.size()); ++i) {
+      const TargetSpec& t = scene.targets[i];
+      const std::string label = std::to_string(i) + ": " + (t.model.empty() ? t.mesh_path : t.model) +
+                                (i == 0 ? "  (tracked)" : "");
+      if (ImGui::Selectable(label.c_str(), i == selected)) ctx.emit(ui::SelectTarget{i});
+      ctx.widgets.mark("editor/target-" + std::to_string(i));
+    }
+    if (named_button(ctx.widgets, "editor/remove", "Remove selected")) {
+      remove_target(scene, selected);
+      changed = true;
+    }
+    const bool library_open = ImGui::TreeNode("Add from the library or a mesh");
+    ctx.widgets.mark("editor/library");
+    if (library_open) {
+      library_.draw(ctx, scene);
+      ImGui::TreePop();
+    }
+  }
+  // The selected target's own fields.
+  const int selected = ctx.model.selection();
+  if (selected < static_cast<int>(scene.targets.size()))
+    changed |= section("Selected target", ImGuiTreeNodeFlags_DefaultOpen,
+                       [&] { return edit_target(ctx.widgets, scene.targets[selected]); });
+  return changed;
+}
+
+}  // namespace avt

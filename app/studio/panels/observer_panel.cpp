@@ -1,0 +1,166 @@
+#include "app/studio/panels/observer_panel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/studio/panels/panel_window.h"
+#include "app/studio/panels/view_projector.h"
+#include "app/studio/widgets/named_widgets.h"
+
+namespace avt {
+
+namespace {
+
+constexpr float kClickTolerancePx = 3;   // px a click may move and still select
+const ImU32 kFrustumColour = IM_COL32(255, 210, 40, 200);
+const ImU32 kChaserPathColour = IM_COL32(90, 170, 255, 220);
+const ImU32 kTargetPathColour = IM_COL32(255, 120, 90, 220);
+const ImU32 kRStarColour = IM_COL32(255, 255, 255, 220);
+const ImU32 kSelectionColour = IM_COL32(80, 230, 110, 255);
+
+// The mask id the engine draws target i with (engine/env/environment.cpp: i + 1).
+int target_index_of_mask_id(int id, int target_count) { return id >= 1 && id <= target_count ? id - 1 : -1; }
+
+// A polyline through points in I.
+void draw_path(ImDrawList& list, const ViewProjector& view, const std::vector<Eigen::Vector3f>& points, ImU32 colour) {
+  for (std::size_t i = 1; i < points.size(); ++i)
+    view.line(list, points[i - 1].cast<double>(), points[i].cast<double>(), colour, 1.5f);
+}
+
+// The chaser camera's view pyramid out to `depth_m`, and its cross-section at r*'s depth.
+void draw_frustum(ImDrawList& list, const ViewProjector& view, const SimSnapshot& s, double depth_m) {
+  const Intrinsics& k = s.camera;
+  const Eigen::Vector3d apex_I = s.T_I_C.translation();
+  const double corners_px[4][2] = {{0, 0}, {double(k.width_px), 0}, {double(k.width_px), double(k.height_px)},
+                                   {0, double(k.height_px)}};
+  Eigen::Vector3d far_I[4], mid_I[4];
+  for (int c = 0; c < 4; ++c) {
+    far_I[c] = s.T_I_C * k.back_project(corners_px[c][0], corners_px[c][1], depth_m);
+    mid_I[c] = s.T_I_C * k.back_project(corners_px[c][0], corners_px[c][1], s.r_star_m.z());
+  }
+  for (int c = 0; c < 4; ++c) {
+    view.line(list, apex_I, far_I[c], kFrustumColour, 1.0f);
+    view.line(list, far_I[c], far_I[(c + 1) % 4], kFrustumColour, 1.0f);
+    view.line(list, mid_I[c], mid_I[(c + 1) % 4], kFrustumColour, 1.5f);
+  }
+}
+
+// I's axes at the origin (x red, y green, z blue; 1 m) and the r* marker.
+void draw_axes_and_r_star(ImDrawList& list, const ViewProjector& view, const SimSnapshot& s) {
+  const Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  view.line(list, o, Eigen::Vector3d::UnitX(), IM_COL32(230, 60, 60, 255), 2);
+  view.line(list, o, Eigen::Vector3d::UnitY(), IM_COL32(60, 200, 60, 255), 2);
+  view.line(list, o, Eigen::Vector3d::UnitZ(), IM_COL32(70, 110, 255, 255), 2);
+  if (const auto p = view.point(s.T_I_C * s.r_star_m)) {
+    list.AddCircle(*p, 7, kRStarColour, 16, 1.5f);
+    list.AddText(ImVec2(p->x + 9, p->y - 7), kRStarColour, "r*");
+  }
+}
+
+}  // namespace
+
+void ObserverPanel::draw(const PanelContext& ctx, const PanelRect& rect) {
+  PanelWindow window("Observer", rect, ImGuiWindowFlags_NoScrollbar);
+  if (!window.visible()) return;
+  const UiModel& m = ctx.model;
+
+  // View toolbar.
+  OrbitCamera orbit = m.orbit();
+  if (named_checkbox(ctx.widgets, "observer/follow", "follow", &orbit.follow)) {
+    orbit.pan_I_m.setZero();
+    ctx.emit(ui::SetOrbit{orbit});
+  }
+  ImGui::SameLine();
+  if (named_button(ctx.widgets, "observer/reset-view", "reset view")) ctx.emit(ui::SetOrbit{OrbitCamera{}});
+  ViewOptions view = m.view();
+  bool changed = false;
+  ImGui::SameLine();
+  changed |= named_checkbox(ctx.widgets, "observer/frustum", "frustum", &view.frustum);
+  ImGui::SameLine();
+  changed |= named_checkbox(ctx.widgets, "observer/paths", "paths", &view.trajectories);
+  ImGui::SameLine();
+  changed |= named_checkbox(ctx.widgets, "observer/axes", "axes, r*", &view.axes);
+  if (changed) ctx.emit(ui::SetView{view});
+
+  // The rendered view, as large as fits, centred.
+  const TextureView& texture = ctx.textures.observer;
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  if (texture.empty()) return;
+  const float scale = std::min(avail.x / texture.width_px, (avail.y - 4) / texture.height_px);
+  const ImVec2 size(texture.width_px * scale, texture.height_px * scale);
+  ImGui::SetCursorPosX(ImGui::GetCursorPosX() + (avail.x - size.x) / 2);
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImGui::Image(texture.id, size);
+  // An invisible button over the image takes the mouse for orbit, pan and pick.
+  ImGui::SetCursorScreenPos(origin);
+  ImGui::InvisibleButton("##observer-view", size,
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  ctx.widgets.mark("observer/view");
+  handle_mouse(ctx, origin, scale);
+  draw_overlays(ctx, origin, scale);
+}
+
+void ObserverPanel::handle_mouse(const PanelContext& ctx, ImVec2 origin, float scale) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const SimSnapshot& s = ctx.snapshot;
+  OrbitCamera orbit = ctx.model.orbit();
+  bool moved = false;
+  if (ImGui::IsItemActivated()) dragged_px_ = 0;
+  if (ImGui::IsItemActive()) {
+    dragged_px_ += std::fabs(io.MouseDelta.x) + std::fabs(io.MouseDelta.y);
+    if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) {
+      // Left: orbit. Right or middle: pan, at the image scale of the focus distance.
+      if (io.MouseDown[ImGuiMouseButton_Left]) {
+        orbit.orbit(io.MouseDelta.x, io.MouseDelta.y);
+      } else {
+        const double metres_per_px = orbit.distance_m / (s.observer.fx * scale);
+        orbit.pan(io.MouseDelta.x, io.MouseDelta.y, metres_per_px);
+      }
+      moved = true;
+    }
+  }
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0) {
+    orbit.zoom(io.MouseWheel);
+    moved = true;
+  }
+  if (moved) ctx.emit(ui::SetOrbit{orbit});
+
+  // A left click that did not drag picks the target under the mouse in the id mask.
+  if (ImGui::IsItemDeactivated() && dragged_px_ < kClickTolerancePx && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+      !s.observer_mask.empty()) {
+    const int u = static_cast<int>((io.MousePos.x - origin.x) / scale);
+    const int v = static_cast<int>((io.MousePos.y - origin.y) / scale);
+    if (u >= 0 && v >= 0 && u < s.observer_mask.cols && v < s.observer_mask.rows) {
+      const int index = target_index_of_mask_id(s.observer_mask.at<std::uint8_t>(v, u), s.target_count);
+      if (index >= 0) ctx.emit(ui::SelectTarget{index});
+    }
+  }
+}
+
+void ObserverPanel::draw_overlays(const PanelContext& ctx, ImVec2 origin, float scale) const {
+  const SimSnapshot& s = ctx.snapshot;
+  const ViewOptions& view = ctx.model.view();
+  ImDrawList& list = *ImGui::GetWindowDrawList();
+  const ViewProjector projector(s.T_I_O, s.observer, origin, scale);
+  list.PushClipRect(ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), true);
+  if (view.axes) draw_axes_and_r_star(list, projector, s);
+  if (view.frustum) draw_frustum(list, projector, s, 2 * s.r_star_m.z());
+  if (view.trajectories) {
+    draw_path(list, projector, s.series.chaser_I_m, kChaserPathColour);
+    draw_path(list, projector, s.series.target_I_m, kTargetPathColour);
+  }
+  // The selected target, labelled at its centre.
+  const int selected = ctx.model.selection();
+  if (selected < static_cast<int>(s.info.targets.size()))
+    if (const auto p = projector.point(s.info.targets[selected].p_I_m)) {
+      char label[32];
+      std::snprintf(label, sizeof label, "target %d", selected);
+      list.AddCircle(*p, 10, kSelectionColour, 20, 2);
+      list.AddText(ImVec2(p->x + 12, p->y - 7), kSelectionColour, label);
+    }
+  list.PopClipRect();
+}
+
+}  // namespace avt

@@ -1,0 +1,22 @@
+#pragma once
+// The observer's 3D view: the engine's render of chaser and targets from the orbit camera,
+// with the chaser camera's view frustum, this episode's paths, r*, and I's axes drawn over it.
+// Left drag orbits, right or middle drag pans, the wheel zooms, a click selects a target.
+#include "app/studio/panels/layout.h"
+#include "app/studio/panels/panel_context.h"
+
+namespace avt {
+
+class ObserverPanel {
+ public:
+  void draw(const PanelContext& ctx, const PanelRect& rect);
+
+ private:
+  // Mouse over the image: orbit, pan, zoom, or pick on a click without drag.
+  void handle_mouse(const PanelContext& ctx, ImVec2 image_origin, float scale);
+  void draw_overlays(const PanelContext& ctx, ImVec2 image_origin, float scale) const;
+
+  float dragged_px_ = 0;  // px moved since the button went down (a click moves < 3 px)
+};
+
+}  // namespace avt

@@ -1,0 +1,41 @@
+#include "app/studio/recording/window_recorder.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "engine/io/atomic_file.h"
+
+namespace avt {
+
+void write_screenshot(const cv::Mat& bgr, const std::filesystem::path& path) {
+  const std::filesystem::path partial = partial_path(path);
+  if (!cv::imwrite(partial.string(), bgr)) throw std::runtime_error("cannot write " + partial.string());
+  std::filesystem::rename(partial, path);
+}
+
+void WindowRecorder::start(const std::filesystem::path& path, cv::Size frame_size, double fps) {
+  // H.264 wants even sizes: drop an odd last row or column.
+  size_ = cv::Size(frame_size.width & ~1, frame_size.height & ~1);
+  writer_ = std::make_unique<VideoWriter>(path, size_, fps);
+}
+
+void WindowRecorder::write(const cv::Mat& bgr) {
+  if (!writer_) return;
+  if (bgr.size() == size_) {
+    writer_->write(bgr);
+    return;
+  }
+  cv::resize(bgr, resized_, size_);
+  writer_->write(resized_);
+}
+
+int WindowRecorder::stop() {
+  if (!writer_) return 0;
+  const int frames = writer_->frames_written();
+  writer_->close();
+  writer_.reset();
+  return frames;
+}
+
+}  // namespace avt

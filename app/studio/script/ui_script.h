@@ -1,0 +1,42 @@
+#pragma once
+// UI scripts for the offscreen mode (and demos in a window): a window size and a list of
+// UI actions replayed frame by frame. Documented in docs/studio.md; example:
+//   {"width_px": 1600, "height_px": 900, "fps": 30,
+//    "actions": [{"wait_frames": 10}, {"click": "controls/play"}, {"key_down": "w"},
+//                {"wait_frames": 20}, {"key_up": "w"}, {"click": "editor/scene-path"},
+//                {"type": "scenes/examples/default.json"}, {"sync": true},
+//                {"screenshot": "studio.png"}]}
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace avt {
+
+struct ScriptAction {
+  enum class Kind { WaitFrames, Sync, Click, Key, KeyDown, KeyUp, Type, Drag, Scroll, Screenshot, Quit };
+  Kind kind = Kind::WaitFrames;
+  int frames = 1;          // frames: to wait, or over which a drag moves
+  std::string widget;      // click, drag, scroll: the widget's script name
+  int key = 0;             // key, key_down, key_up: GLFW key code
+  int button = 0;          // drag: 0 left, 1 right, 2 middle
+  float dx_px = 0;         // drag: px moved right
+  float dy_px = 0;         // drag: px moved down
+  float wheel_steps = 0;   // scroll: wheel steps (positive zooms in)
+  int repeat = 1;          // key: how many taps
+  std::string text;        // type: characters typed into the focused text field
+  std::string file;        // screenshot: PNG name inside the output folder
+  std::string json_path;   // "$.actions[3]", for messages
+};
+
+struct UiScript {
+  std::filesystem::path file;
+  int width_px = 1600;    // px, window size
+  int height_px = 900;    // px
+  double fps = 30;        // frames per second of UI time (offscreen time step and video rate)
+  std::vector<ScriptAction> actions;
+};
+
+// Reads and validates a script; every mistake throws InputError naming the file and field.
+UiScript load_ui_script(const std::filesystem::path& file);
+
+}  // namespace avt

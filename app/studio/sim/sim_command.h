@@ -1,0 +1,63 @@
+#pragma once
+// What the UI asks of the simulation thread. Commands are queued and applied in order
+// between steps; the simulation never waits for the UI to send them.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "agents/manual/manual_agent.h"
+#include "app/studio/model/orbit_camera.h"
+#include "engine/scene/scene_spec.h"
+
+namespace avt::sim {
+
+struct Play {
+  bool playing = false;
+};
+// One control step, when paused.
+struct Step {};
+// A new episode; with `scene`, the environment is rebuilt from it first.
+struct Reset {
+  std::optional<SceneSpec> scene;
+  std::uint64_t seed = 0;
+};
+struct Speed {
+  double factor = 1.0;              // unitless, simulated time per wall time
+  bool as_fast_as_possible = false;
+};
+// Switches the agent live (registry spec: "manual", "pbvs:kcf", "dqn:FILE", ...).
+struct SwitchAgent {
+  std::string spec;
+};
+// Teleoperation, forwarded to the manual agent (ignored by other agents).
+struct TeleopKey {
+  ManualKey key = ManualKey::W;
+  bool down = false;
+};
+struct TeleopButton {
+  int action = 0;  // 0..10, 0 = released
+};
+struct ReleaseTeleop {};
+struct Observer {
+  OrbitCamera orbit;
+};
+// Start (with a path) or stop (without) recording the chaser camera, one frame per step.
+struct CameraVideo {
+  std::optional<std::filesystem::path> path;
+};
+// Writes the current episode's trajectory CSV (app/cli/trajectory_log.h).
+struct ExportTrajectory {
+  std::filesystem::path path;
+};
+
+}  // namespace avt::sim
+
+namespace avt {
+
+using SimCommand = std::variant<sim::Play, sim::Step, sim::Reset, sim::Speed, sim::SwitchAgent, sim::TeleopKey,
+                                sim::TeleopButton, sim::ReleaseTeleop, sim::Observer, sim::CameraVideo,
+                                sim::ExportTrajectory>;
+
+}  // namespace avt

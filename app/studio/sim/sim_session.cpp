@@ -1,0 +1,231 @@
+// The simulation session behind the studio.
+//
+// [SECTION] index
+//   SimSession()       the first world, agent and episode
+//   apply(), on(...)   one handler per command; refused input becomes a message
+//   rebuild()          a new world from an edited scene (the old one back if refused)
+//   step()             agent decides, environment steps, episodes end and restart
+//   fill()             the snapshot for the UI
+#include "app/studio/sim/sim_session.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "agents/registry.h"
+#include "app/studio/sim/depth_colormap.h"
+#include "engine/io/input_error.h"
+
+namespace avt {
+
+namespace {
+constexpr double kCameraVideoFps = 10.0;       // one frame per 0.1 s step: real time, as `avt run`
+constexpr std::size_t kSeriesSamples = 1000;   // samples of each plot series handed to the UI
+}  // namespace
+
+SimSession::SimSession(const SceneSpec& scene, const std::string& agent_spec, std::uint64_t seed)
+    : env_(std::make_unique<Environment>(scene)),
+      agent_(make_agent(agent_spec)),
+      agent_spec_(agent_spec),
+      reset_seed_(seed),
+      pacer_(scene.episode.control_period_s) {
+  start_episode(seed);
+}
+
+SimSession::~SimSession() = default;
+
+void SimSession::apply(const SimCommand& command) {
+  ++commands_applied_;
+  // A refused command leaves the session as it was and says why, in the CLI's words.
+  try {
+    std::visit([this](const auto& c) { on(c); }, command);
+  } catch (const InputError& e) {
+    post(true, std::string("error: ") + e.what());
+  } catch (const std::exception& e) {
+    post(true, std::string("runtime error: ") + e.what());
+  }
+}
+
+void SimSession::on(const sim::Play& c) {
+  playing_ = c.playing;
+  pacer_.restart();
+}
+
+void SimSession::on(const sim::Step&) {
+  // As in MuJoCo's simulate: single steps are for a paused simulation.
+  if (!playing_) step();
+}
+
+void SimSession::on(const sim::Reset& c) {
+  if (c.scene) rebuild(*c.scene);
+  reset_seed_ = c.seed;
+  episodes_since_reset_ = 0;
+  start_episode(c.seed);
+}
+
+void SimSession::on(const sim::Speed& c) {
+  speed_ = c.factor;
+  as_fast_as_possible_ = c.as_fast_as_possible;
+  pacer_.set_speed(c.factor);
+  pacer_.restart();
+}
+
+void SimSession::on(const sim::SwitchAgent& c) {
+  // The new agent joins the running episode as if it had just started.
+  std::unique_ptr<Agent> agent = make_agent(c.spec);
+  agent->reset(make_agent_context(env_->scene(), env_->intrinsics(), seed_));
+  agent_ = std::move(agent);
+  agent_spec_ = c.spec;
+}
+
+void SimSession::on(const sim::TeleopKey& c) {
+  if (ManualAgent* manual = manual_agent()) c.down ? manual->press(c.key) : manual->release(c.key);
+}
+
+void SimSession::on(const sim::TeleopButton& c) {
+  if (ManualAgent* manual = manual_agent()) manual->set_held_action(c.action);
+}
+
+void SimSession::on(const sim::ReleaseTeleop&) {
+  if (ManualAgent* manual = manual_agent()) manual->release_all();
+}
+
+void SimSession::on(const sim::Observer& c) { orbit_ = c.orbit; }
+
+void SimSession::on(const sim::CameraVideo& c) {
+  if (camera_video_) {
+    const int frames = camera_video_->frames_written();
+    camera_video_->close();
+    camera_video_.reset();
+    post(false, "chaser camera video closed (" + std::to_string(frames) + " frames)");
+  }
+  if (!c.path) return;
+  const Intrinsics& k = env_->intrinsics();
+  camera_video_ = std::make_unique<VideoWriter>(*c.path, cv::Size(k.width_px, k.height_px), kCameraVideoFps);
+  post(false, "recording the chaser camera to " + c.path->string());
+}
+
+void SimSession::on(const sim::ExportTrajectory& c) {
+  history_.write_csv(c.path);
+  post(false, "trajectory written to " + c.path.string() + " (" + std::to_string(history_.rows()) + " rows)");
+}
+
+void SimSession::rebuild(const SceneSpec& scene) {
+  // Only one environment may live at a time on this thread: GL objects are deleted in
+  // whichever OSMesa context is current, so the old world goes before the new one is built.
+  const SceneSpec previous = env_->scene();
+  env_.reset();
+  try {
+    env_ = std::make_unique<Environment>(scene);
+  } catch (const InputError&) {
+    // The old world comes back, at the start of its episode.
+    ++scene_refusals_;
+    env_ = std::make_unique<Environment>(previous);
+    start_episode(seed_);
+    throw;
+  }
+  pacer_.set_period(scene.episode.control_period_s);
+}
+
+void SimSession::start_episode(std::uint64_t seed) {
+  seed_ = seed;
+  ended_ = false;
+  episode_return_ = 0;
+  last_action_ = -1;
+  const StepResult& result = env_->reset(seed);
+  agent_->reset(make_agent_context(env_->scene(), env_->intrinsics(), seed));
+  history_.clear();
+  record(result, -1);
+}
+
+void SimSession::step() {
+  // A finished episode is shown for one step, then the next one starts.
+  if (ended_) {
+    ++episodes_since_reset_;
+    start_episode(reset_seed_ + static_cast<std::uint64_t>(episodes_since_reset_));
+    return;
+  }
+  // Only an agent that declares itself an oracle is shown the ground truth (agents/agent.h).
+  if (agent_->needs_ground_truth()) agent_->observe_ground_truth(env_->last().info);
+  const ChaserCommand command = agent_->act(env_->last().observation);
+  const StepResult& result = env_->step(command);
+  last_action_ = command.action;
+  episode_return_ += result.reward;
+  record(result, command.action);
+  if (result.terminated || result.truncated) {
+    ended_ = true;
+    stats_.add_episode(result.observation.step, episode_return_);
+  }
+}
+
+void SimSession::record(const StepResult& result, int action) {
+  history_.record(result, action);
+  if (!camera_video_) return;
+  cv::cvtColor(result.observation.rgb, camera_bgr_, cv::COLOR_RGB2BGR);
+  camera_video_->write(camera_bgr_);
+}
+
+void SimSession::pause_with_error(const std::string& text) {
+  playing_ = false;
+  post(true, text);
+}
+
+void SimSession::post(bool error, std::string text) {
+  message_.id += 1;
+  message_.error = error;
+  message_.text = std::move(text);
+}
+
+ManualAgent* SimSession::manual_agent() { return dynamic_cast<ManualAgent*>(agent_.get()); }
+
+void SimSession::fill(SimSnapshot& out, double steps_per_s) {
+  const StepResult& r = env_->last();
+  const Intrinsics& k = env_->intrinsics();
+  out.sequence += 1;
+  out.commands_applied = commands_applied_;
+
+  // Images: copied, because the environment reuses its buffers on the next step.
+  r.observation.rgb.copyTo(out.camera_rgb);
+  colorize_depth(r.observation.depth_m, k.far_m, out.depth_color);
+  const Eigen::Vector3d follow_point_I = (r.info.chaser.p_I_m + r.info.targets.at(0).p_I_m) / 2;
+  out.T_I_O = orbit_.pose(follow_point_I);
+  const CameraImages& view = env_->render_observer(out.T_I_O);
+  view.rgb.copyTo(out.observer_rgb);
+  view.mask.copyTo(out.observer_mask);
+  out.T_I_C = env_->T_I_C();
+  out.camera = k;
+  out.observer = env_->observer_intrinsics();
+  out.r_star_m = env_->scene().episode.r_star_m;
+
+  // Episode state.
+  out.info = r.info;
+  out.info.mask = cv::Mat();
+  out.step = r.observation.step;
+  out.time_s = r.observation.time_s;
+  out.reward = r.reward;
+  out.episode_return = episode_return_;
+  out.ended = ended_;
+  out.action = last_action_;
+  out.seed = seed_;
+  history_.copy_recent(out.series, kSeriesSamples);
+
+  // Agent and pacing.
+  out.agent_spec = agent_spec_;
+  out.agent_name = agent_->name();
+  out.telemetry = agent_->telemetry();
+  out.playing = playing_;
+  out.speed = speed_;
+  out.as_fast_as_possible = as_fast_as_possible_;
+  out.steps_per_s = steps_per_s;
+
+  // Session.
+  out.scene_name = env_->scene().name;
+  out.target_count = static_cast<int>(env_->scene().targets.size());
+  out.episodes = stats_.episodes();
+  out.ael = stats_.ael();
+  out.aer = stats_.aer();
+  out.camera_recording = camera_video_ != nullptr;
+  out.camera_video_frames = camera_video_ ? camera_video_->frames_written() : 0;
+  out.message = message_;
+  out.scene_refusals = scene_refusals_;
+}
+
+}  // namespace avt

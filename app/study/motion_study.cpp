@@ -1,0 +1,154 @@
+#include "app/study/motion_study.h"
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "agents/registry.h"
+#include "app/eval/episode_runner.h"
+#include "app/report/gnuplot.h"
+#include "app/study/held_chaser_agent.h"
+#include "app/train/training_scene.h"
+#include "engine/env/environment.h"
+#include "engine/env/initial_state.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/csv_writer.h"
+#include "engine/scene/scene_json.h"
+
+namespace avt {
+
+namespace {
+
+constexpr int kQuickTargets = 2;
+constexpr int kQuickSteps = 20;
+
+// The scene of one cell: the target at r* (fixed attitude, no spin) moving in `pattern`.
+SceneSpec pattern_scene(const SceneSpec& base, const std::string& model, MotionPreset pattern, double speed) {
+  SceneSpec scene = scene_with_model(base, model);
+  TargetSpec& target = scene.targets[0];
+  target.motion = pattern;
+  target.motion_speed_mps = speed;
+  target.initial.random = false;
+  target.initial.p_C_T_m = base.episode.r_star_m;
+  target.initial.w_T_degps.setZero();
+  return scene;
+}
+
+void write_csvs(const MotionStudyResult& r, const std::filesystem::path& out) {
+  CsvWriter actions(out / "motion_actions.csv", {"agent", "target", "pattern", "action", "count"});
+  CsvWriter agreement(out / "motion_agreement.csv", {"agent", "target", "pattern", "steps", "agreement"});
+  for (const MotionCell& c : r.cells) {
+    for (int a = 0; a < kActionCount; ++a)
+      actions.write_row({r.agent_name, c.target, to_string(c.pattern), std::to_string(a), std::to_string(c.counts[a])});
+    agreement.write_row({r.agent_name, c.target, to_string(c.pattern), std::to_string(c.steps), csv_number(c.agreement)});
+  }
+}
+
+// Fig. 16: one panel per pattern, clustered bars of action counts per target.
+void plot_actions(const MotionStudyResult& r, const std::vector<std::string>& targets, const std::filesystem::path& png) {
+  std::string commands = "set multiplot layout 2,3 title \"Chosen actions with the chaser held still: " +
+                         r.agent_name + "\" noenhanced\nset style data histograms\nset style histogram clustered gap 1\n"
+                         "set style fill solid 0.8 noborder\nset grid ytics\nset xlabel 'action'\nset ylabel 'count'\n"
+                         "set key top right font ',7' noenhanced\nset yrange [0:*]\n";
+  for (MotionPreset pattern : motion_patterns()) {
+    std::ostringstream rows;
+    rows << "action";
+    for (const std::string& t : targets) rows << ' ' << t;
+    rows << '\n';
+    for (int a = 0; a < kActionCount; ++a) {
+      rows << a;
+      for (const std::string& t : targets)
+        for (const MotionCell& c : r.cells)
+          if (c.target == t && c.pattern == pattern) rows << ' ' << c.counts[a];
+      rows << '\n';
+    }
+    const std::string name = std::string("p") + to_string(pattern);
+    commands += gnuplot_datablock(name, rows.str()) + "set title '" + to_string(pattern) + "'\nplot for [i=2:" +
+                std::to_string(targets.size() + 1) + "] $" + name + " using i:xtic(1) title columnhead\n";
+  }
+  render_gnuplot_png(commands + "unset multiplot\n", png, 1200, 700);
+}
+
+// Share of one pattern's decisions (over all targets) that move along the motion.
+double pattern_agreement(const MotionStudyResult& r, MotionPreset pattern) {
+  double agree = 0;
+  int steps = 0;
+  for (const MotionCell& c : r.cells)
+    if (c.pattern == pattern) agree += c.agreement * c.steps, steps += c.steps;
+  return steps > 0 ? agree / steps : 0;
+}
+
+void plot_agreement(const MotionStudyResult& r, const std::filesystem::path& png) {
+  std::ostringstream rows;
+  for (MotionPreset pattern : motion_patterns()) rows << to_string(pattern) << ' ' << pattern_agreement(r, pattern) << '\n';
+  render_gnuplot_png(gnuplot_datablock("a", rows.str()) + "set title \"Agreement with the target's motion: " +
+                         r.agent_name + "\" noenhanced\nset yrange [0:1]\nset ylabel 'share of actions along the motion'\n"
+                         "set style fill solid 0.7\nset boxwidth 0.6\nset grid ytics\n"
+                         "plot $a using 0:2:xtic(1) with boxes notitle\n",
+                     png);
+}
+
+}  // namespace
+
+const std::array<MotionPreset, 6>& motion_patterns() {
+  static const std::array<MotionPreset, 6> patterns = {MotionPreset::Left, MotionPreset::Right,   MotionPreset::Up,
+                                                       MotionPreset::Down, MotionPreset::Forward, MotionPreset::Backward};
+  return patterns;
+}
+
+bool action_agrees(int action, MotionPreset pattern) {
+  return action_directions()[action].dot(motion_direction_C(pattern)) > 0;
+}
+
+nlohmann::json motion_summary_json(const MotionStudyResult& r, const MotionStudyOptions& o) {
+  nlohmann::json per_pattern = nlohmann::json::object();
+  for (MotionPreset pattern : motion_patterns()) per_pattern[to_string(pattern)] = pattern_agreement(r, pattern);
+  std::vector<std::string> targets;
+  for (const MotionCell& c : r.cells)
+    if (targets.empty() || targets.back() != c.target) targets.push_back(c.target);
+  return {{"agent", o.agent},   {"agent_name", r.agent_name}, {"actuator", o.actuator},
+          {"targets", targets}, {"steps", o.steps},           {"speed_mps", o.speed_mps},
+          {"agreement", r.agreement}, {"agreement_per_pattern", per_pattern}};
+}
+
+MotionStudyResult run_motion_study(MotionStudyOptions o) {
+  if (o.quick) o.steps = std::min(o.steps, kQuickSteps);
+  SceneSpec base = load_scene(o.scene);
+  base.chaser.actuator = actuator_from_name(o.actuator);
+  std::vector<std::string> targets = target_models(o.targets);
+  if (o.quick && targets.size() > kQuickTargets) targets.resize(kQuickTargets);
+  std::unique_ptr<Agent> agent = make_agent(o.agent);
+  HeldChaserAgent held(*agent);
+  o.steps = std::min(o.steps, base.episode.max_steps);
+
+  // One episode per (target, pattern); every decision is counted.
+  MotionStudyResult result;
+  result.agent_name = agent->name();
+  int agree_total = 0, steps_total = 0;
+  for (const std::string& target : targets)
+    for (MotionPreset pattern : motion_patterns()) {
+      Environment env(pattern_scene(base, target, pattern, o.speed_mps));
+      run_episode(env, held, o.seed, o.steps);
+      MotionCell cell{target, pattern, {}, static_cast<int>(held.chosen().size()), 0};
+      int agree = 0;
+      for (int action : held.chosen()) {
+        ++cell.counts[action];
+        agree += action_agrees(action, pattern) ? 1 : 0;
+      }
+      cell.agreement = cell.steps > 0 ? static_cast<double>(agree) / cell.steps : 0;
+      agree_total += agree;
+      steps_total += cell.steps;
+      result.cells.push_back(cell);
+    }
+  result.agreement = steps_total > 0 ? static_cast<double>(agree_total) / steps_total : 0;
+
+  // Files: the counts, the agreement, a summary and the two figures.
+  const std::filesystem::path out(o.out);
+  std::filesystem::create_directories(out);
+  write_csvs(result, out);
+  write_file_atomically(out / "summary.json", motion_summary_json(result, o).dump(2) + "\n");
+  plot_actions(result, targets, out / "actions_by_pattern.png");
+  plot_agreement(result, out / "agreement.png");
+  return result;
+}
+
+}  // namespace avt

@@ -1,0 +1,56 @@
+#pragma once
+// `avt study motion` (paper §V-B-3, Fig. 16): the target starts at r* and translates left,
+// right, up, down, forward or backward; the chaser is held still; the agent's chosen actions
+// are counted. Agreement is the share of chosen actions whose translation has a positive
+// component along the target's motion relative to the chaser (the chaser is still, so that
+// is the pattern's own direction in C; action 0 never agrees).
+// Writes motion_actions.csv, motion_agreement.csv, summary.json, actions_by_pattern.png and
+// agreement.png into the output folder.
+#include <array>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/env/action_set.h"
+#include "engine/scene/scene_spec.h"
+
+namespace avt {
+
+struct MotionStudyOptions {
+  std::string agent = "oracle";                        // agent spec (any: dqn:PATH, pbvs:kcf, oracle, ...)
+  std::string targets = "eval";                        // eval | train | all | single:NAME | NAME,NAME
+  std::string actuator = "position";                   // actuator the agent commands (held at action 0)
+  std::string scene = "scenes/experiments/base.json";  // base scene: chaser, camera, episode rules
+  std::string out = "out/study/motion";                // output folder
+  int steps = 50;                                      // steps per pattern episode
+  double speed_mps = 0.3;                              // m/s, speed of the motion patterns
+  std::uint64_t seed = 0;                              // episode seed (agent randomness)
+  bool quick = false;                                  // 2 targets, 20 steps: a plumbing check
+};
+
+// Counts for one (target, pattern) episode.
+struct MotionCell {
+  std::string target;                       // library model
+  MotionPreset pattern = MotionPreset::Left;
+  std::array<int, kActionCount> counts{};   // chosen actions
+  int steps = 0;                            // decisions made (the episode may end early if lost)
+  double agreement = 0;                     // share of decisions along the motion
+};
+
+struct MotionStudyResult {
+  std::string agent_name;
+  std::vector<MotionCell> cells;            // targets x six patterns
+  double agreement = 0;                     // share over all decisions
+};
+
+// The six Fig. 16 patterns, in the paper's order.
+const std::array<MotionPreset, 6>& motion_patterns();
+// Whether action `action` moves the chaser along `pattern`'s direction.
+bool action_agrees(int action, MotionPreset pattern);
+
+// Throws InputError on a bad agent, target list or scene.
+MotionStudyResult run_motion_study(MotionStudyOptions options);
+// What summary.json holds: the options and the agreement overall and per pattern.
+nlohmann::json motion_summary_json(const MotionStudyResult& result, const MotionStudyOptions& options);
+
+}  // namespace avt

@@ -1,0 +1,52 @@
+#include "app/study/study_command.h"
+
+#include <cstdio>
+
+#include "agents/registry.h"
+
+namespace avt {
+
+void add_study_command(CLI::App& app, StudyOptions& o) {
+  CLI::App* study = app.add_subcommand("study", "What an agent learnt: Q heatmaps (qmap) or motion-pattern actions (motion)");
+  study->require_subcommand(1);
+
+  CLI::App* qmap = study->add_subcommand("qmap", "Q heatmaps: actions x time for recorded episodes, and over target offsets");
+  qmap->add_option("--agent", o.qmap.agent, "An agent reporting Q-values: dqn:PATH")->required();
+  qmap->add_option("--targets", o.qmap.targets, "eval, train, all, single:NAME or NAME,NAME")->capture_default_str();
+  qmap->add_option("--scene", o.qmap.scene, "Base scene")->capture_default_str();
+  qmap->add_option("--out", o.qmap.out, "Output folder")->capture_default_str();
+  qmap->add_option("--steps", o.qmap.steps, "Steps per recorded episode")->check(CLI::Range(1, 100000))->capture_default_str();
+  qmap->add_option("--half-width", o.qmap.half_width_m, "Offsets span +-this in x and y (m)")->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  qmap->add_option("--grid-step", o.qmap.grid_step_m, "Grid spacing (m), a multiple of 0.5")->capture_default_str();
+  qmap->add_option("--depths", o.qmap.depths_m, "Target z for each map (m)")->check(CLI::Range(0.5, 19.0));
+  qmap->add_option("--seed", o.qmap.seed, "Episode seed")->check(CLI::NonNegativeNumber)->capture_default_str();
+  qmap->add_flag("--quick", o.qmap.quick, "One target, 60 steps, a 1 m grid at z 3, 5, 7");
+
+  CLI::App* motion = study->add_subcommand("motion", "Paper Fig. 16: actions chosen with the chaser held still");
+  motion->add_option("--agent", o.motion.agent, "Agent spec: " + agent_specs_help())->capture_default_str();
+  motion->add_option("--targets", o.motion.targets, "eval, train, all, single:NAME or NAME,NAME")->capture_default_str();
+  motion->add_option("--actuator", o.motion.actuator, "Actuator the agent commands")
+      ->check(CLI::IsMember({"force", "velocity", "position"}))->capture_default_str();
+  motion->add_option("--scene", o.motion.scene, "Base scene")->capture_default_str();
+  motion->add_option("--out", o.motion.out, "Output folder")->capture_default_str();
+  motion->add_option("--steps", o.motion.steps, "Steps per pattern")->check(CLI::Range(1, 100000))->capture_default_str();
+  motion->add_option("--speed", o.motion.speed_mps, "Target speed (m/s)")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  motion->add_option("--seed", o.motion.seed, "Episode seed")->check(CLI::NonNegativeNumber)->capture_default_str();
+  motion->add_flag("--quick", o.motion.quick, "Two targets, 20 steps");
+}
+
+int study_command(const CLI::App& app, const StudyOptions& o) {
+  const CLI::App* study = app.get_subcommand("study");
+  if (study->got_subcommand("qmap")) {
+    run_qmap_study(o.qmap);
+    std::printf("qmap study of %s -> %s\n", o.qmap.agent.c_str(), o.qmap.out.c_str());
+    return 0;
+  }
+  const MotionStudyResult r = run_motion_study(o.motion);
+  std::printf("motion study of %s: agreement %.3f over %zu episodes -> %s\n", r.agent_name.c_str(), r.agreement,
+              r.cells.size(), o.motion.out.c_str());
+  return 0;
+}
+
+}  // namespace avt

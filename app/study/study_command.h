@@ -1,0 +1,19 @@
+#pragma once
+// `avt study qmap|motion`: what an agent has learnt (paper §V-B).
+#include <CLI/CLI.hpp>
+
+#include "app/study/motion_study.h"
+#include "app/study/qmap_study.h"
+
+namespace avt {
+
+struct StudyOptions {
+  QmapStudyOptions qmap;
+  MotionStudyOptions motion;
+};
+
+void add_study_command(CLI::App& app, StudyOptions& options);
+// Runs the chosen study (the parsed `app` says which).
+int study_command(const CLI::App& app, const StudyOptions& options);
+
+}  // namespace avt

@@ -1,0 +1,87 @@
+#include "app/train/train_command.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "app/train/trainer.h"
+
+namespace avt {
+
+std::string train_command_line(const TrainOptions& o) {
+  std::ostringstream c;
+  c << "avt train --net " << o.net << " --input " << o.input << " --targets " << o.targets << " --reward "
+    << o.reward << " --actuator " << o.actuator << " --scene " << o.scene << " --episodes " << o.episodes
+    << " --replay " << o.replay_capacity << " --initial " << o.initial_experiences << " --max-steps " << o.max_steps
+    << " --target-update " << o.target_update_episodes << " --gamma " << o.gamma << " --lr " << o.learning_rate
+    << " --batch " << o.batch << " --eps-start " << o.epsilon_start << " --eps-end " << o.epsilon_end
+    << " --eps-decay " << o.epsilon_decay_episodes << " --update-every " << o.update_every << " --resolution "
+    << o.resolution << " --history " << o.history << " --loss " << o.loss << " --checkpoint-every "
+    << o.checkpoint_every << " --eval-every " << o.eval_every << " --eval-repeats " << o.eval_repeats
+    << " --eval-max-steps " << o.eval_max_steps << " --seed " << o.seed << " --out " << o.out;
+  return c.str();
+}
+
+void add_train_command(CLI::App& app, TrainOptions& o) {
+  CLI::App* t = app.add_subcommand("train", "Train a DQN agent (paper Table 4 defaults) -> model.avtdqn, logs, curves");
+  // What to train, on what.
+  t->add_option("--net", o.net, "Q-network")->check(CLI::IsMember({"convnet", "resnet18", "resnet34", "resnet50"}))
+      ->capture_default_str();
+  t->add_option("--input", o.input, "Network input")->check(CLI::IsMember({"color", "rgbd"}))->capture_default_str();
+  t->add_option("--targets", o.targets, "train (12), eval, all, single:NAME, NAME,NAME or scene (the scene's own)")
+      ->capture_default_str();
+  t->add_option("--reward", o.reward, "Reward: original (Eq. 13-15), no-visible (no visibility term), pm1 (+1/-1)")
+      ->check(CLI::IsMember({"original", "no-visible", "pm1"}))->capture_default_str();
+  t->add_option("--actuator", o.actuator, "Actuator mode")->check(CLI::IsMember({"force", "velocity", "position"}))
+      ->capture_default_str();
+  t->add_option("--scene", o.scene, "Base scene (chaser, camera, episode rules)")->capture_default_str();
+  t->add_option("--out", o.out, "Run folder")->capture_default_str();
+  t->add_flag("--resume", o.resume, "Continue the run in --out from its checkpoint (the replay is refilled)");
+  // Paper Table 4 and SNCOAT.
+  t->add_option("--episodes", o.episodes, "Training episodes")->check(CLI::Range(1, 1000000))->capture_default_str();
+  t->add_option("--replay", o.replay_capacity, "Replay capacity (frames)")->check(CLI::Range(2, 10000000))
+      ->capture_default_str();
+  t->add_option("--initial", o.initial_experiences, "Warm-up experiences before learning")
+      ->check(CLI::Range(1, 10000000))->capture_default_str();
+  t->add_option("--max-steps", o.max_steps, "Steps per episode")->check(CLI::Range(1, 1000000))->capture_default_str();
+  t->add_option("--target-update", o.target_update_episodes, "Episodes between target-network updates")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  t->add_option("--gamma", o.gamma, "Discount")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  t->add_option("--lr", o.learning_rate, "Adam learning rate")->check(CLI::Range(1e-8, 1.0))->capture_default_str();
+  t->add_option("--batch", o.batch, "Minibatch size")->check(CLI::Range(1, 4096))->capture_default_str();
+  t->add_option("--eps-start", o.epsilon_start, "Exploration at episode 0")->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  t->add_option("--eps-end", o.epsilon_end, "Exploration after the decay")->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  t->add_option("--eps-decay", o.epsilon_decay_episodes, "Episodes of linear decay (0: half of --episodes)")
+      ->check(CLI::Range(0, 1000000))->capture_default_str();
+  // CPU design.
+  t->add_option("--update-every", o.update_every, "Environment steps per Adam step")->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  t->add_option("--resolution", o.resolution, "Network input side in px (0: the network's default)")
+      ->check(CLI::Range(0, 256))->capture_default_str();
+  t->add_option("--history", o.history, "Frames per state")->check(CLI::Range(1, 16))->capture_default_str();
+  t->add_option("--threads", o.threads, "Torch threads (0: $AVT_TORCH_THREADS or 2)")->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  t->add_option("--loss", o.loss, "TD loss")->check(CLI::IsMember({"huber", "mse"}))->capture_default_str();
+  // Bookkeeping.
+  t->add_option("--checkpoint-every", o.checkpoint_every, "Episodes between checkpoints")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  t->add_option("--eval-every", o.eval_every, "Episodes between held-out evaluations (0: none)")
+      ->check(CLI::Range(0, 100000))->capture_default_str();
+  t->add_option("--eval-repeats", o.eval_repeats, "Repeats per held-out target")->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  t->add_option("--eval-max-steps", o.eval_max_steps, "Steps per evaluation episode")->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  t->add_option("--seed", o.seed, "Training seed")->check(CLI::NonNegativeNumber)->capture_default_str();
+  t->add_flag("--quiet", o.quiet, "No progress line");
+}
+
+int train_command(const TrainOptions& o) {
+  const TrainResult r = train_dqn(o);
+  std::printf("train %s %s: %d episodes, %ld env steps, %ld updates, %.0f s, replay %.0f MB -> %s%s\n", o.net.c_str(),
+              o.input.c_str(), r.episodes_done, r.env_steps, r.updates, r.wall_s, r.replay_bytes / 1e6,
+              r.model.string().c_str(), r.interrupted ? " (interrupted: --resume continues)" : "");
+  return r.interrupted ? 130 : 0;
+}
+
+}  // namespace avt

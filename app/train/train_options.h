@@ -1,0 +1,52 @@
+#pragma once
+// Everything `avt train` takes: the paper's Table 4 configuration (plus SNCOAT's Adam, batch
+// and epsilon), and the CPU design choices of agents/dqn/README.md.
+#include <cstdint>
+#include <string>
+
+namespace avt {
+
+struct TrainOptions {
+  // What to train, on what.
+  std::string net = "convnet";                        // convnet | resnet18 | resnet34 | resnet50
+  std::string input = "rgbd";                         // color | rgbd
+  std::string targets = "train";                      // train | eval | all | single:NAME | NAME,NAME | scene
+  std::string reward = "original";                    // original | no-visible | pm1 (reward_variant.h)
+  std::string actuator = "position";                  // force | velocity | position (the paper: position)
+  std::string scene = "scenes/experiments/base.json"; // base scene: chaser, camera, episode rules
+  std::string out = "runs/dqn";                       // run folder
+  bool resume = false;                                // continue from out/checkpoint.avtdqn
+
+  // Paper Table 4 and SNCOAT.
+  int episodes = 300;                 // training episodes
+  int replay_capacity = 50000;        // frames held by the replay buffer
+  int initial_experiences = 10000;    // steps of the warm-up policy before learning starts
+  int max_steps = 1000;               // steps, per episode
+  int target_update_episodes = 10;    // episodes between target-network updates
+  double gamma = 0.99;                // unitless, discount
+  double learning_rate = 1e-4;        // Adam step size
+  int batch = 32;                     // transitions per update
+  double epsilon_start = 0.9;         // unitless, exploration at episode 0
+  double epsilon_end = 0.1;           // unitless, exploration after the decay
+  int epsilon_decay_episodes = 0;     // episodes of linear decay (0: half of `episodes`)
+
+  // CPU design (agents/dqn/README.md).
+  int update_every = 4;               // env steps per Adam step
+  int resolution = 0;                 // px, network input side (0: the network's default)
+  int history = 4;                    // frames per state
+  int threads = 0;                    // torch intra-op threads (0: $AVT_TORCH_THREADS or 2)
+  std::string loss = "huber";         // huber | mse
+
+  // Bookkeeping.
+  int checkpoint_every = 10;          // episodes between checkpoints (and curve redraws)
+  int eval_every = 25;                // episodes between held-out evaluations (0: never)
+  int eval_repeats = 1;               // repeats per held-out target in those evaluations
+  int eval_max_steps = 1000;          // steps, per evaluation episode
+  std::uint64_t seed = 0;             // training seed (weights, exploration, episodes)
+  bool quiet = false;                 // no progress line
+};
+
+// The command that reproduces `options`, every flag spelled out (written to command.txt).
+std::string train_command_line(const TrainOptions& options);
+
+}  // namespace avt

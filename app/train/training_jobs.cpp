@@ -1,0 +1,88 @@
+#include "app/train/training_jobs.h"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/cli/interrupt.h"
+#include "app/train/trainer.h"
+#include "engine/io/input_error.h"
+
+namespace avt {
+
+namespace {
+
+constexpr int kQuickInitialExperiences = 2000;
+constexpr int kQuickMaxSteps = 300;
+constexpr int kQuickEvalEvery = 0;  // the experiment's own evaluation follows
+
+// Episodes a finished job reached (0 when it never finished).
+int finished_episodes(const TrainingJob& job) {
+  const std::filesystem::path summary = std::filesystem::path(job.options.out) / "summary.json";
+  if (!std::filesystem::exists(summary)) return 0;
+  try {
+    const nlohmann::json s = nlohmann::json::parse(std::ifstream(summary));
+    return s.at("interrupted").get<bool>() ? 0 : s.at("episodes_done").get<int>();
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+}  // namespace
+
+std::vector<TrainingJob> read_training_jobs(JsonReader& experiment, const std::filesystem::path& out, bool quick) {
+  std::vector<TrainingJob> jobs;
+  for (const auto& [element, path] : experiment.array("train")) {
+    JsonReader in(*element, experiment.file(), path);
+    TrainingJob job;
+    TrainOptions& t = job.options;
+    int quick_episodes = 4;
+    in.string("id", job.id);
+    in.string("net", t.net);
+    in.string("input", t.input);
+    in.string("targets", t.targets);
+    in.string("reward", t.reward);
+    in.integer("episodes", t.episodes, 1, 1000000);
+    in.integer("quick_episodes", quick_episodes, 1, 1000000);
+    in.unsigned_integer("seed", t.seed);
+    in.reject_unknown_keys();
+    if (job.id.empty()) in.fail("id", "needs a name (agents refer to it as dqn:@ID)");
+    if (quick) {
+      t.episodes = quick_episodes;
+      t.initial_experiences = kQuickInitialExperiences;
+      t.max_steps = kQuickMaxSteps;
+      t.eval_every = kQuickEvalEvery;
+    }
+    t.out = (out / ("train_" + job.id)).string();
+    t.quiet = true;
+    jobs.push_back(job);
+  }
+  return jobs;
+}
+
+bool run_training_jobs(const std::vector<TrainingJob>& jobs) {
+  for (const TrainingJob& job : jobs) {
+    if (interrupted()) return false;
+    if (finished_episodes(job) >= job.options.episodes) {
+      std::fprintf(stderr, "  reusing training %s (%s)\n", job.id.c_str(), job.options.out.c_str());
+      continue;
+    }
+    TrainOptions options = job.options;
+    options.resume = std::filesystem::exists(std::filesystem::path(options.out) / "checkpoint.avtdqn");
+    std::fprintf(stderr, "  training %s: %s%s\n", job.id.c_str(), train_command_line(options).c_str(),
+                 options.resume ? " --resume" : "");
+    if (train_dqn(options).interrupted) return false;
+  }
+  return true;
+}
+
+std::string resolve_trained_agent(const std::string& spec, const std::vector<TrainingJob>& jobs, const std::string& file) {
+  const std::string prefix = "dqn:@";
+  if (spec.rfind(prefix, 0) != 0) return spec;
+  const std::string id = spec.substr(prefix.size());
+  for (const TrainingJob& job : jobs)
+    if (job.id == id) return "dqn:" + (std::filesystem::path(job.options.out) / "model.avtdqn").string();
+  throw InputError(file, "agent", "\"" + spec + "\" names no job of the experiment's \"train\" list");
+}
+
+}  // namespace avt

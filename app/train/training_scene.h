@@ -1,0 +1,24 @@
+#pragma once
+// The scenes training episodes cycle through: the base scene (actuator, reward variant and
+// step limit applied) once per chosen target, in library order.
+#include <vector>
+
+#include "app/train/train_options.h"
+#include "engine/scene/scene_spec.h"
+
+namespace avt {
+
+// --targets: train (the 12 training models), eval, all, single:NAME, a comma list of names,
+// or scene (the base scene's own targets, unchanged). Throws InputError on a bad choice.
+std::vector<SceneSpec> training_scenes(const TrainOptions& options);
+
+// Library model names for train | eval | all | single:NAME | NAME,NAME (InputError otherwise).
+std::vector<std::string> target_models(const std::string& choice);
+
+// The base scene with library model `model` as its only target.
+SceneSpec scene_with_model(const SceneSpec& base, const std::string& model);
+
+// Throws InputError naming --actuator unless `name` is force, velocity or position.
+ActuatorMode actuator_from_name(const std::string& name);
+
+}  // namespace avt

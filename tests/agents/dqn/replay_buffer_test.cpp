@@ -1,0 +1,114 @@
+// The replay buffer: frames stored once, stacks assembled at sampling time, wrap-around.
+#include "agents/dqn/replay_buffer.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace avt {
+namespace {
+
+// A small spec: 32x32 colour frames (3 planes), states of 3 frames.
+NetworkSpec tiny_spec() {
+  NetworkSpec spec;
+  spec.input = QInput::Color;
+  spec.resolution_px = 32;
+  spec.history = 3;
+  return spec;
+}
+
+// A frame whose every byte is `tag`, so a stack says which frames it holds.
+Frame tagged(const NetworkSpec& spec, int tag) { return Frame(spec.frame_bytes(), static_cast<std::uint8_t>(tag)); }
+
+// The tags of the k frames of state `b` in `states`.
+std::vector<int> tags_of(const std::vector<std::uint8_t>& states, int b, const NetworkSpec& spec) {
+  std::vector<int> tags;
+  for (int f = 0; f < spec.history; ++f) tags.push_back(states[b * spec.state_bytes() + f * spec.frame_bytes()]);
+  return tags;
+}
+
+// One episode of `steps` steps with frames tagged first_tag, first_tag + 1, ...
+void add_episode(ReplayBuffer& replay, const NetworkSpec& spec, int first_tag, int steps, bool terminated) {
+  replay.begin_episode(tagged(spec, first_tag));
+  for (int s = 1; s <= steps; ++s)
+    replay.add_step(s % 11, static_cast<float>(first_tag + s), terminated && s == steps, tagged(spec, first_tag + s));
+}
+
+TEST(ReplayBuffer, StoresEachFrameOnceNotEveryStackedCopy) {
+  const NetworkSpec spec = tiny_spec();
+  const ReplayBuffer replay(spec, 1000);
+  // Frames plus 8 bytes of bookkeeping each; a stacked-copy design would need history x 2 as much.
+  EXPECT_LE(replay.memory_bytes(), 1000u * (spec.frame_bytes() + 16));
+  EXPECT_GE(replay.memory_bytes(), 1000u * spec.frame_bytes());
+  EXPECT_LT(replay.memory_bytes(), 1000u * spec.state_bytes());
+  // At the default 64x64 RGB-D a frame is 16 KiB, so the paper's 50,000 frames take about 820 MB.
+  const NetworkSpec rgbd;
+  EXPECT_NEAR(ReplayBuffer(rgbd, 5000).memory_bytes() / 5000.0, 64 * 64 * 4, 16);
+}
+
+TEST(ReplayBuffer, StacksRepeatTheFirstFrameAtAnEpisodesStart) {
+  const NetworkSpec spec = tiny_spec();
+  ReplayBuffer replay(spec, 100);
+  add_episode(replay, spec, 10, 4, true);  // frames 10..14, transitions from 10..13
+  EXPECT_EQ(replay.size(), 4u);
+  std::mt19937_64 rng(3);
+  ReplayBatch batch;
+  std::set<std::vector<int>> seen;
+  for (int i = 0; i < 20; ++i) {
+    replay.sample(8, rng, batch);
+    for (int b = 0; b < batch.size; ++b) {
+      const std::vector<int> s = tags_of(batch.states, b, spec), next = tags_of(batch.next_states, b, spec);
+      seen.insert(s);
+      // The next state is the state shifted by one frame; the reward and terminal match the step.
+      EXPECT_EQ(next[2], s[2] + 1);
+      EXPECT_EQ(next[0], std::max(10, s[2] + 1 - 2));
+      EXPECT_FLOAT_EQ(batch.rewards[b], static_cast<float>(s[2] + 1));
+      EXPECT_EQ(batch.actions[b], (s[2] + 1 - 10) % 11);
+      EXPECT_EQ(batch.terminal[b], s[2] == 13 ? 1.0f : 0.0f);
+    }
+  }
+  const std::set<std::vector<int>> expected = {{10, 10, 10}, {10, 10, 11}, {10, 11, 12}, {11, 12, 13}};
+  EXPECT_EQ(seen, expected);
+}
+
+TEST(ReplayBuffer, SamplesNeverMixEpisodesOrUseTheFinalFrameAsAState) {
+  const NetworkSpec spec = tiny_spec();
+  ReplayBuffer replay(spec, 100);
+  add_episode(replay, spec, 10, 3, false);  // truncated: its last state is bootstrapped, not terminal
+  add_episode(replay, spec, 50, 3, true);
+  std::mt19937_64 rng(5);
+  ReplayBatch batch;
+  replay.sample(200, rng, batch);
+  for (int b = 0; b < batch.size; ++b) {
+    const std::vector<int> s = tags_of(batch.states, b, spec);
+    for (int tag : s) EXPECT_EQ(tag >= 50, s[2] >= 50) << "a stack crosses episodes";
+    EXPECT_NE(s[2], 13) << "the final frame of an episode has no step";
+    EXPECT_NE(s[2], 53);
+    if (s[2] == 12) {
+      EXPECT_EQ(batch.terminal[b], 0.0f) << "truncation is not termination";
+    }
+  }
+}
+
+TEST(ReplayBuffer, WrapAroundDropsTheOldestFramesAndTheirSteps) {
+  const NetworkSpec spec = tiny_spec();
+  ReplayBuffer replay(spec, 10);
+  add_episode(replay, spec, 0, 20, false);  // 21 frames into a ring of 10: frames 11..20 remain
+  EXPECT_EQ(replay.size(), 9u);            // frames 11..19 still have their step
+  std::mt19937_64 rng(7);
+  ReplayBatch batch;
+  replay.sample(300, rng, batch);
+  std::set<int> newest;
+  for (int b = 0; b < batch.size; ++b) {
+    const std::vector<int> s = tags_of(batch.states, b, spec);
+    // Every frame of a sampled stack is still in the ring (a stack reaching past it is never drawn).
+    for (int tag : s) EXPECT_GE(tag, 11);
+    EXPECT_EQ(s, (std::vector<int>{s[2] - 2, s[2] - 1, s[2]}));
+    newest.insert(s[2]);
+  }
+  // 13..19 can be drawn (11 and 12 need overwritten frames 9, 10 in their stacks).
+  EXPECT_EQ(newest, (std::set<int>{13, 14, 15, 16, 17, 18, 19}));
+}
+
+}  // namespace
+}  // namespace avt

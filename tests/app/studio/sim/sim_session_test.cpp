@@ -1,0 +1,143 @@
+// The simulation side of the studio, driven directly (on the test's thread, where the
+// environment's OSMesa context then lives): commands change the episode as the UI expects.
+#include "app/studio/sim/sim_session.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "app/studio/model/ui_model.h"
+#include "tests/engine/test_scenes.h"
+
+namespace avt {
+namespace {
+
+using testing::box_scene;
+
+SimSnapshot snapshot_of(SimSession& session) {
+  SimSnapshot s;
+  session.fill(s, 0);
+  return s;
+}
+
+TEST(SimSession, EditedSceneAppliedByResetRebuildsTheWorld) {
+  SimSession session(box_scene(), "manual", 1);
+  UiModel model(box_scene(), "manual", std::filesystem::temp_directory_path());
+  SceneSpec edited = model.draft();
+  edited.targets[0].initial.p_C_T_m = {0.5, 0, 7};
+  UiEffects effects;
+  model.apply(ui::EditScene{edited}, effects);
+  model.apply(ui::ResetEpisode{}, effects);
+  for (const SimCommand& c : effects.sim) session.apply(c);
+  EXPECT_EQ(session.environment().scene().targets[0].initial.p_C_T_m, Eigen::Vector3d(0.5, 0, 7));
+  EXPECT_TRUE(session.environment().last().info.p_C_T.isApprox(Eigen::Vector3d(0.5, 0, 7), 1e-4));
+  EXPECT_EQ(snapshot_of(session).step, 0);
+}
+
+TEST(SimSession, HeldTeleopKeyThrustsEveryStepInForceMode) {
+  SimSession session(box_scene(), "manual", 1);
+  session.apply(sim::TeleopKey{ManualKey::W, true});
+  for (int i = 0; i < 10; ++i) session.step();
+  const double v_after_10 = session.environment().last().info.chaser.v_I_mps.z();
+  // 50 N on 113.9 kg for 1 s.
+  EXPECT_NEAR(v_after_10, 50.0 / 113.9, 1e-3);
+  session.apply(sim::TeleopKey{ManualKey::W, false});
+  for (int i = 0; i < 5; ++i) session.step();
+  EXPECT_NEAR(session.environment().last().info.chaser.v_I_mps.z(), v_after_10, 1e-6);
+  EXPECT_EQ(snapshot_of(session).action, 0);
+}
+
+TEST(SimSession, SwitchingTheAgentKeepsTheRunningEpisode) {
+  SimSession session(box_scene(), "manual", 1);
+  for (int i = 0; i < 3; ++i) session.step();
+  session.apply(sim::SwitchAgent{"pbvs:kcf"});
+  session.step();
+  const SimSnapshot s = snapshot_of(session);
+  EXPECT_EQ(s.step, 4);
+  EXPECT_EQ(s.agent_spec, "pbvs:kcf");
+  EXPECT_EQ(s.agent_name, "pbvs-kcf");
+  EXPECT_GT(s.telemetry.box.area(), 0);  // the box target sits in front of the camera
+}
+
+TEST(SimSession, UnknownAgentIsRefusedWithTheRegistryMessage) {
+  SimSession session(box_scene(), "manual", 1);
+  session.apply(sim::SwitchAgent{"bogus"});
+  const SimSnapshot s = snapshot_of(session);
+  EXPECT_EQ(s.agent_spec, "manual");
+  EXPECT_TRUE(s.message.error);
+  EXPECT_NE(s.message.text.find("error: command line: --agent: unknown agent \"bogus\""), std::string::npos)
+      << s.message.text;
+}
+
+TEST(SimSession, MissingMeshKeepsTheOldWorldAndNamesTheField) {
+  SimSession session(box_scene(), "manual", 1);
+  SceneSpec broken = box_scene();
+  broken.targets[0].mesh_path = "no_such_mesh.obj";
+  session.apply(sim::Reset{broken, 2});
+  const SimSnapshot s = snapshot_of(session);
+  EXPECT_TRUE(s.message.error);
+  EXPECT_NE(s.message.text.find("$.targets[0].mesh_path"), std::string::npos) << s.message.text;
+  EXPECT_EQ(session.environment().scene().targets[0].mesh_path, "box.obj");
+  EXPECT_EQ(s.scene_refusals, 1u);
+  // The old world still steps.
+  session.step();
+  EXPECT_EQ(session.environment().last().observation.step, 1);
+}
+
+TEST(SimSession, FinishedEpisodesFeedTheSessionAelAndTheNextSeed) {
+  SceneSpec scene = box_scene();
+  scene.episode.max_steps = 5;
+  SimSession session(scene, "idle", 7);
+  for (int i = 0; i < 5; ++i) session.step();
+  EXPECT_TRUE(snapshot_of(session).ended);
+  session.step();  // starts the next episode
+  const SimSnapshot s = snapshot_of(session);
+  EXPECT_EQ(s.episodes, 1);
+  EXPECT_DOUBLE_EQ(s.ael, 5);
+  EXPECT_EQ(s.step, 0);
+  EXPECT_EQ(s.seed, 8u);
+}
+
+TEST(SimSession, SingleStepsAreForAPausedSimulation) {
+  SimSession session(box_scene(), "idle", 1);
+  session.apply(sim::Step{});
+  EXPECT_EQ(session.environment().last().observation.step, 1);
+  session.apply(sim::Play{true});
+  session.apply(sim::Step{});
+  EXPECT_EQ(session.environment().last().observation.step, 1);
+}
+
+TEST(SimSession, ExportedTrajectoryHasTheResetRowAndOneRowPerStep) {
+  SimSession session(box_scene(), "idle", 1);
+  for (int i = 0; i < 4; ++i) session.step();
+  const std::filesystem::path csv =
+      std::filesystem::temp_directory_path() / ("avt_studio_trajectory_test-" + std::to_string(getpid()) + ".csv");
+  session.apply(sim::ExportTrajectory{csv});
+  std::ifstream in(csv);
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 1 + 4);  // header, reset row, steps
+  std::filesystem::remove(csv);
+}
+
+TEST(SimSession, SnapshotHoldsTheImagesAndTheObserverPoseItWasDrawnFrom) {
+  SimSession session(box_scene(), "manual", 1);
+  OrbitCamera orbit;
+  orbit.yaw_deg = 10;
+  session.apply(sim::Observer{orbit});
+  const SimSnapshot s = snapshot_of(session);
+  EXPECT_EQ(s.camera_rgb.size(), cv::Size(256, 256));
+  EXPECT_EQ(s.depth_color.size(), cv::Size(256, 256));
+  EXPECT_FALSE(s.observer_rgb.empty());
+  EXPECT_EQ(s.observer_mask.size(), s.observer_rgb.size());
+  const Eigen::Vector3d follow = (s.info.chaser.p_I_m + s.info.targets[0].p_I_m) / 2;
+  EXPECT_TRUE(s.T_I_O.isApprox(orbit.pose(follow)));
+  // The box (mask id 1) shows up in the observer view.
+  EXPECT_GT(cv::countNonZero(s.observer_mask == 1), 0);
+  EXPECT_GT(cv::countNonZero(s.observer_mask), 0);
+}
+
+}  // namespace
+}  // namespace avt

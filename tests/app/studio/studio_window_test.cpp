@@ -1,0 +1,176 @@
+// `avt studio` in a real window, end to end: an X server of its own (Xvfb), the studio's GLFW
+// window, and xdotool as the user. Space starts the simulation, a held W thrusts the chaser
+// forward, a click on the agent panel switches to PBVS, and F12 takes a screenshot; each effect
+// is read back from --status-file and from the screenshot. Skipped only when Xvfb or xdotool
+// is not installed (scripts/setup.sh installs both).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <optional>
+
+#include "app/studio/panels/layout.h"
+#include "tests/app/studio/child_process.h"
+
+namespace fs = std::filesystem;
+
+namespace avt {
+namespace {
+
+const std::string kAvt = AVT_BINARY_DIR "/bin/avt";
+const fs::path kScene = fs::path(AVT_SOURCE_DIR) / "tests/testdata/studio/scene.json";
+constexpr int kWidthPx = 1280;
+constexpr int kHeightPx = 720;
+using Clock = std::chrono::steady_clock;
+
+// An X server on a display number it picks itself (-displayfd), for this test only.
+class XServer {
+ public:
+  explicit XServer(const fs::path& dir) {
+    const fs::path number_file = dir / "display.txt";
+    // -displayfd writes the chosen number to a file descriptor: here, a file via the shell.
+    server_.emplace("/bin/sh",
+                    std::vector<std::string>{"-c", "exec Xvfb -displayfd 3 -screen 0 " + std::to_string(kWidthPx) +
+                                                       "x" + std::to_string(kHeightPx) + "x24 -nolisten tcp 3>" +
+                                                       number_file.string()},
+                    dir / "xvfb");
+    const auto deadline = Clock::now() + std::chrono::seconds(20);
+    while (Clock::now() < deadline) {
+      const std::string number = testing::read_text(number_file);
+      if (!number.empty() && number.back() == '\n') {
+        display_ = ":" + number.substr(0, number.size() - 1);
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  // SIGTERM lets Xvfb remove its lock file and socket.
+  ~XServer() {
+    if (!server_) return;
+    server_->signal(SIGTERM);
+    server_->wait(10);
+  }
+  XServer(const XServer&) = delete;
+  XServer& operator=(const XServer&) = delete;
+  const std::string& display() const { return display_; }
+
+ private:
+  std::optional<testing::ChildProcess> server_;
+  std::string display_;
+};
+
+class StudioWindow : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (testing::find_program("Xvfb").empty()) GTEST_SKIP() << "Xvfb is not installed (scripts/setup.sh)";
+    xdotool_ = testing::find_program("xdotool");
+    if (xdotool_.empty()) GTEST_SKIP() << "xdotool is not installed (scripts/setup.sh)";
+    dir_ = fs::temp_directory_path() / ("avt_studio_window_test-" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    x_.emplace(dir_);
+    ASSERT_FALSE(x_->display().empty()) << "Xvfb did not start";
+  }
+
+  void TearDown() override {
+    // The X server goes first; outputs stay for inspection when something failed.
+    x_.reset();
+    if (!HasFailure() && !dir_.empty()) fs::remove_all(dir_);
+  }
+
+  std::vector<std::pair<std::string, std::string>> env() const { return {{"DISPLAY", x_->display()}}; }
+
+  // xdotool with arguments; its stdout.
+  std::string xdotool(const std::vector<std::string>& args) {
+    std::string out;
+    const int code = testing::run_program(xdotool_, args, dir_ / "xdotool", env(), &out, 30);
+    EXPECT_EQ(code, 0) << "xdotool " << args.front();
+    return out;
+  }
+
+  // The studio's latest status (empty object before the first frame).
+  nlohmann::json status() const {
+    const std::string text = testing::read_text(dir_ / "status.json");
+    return text.empty() ? nlohmann::json::object() : nlohmann::json::parse(text);
+  }
+
+  // Waits up to `timeout_s` for `condition` on the status.
+  template <typename Condition>
+  bool wait_for(Condition condition, double timeout_s = 20) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    while (Clock::now() < deadline) {
+      const nlohmann::json s = status();
+      if (!s.empty() && condition(s)) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+
+  std::string xdotool_;
+  fs::path dir_;
+  std::optional<XServer> x_;
+};
+
+TEST_F(StudioWindow, KeysAndClicksFromXdotoolDriveTheStudio) {
+  testing::ChildProcess studio(kAvt,
+                               {"studio", kScene.string(), "--status-file", (dir_ / "status.json").string(), "--out",
+                                (dir_ / "out").string(), "--width", std::to_string(kWidthPx), "--height",
+                                std::to_string(kHeightPx)},
+                               dir_ / "studio", env());
+  ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["frame"].get<long>() > 10; }, 60))
+      << studio.err();
+  EXPECT_FALSE(status()["offscreen"].get<bool>());
+
+  // The window, focused so that the keyboard goes to it (there is no window manager).
+  const std::string found = xdotool({"search", "--sync", "--name", "AVT Studio"});
+  const std::string window = found.substr(0, found.find('\n'));
+  ASSERT_FALSE(window.empty());
+  xdotool({"windowfocus", "--sync", window});
+
+  // Space: play.
+  xdotool({"key", "space"});
+  ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["sim"]["playing"].get<bool>(); }))
+      << "Space did not start the simulation";
+
+  // Held W: continuous forward thrust (action 5) while held, and none after.
+  xdotool({"keydown", "w"});
+  EXPECT_TRUE(wait_for([](const nlohmann::json& s) { return s["sim"]["action"] == 5; }, 10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  xdotool({"keyup", "w"});
+  ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["sim"]["action"] == 0; }, 10));
+  const double vz = status()["sim"]["chaser_v_I_mps"][2].get<double>();
+  EXPECT_GT(vz, 0.2) << "forward speed after holding W";  // 50 N / 113.9 kg for ~1.5 s: ~0.6 m/s
+
+  // A click on the agent panel's PBVS (KCF) button switches the agent live.
+  const nlohmann::json rect = status()["widgets"]["agent/pbvs:kcf"];
+  ASSERT_TRUE(rect.is_array());
+  const int x = static_cast<int>(rect[0].get<double>() + rect[2].get<double>() / 2);
+  const int y = static_cast<int>(rect[1].get<double>() + rect[3].get<double>() / 2);
+  xdotool({"mousemove", "--window", window, std::to_string(x), std::to_string(y)});
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  xdotool({"click", "1"});
+  ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["sim"]["agent"] == "pbvs:kcf"; }))
+      << "the click did not switch the agent";
+  EXPECT_TRUE(wait_for([](const nlohmann::json& s) { return s["sim"]["has_estimate"].get<bool>(); }));
+
+  // F12: a screenshot of the window, showing the PBVS box over the chaser camera.
+  xdotool({"key", "F12"});
+  const fs::path shot_file = dir_ / "out" / "screenshot-001.png";
+  ASSERT_TRUE(wait_for([&](const nlohmann::json&) { return fs::exists(shot_file); }));
+  const cv::Mat shot = cv::imread(shot_file.string());
+  ASSERT_EQ(shot.size(), cv::Size(kWidthPx, kHeightPx));
+  const PanelRect camera = studio_layout(ImVec2(kWidthPx, kHeightPx)).camera;
+  const cv::Rect camera_px(static_cast<int>(camera.position.x), static_cast<int>(camera.position.y),
+                           static_cast<int>(camera.size.x), static_cast<int>(camera.size.y));
+  cv::Mat agent_yellow;
+  cv::inRange(shot(camera_px), cv::Scalar(0, 180, 220), cv::Scalar(90, 235, 255), agent_yellow);
+  EXPECT_GT(cv::countNonZero(agent_yellow), 100) << "no PBVS box in the screenshot";
+
+  // Ctrl-C closes the studio cleanly.
+  studio.signal(SIGINT);
+  EXPECT_EQ(studio.wait(30), 130) << studio.err();
+}
+
+}  // namespace
+}  // namespace avt

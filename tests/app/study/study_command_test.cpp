@@ -1,0 +1,104 @@
+// `avt study motion` and `avt study qmap` end to end, as a user runs them.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "agents/dqn/q_model.h"
+
+namespace avt {
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& arguments, const fs::path& log) {
+  const std::string command = std::string(AVT_BINARY_DIR) + "/bin/avt " + arguments + " >" + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("avt_study_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+int lines(const fs::path& csv) {
+  std::ifstream in(csv);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+TEST(MotionStudy, OracleMovesAlongEveryPattern) {
+  const fs::path dir = fresh_dir("motion");
+  ASSERT_EQ(run("study motion --agent oracle --quick --out " + (dir / "out").string(), dir / "log.txt"), 0)
+      << read(dir / "log.txt");
+  for (const char* file : {"motion_actions.csv", "motion_agreement.csv", "summary.json", "actions_by_pattern.png",
+                           "agreement.png"})
+    EXPECT_TRUE(fs::exists(dir / "out" / file)) << file;
+  // Two quick targets x six patterns x eleven actions.
+  EXPECT_EQ(lines(dir / "out" / "motion_actions.csv"), 1 + 2 * 6 * 11);
+  const nlohmann::json summary = nlohmann::json::parse(read(dir / "out" / "summary.json"));
+  // The oracle waits while the error is under half a step, then follows: never against the motion.
+  for (const auto& [pattern, agreement] : summary["agreement_per_pattern"].items())
+    EXPECT_GT(agreement.get<double>(), 0.4) << pattern;
+}
+
+TEST(MotionStudy, WorksForATrackerAgentToo) {
+  const fs::path dir = fresh_dir("motion_pbvs");
+  ASSERT_EQ(run("study motion --agent pbvs:kcf --quick --targets satellite_03 --out " + (dir / "out").string(),
+                dir / "log.txt"),
+            0)
+      << read(dir / "log.txt");
+  EXPECT_EQ(lines(dir / "out" / "motion_agreement.csv"), 1 + 6);
+}
+
+TEST(QmapStudy, WritesEpisodeAndSpatialHeatmapsOnTheRequestedGrid) {
+  const fs::path dir = fresh_dir("qmap");
+  NetworkSpec spec;
+  spec.resolution_px = 32;
+  QModel(spec, 3).save(dir / "untrained.avtdqn", {});
+  ASSERT_EQ(run("study qmap --agent dqn:" + (dir / "untrained.avtdqn").string() +
+                    " --quick --targets capsule_03 --out " + (dir / "out").string(),
+                dir / "log.txt"),
+            0)
+      << read(dir / "log.txt");
+  const fs::path out = dir / "out";
+  for (const char* file : {"qmap_episode_capsule_03.csv", "qmap_episode_capsule_03.png", "qmap_spatial_capsule_03.csv",
+                           "qmap_spatial_capsule_03_z3.png", "qmap_spatial_capsule_03_z5.png", "qmap_spatial_capsule_03_z7.png"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  // Quick grid: x, y in {-2, -1, 0, 1, 2} at z 3, 5, 7; the target really sits at each point.
+  std::ifstream csv(out / "qmap_spatial_capsule_03.csv");
+  std::string line;
+  std::getline(csv, line);
+  int points = 0;
+  while (std::getline(csv, line)) {
+    double x, y, z;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &x, &y, &z), 3) << line;
+    EXPECT_NEAR(x, std::round(x), 0.01) << line;
+    EXPECT_NEAR(y, std::round(y), 0.01) << line;
+    EXPECT_NEAR(z, std::round(z), 0.01) << line;
+    EXPECT_LE(std::fabs(x), 2.01);
+    ++points;
+  }
+  EXPECT_EQ(points, 3 * 5 * 5);
+}
+
+TEST(QmapStudy, AnAgentWithoutQValuesExitsTwoNamingTheFlag) {
+  const fs::path dir = fresh_dir("qmap_random");
+  EXPECT_EQ(run("study qmap --agent random --quick --out " + (dir / "out").string(), dir / "log.txt"), 2);
+  EXPECT_NE(read(dir / "log.txt").find("--agent"), std::string::npos) << read(dir / "log.txt");
+}
+
+}  // namespace
+}  // namespace avt

@@ -1,0 +1,148 @@
+// `avt train` end to end: a short training that beats random, a killed run that resumes, and
+// bad checkpoints that exit 2 with a message naming the file.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+#include "agents/dqn/checkpoint_file.h"
+#include "agents/dqn/q_model.h"
+
+namespace avt {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kStillScene = std::string(AVT_SOURCE_DIR) + "/tests/testdata/dqn/still_target.json";
+
+int run(const std::string& arguments, const fs::path& log) {
+  const std::string command = std::string(AVT_BINARY_DIR) + "/bin/avt " + arguments + " >" + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("avt_train_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A small, fast training on the still-target scene (32 px, one update per step).
+std::string small_training(const fs::path& out, int episodes) {
+  return "train --targets scene --scene " + kStillScene + " --episodes " + std::to_string(episodes) +
+         " --initial 300 --replay 4000 --max-steps 60 --resolution 32 --update-every 1 --eps-decay " +
+         std::to_string(episodes / 2) + " --lr 0.001 --target-update 2 --checkpoint-every 2 --eval-every 0 "
+         "--threads 1 --quiet --out " + out.string();
+}
+
+// Mean return of `agent` over fixed seeds of the still-target scene.
+double mean_return(const std::string& agent, const fs::path& dir, int episodes) {
+  fs::create_directories(dir);
+  double sum = 0;
+  for (int seed = 100; seed < 100 + episodes; ++seed) {
+    const fs::path out = dir / ("run_" + std::to_string(seed));
+    EXPECT_EQ(run("run " + kStillScene + " --agent " + agent + " --seed " + std::to_string(seed) +
+                      " --no-video --out " + out.string(),
+                  dir / "run.txt"),
+              0)
+        << read(dir / "run.txt");
+    sum += nlohmann::json::parse(read(out / "summary.json"))["return"].get<double>();
+  }
+  return sum / episodes;
+}
+
+int data_rows(const fs::path& csv) {
+  std::ifstream in(csv);
+  int n = -1;  // the header
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+TEST(TrainCommand, ShortTrainingOnANearlyStillTargetBeatsRandom) {
+  const fs::path dir = fresh_dir("beats_random");
+  ASSERT_EQ(run(small_training(dir / "run", 12), dir / "train.txt"), 0) << read(dir / "train.txt");
+  for (const char* file : {"model.avtdqn", "checkpoint.avtdqn", "log.csv", "curves.png", "summary.json", "command.txt"})
+    EXPECT_TRUE(fs::exists(dir / "run" / file)) << file;
+  EXPECT_EQ(data_rows(dir / "run" / "log.csv"), 12);
+  // Random walks off (about -200 over 60 steps); the learnt policy stays near r* (about +20).
+  const double learnt = mean_return("dqn:" + (dir / "run" / "model.avtdqn").string(), dir / "dqn", 4);
+  const double random = mean_return("random", dir / "random", 4);
+  EXPECT_GT(learnt, random + 100) << "dqn " << learnt << " vs random " << random;
+}
+
+TEST(TrainCommand, ResumeContinuesAKilledRun) {
+  const fs::path dir = fresh_dir("resume");
+  const fs::path out = dir / "run";
+  // Start a long run, kill it hard once its first checkpoint is on disk.
+  const std::string command = std::string(AVT_BINARY_DIR) + "/bin/avt " + small_training(out, 1000) + " >" +
+                              (dir / "first.txt").string() + " 2>&1 & echo $! >" + (dir / "pid").string();
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(out / "checkpoint.avtdqn") && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(std::stoi(read(dir / "pid")), SIGKILL);
+  ASSERT_TRUE(fs::exists(out / "checkpoint.avtdqn")) << read(dir / "first.txt");
+  // The checkpoint is whole, and --resume carries on from its episode to the new total.
+  const int done = read_checkpoint_file(out / "checkpoint.avtdqn").header["state"]["episode"];
+  EXPECT_GE(done, 2);
+  ASSERT_EQ(run(small_training(out, done + 2) + " --resume", dir / "second.txt"), 0) << read(dir / "second.txt");
+  EXPECT_EQ(data_rows(out / "log.csv"), done + 2);
+  std::ifstream log(out / "log.csv");
+  std::string line;
+  std::getline(log, line);
+  for (int episode = 0; std::getline(log, line); ++episode) EXPECT_EQ(std::stoi(line), episode) << line;
+  EXPECT_EQ(nlohmann::json::parse(read(out / "summary.json"))["episodes_done"], done + 2);
+}
+
+TEST(TrainCommand, CorruptOrWrongShapedCheckpointsExitTwoNamingTheFile) {
+  const fs::path dir = fresh_dir("bad_checkpoint");
+  NetworkSpec spec;
+  spec.resolution_px = 32;
+  QModel(spec, 1).save(dir / "good.avtdqn", {});
+  // Corrupt: one byte flipped in the middle.
+  std::string bytes = read(dir / "good.avtdqn");
+  bytes[bytes.size() / 2] ^= 0x20;
+  std::ofstream(dir / "corrupt.avtdqn", std::ios::binary) << bytes;
+  // Wrong shape: a whole file whose header describes a 64 px network around 32 px weights.
+  CheckpointFile file = read_checkpoint_file(dir / "good.avtdqn");
+  file.header["network"]["resolution_px"] = 64;
+  write_checkpoint_file(dir / "wrong_shape.avtdqn", file);
+  const std::pair<std::string, std::string> cases[] = {
+      {"corrupt.avtdqn", "checksum"}, {"wrong_shape.avtdqn", "shape"}, {"missing.avtdqn", "cannot open"}};
+  for (const auto& [name, why] : cases) {
+    const std::string path = (dir / name).string();
+    EXPECT_EQ(run("run " + kStillScene + " --agent dqn:" + path + " --no-video --out " + (dir / "out").string(),
+                  dir / "run.txt"),
+              2)
+        << name;
+    const std::string message = read(dir / "run.txt");
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_NE(message.find(why), std::string::npos) << message;
+    EXPECT_EQ(run("eval --agent dqn:" + path + " --quick --targets capsule_03 --out " + (dir / "eval").string(),
+                  dir / "eval.txt"),
+              2)
+        << name;
+    EXPECT_NE(read(dir / "eval.txt").find(path), std::string::npos);
+  }
+  // Resuming from a model file (not a training checkpoint) is refused the same way.
+  fs::create_directories(dir / "resume");
+  fs::copy_file(dir / "good.avtdqn", dir / "resume" / "checkpoint.avtdqn");
+  EXPECT_EQ(run(small_training(dir / "resume", 4) + " --resume", dir / "resume.txt"), 2) << read(dir / "resume.txt");
+  EXPECT_NE(read(dir / "resume.txt").find("not a training checkpoint"), std::string::npos) << read(dir / "resume.txt");
+}
+
+}  // namespace
+}  // namespace avt
