@@ -197,6 +197,9 @@ void Studio::take_snapshot() {
   // The newest world state, if the simulation published one since the last frame.
   if (sim_->take_latest(snapshot_)) {
     textures_.upload(snapshot_);
+    // The model takes over the simulation's own state, its refusals and its messages.
+    if (snapshot_.commands_applied == sim_->commands_sent())
+      model_.follow_simulation(snapshot_.playing, snapshot_.agent_spec);
     if (snapshot_.scene_refusals != seen_scene_refusals_) {
       seen_scene_refusals_ = snapshot_.scene_refusals;
       model_.scene_refused();

@@ -43,6 +43,11 @@ void UiModel::scene_refused() {
   draft_pending_ = !same_scene(draft_, running_);
 }
 
+void UiModel::follow_simulation(bool playing, const std::string& agent_spec) {
+  playing_ = playing;
+  agent_spec_ = agent_spec;
+}
+
 void UiModel::set_draft(const SceneSpec& scene) {
   draft_ = scene;
   draft_refusal_ = scene_refusal(draft_);

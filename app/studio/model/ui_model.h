@@ -64,6 +64,9 @@ class UiModel {
   // The simulation refused the last scene sent (its message says why): the scene it still
   // runs is the one before, and the draft is pending again.
   void scene_refused();
+  // Takes over what the simulation reports it is doing, once it has applied every command
+  // sent: it may have paused itself (a failing agent) or kept its agent (a refused spec).
+  void follow_simulation(bool playing, const std::string& agent_spec);
 
   // The path a numbered output file gets: output_dir/stem-NNN.extension.
   std::filesystem::path numbered_output(const std::string& stem, int number, const std::string& extension) const;

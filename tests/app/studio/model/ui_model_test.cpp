@@ -171,6 +171,20 @@ TEST(UiModel, SwitchingTheAgentIsSentLive) {
   EXPECT_EQ(model.agent_spec(), "pbvs:kcf");
 }
 
+TEST(UiModel, FollowsASimulationThatPausedItselfOrKeptItsAgent) {
+  UiModel model = make_model();
+  apply_intent(model, ui::TogglePlay{});
+  apply_intent(model, ui::SwitchAgent{"bogus"});
+  model.follow_simulation(false, "manual");
+  EXPECT_FALSE(model.playing());
+  EXPECT_EQ(model.agent_spec(), "manual");
+  // Space now starts it again, instead of pausing a paused simulation.
+  const UiEffects e = apply_intent(model, ui::TogglePlay{});
+  const auto* play = only_command<sim::Play>(e);
+  ASSERT_NE(play, nullptr);
+  EXPECT_TRUE(play->playing);
+}
+
 TEST(UiModel, LoadingABadSceneFileReportsItLikeTheCliAndKeepsTheDraft) {
   UiModel model = make_model();
   apply_intent(model, ui::LoadScene{testing::testdata("cli/bad_fov_range.json")});
