@@ -10,7 +10,7 @@ namespace avt {
 
 namespace {
 
-constexpr int kDefaultThreads = 2;
+constexpr int kDefaultThreads = 1;
 constexpr int kKeepBlocksBytes = 1 << 30;  // blocks below 1 GiB come from the heap and stay mapped
 bool configured = false;
 

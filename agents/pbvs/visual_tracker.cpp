@@ -1,5 +1,6 @@
 #include "agents/pbvs/visual_tracker.h"
 
+#include <algorithm>
 #include <cassert>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/tracking.hpp>
@@ -12,6 +13,20 @@ namespace {
 
 // Spec names, in TrackerKind order.
 constexpr const char* kTrackerNames[] = {"kcf", "csrt", "mosse", "mil"};
+
+// KCF's cost grows with the box's area: its search window is 2.5 times the box, and OpenCV
+// halves the image only once, for boxes above 80 x 80 px. A target filling a third of the
+// image at r* (90-200 px) then runs at about 240 Hz. KCF keeps the box's size fixed for the
+// whole episode anyway, so the episode's working scale is chosen once, at init: the image is
+// area-averaged by a power of two until the box is at most this many tracker px.
+constexpr int kKcfMaxBoxArea = 48 * 48;  // tracker px^2
+
+int working_scale(TrackerKind kind, const cv::Rect& box) {
+  int scale = 1;
+  if (kind != TrackerKind::Kcf) return scale;
+  while (box.area() > kKcfMaxBoxArea * scale * scale) scale *= 2;
+  return scale;
+}
 
 }  // namespace
 
@@ -37,7 +52,9 @@ VisualTracker& VisualTracker::operator=(VisualTracker&&) noexcept = default;
 const cv::Mat& VisualTracker::to_bgr(const cv::Mat& rgb) {
   assert(rgb.type() == CV_8UC3);
   cv::cvtColor(rgb, bgr_, cv::COLOR_RGB2BGR);
-  return bgr_;
+  if (scale_ == 1) return bgr_;
+  cv::resize(bgr_, small_bgr_, cv::Size(bgr_.cols / scale_, bgr_.rows / scale_), 0, 0, cv::INTER_AREA);
+  return small_bgr_;
 }
 
 void VisualTracker::init(const cv::Mat& rgb, const cv::Rect& box) {
@@ -49,11 +66,14 @@ void VisualTracker::init(const cv::Mat& rgb, const cv::Rect& box) {
     case TrackerKind::Mil: backend_->modern = cv::TrackerMIL::create(); break;
     case TrackerKind::Mosse: backend_->legacy = cv::legacy::TrackerMOSSE::create(); break;
   }
+  scale_ = working_scale(kind_, box);
   const cv::Mat& bgr = to_bgr(rgb);
+  const cv::Rect scaled(box.x / scale_, box.y / scale_, std::max(1, box.width / scale_),
+                        std::max(1, box.height / scale_));
   if (backend_->modern) {
-    backend_->modern->init(bgr, box);
+    backend_->modern->init(bgr, scaled);
   } else {
-    backend_->legacy->init(bgr, cv::Rect2d(box));
+    backend_->legacy->init(bgr, cv::Rect2d(scaled));
   }
 }
 
@@ -63,12 +83,12 @@ bool VisualTracker::update(const cv::Mat& rgb, cv::Rect2d& box) {
   if (backend_->modern) {
     cv::Rect found;
     if (!backend_->modern->update(bgr, found)) return false;
-    box = found;
+    box = cv::Rect2d(found.x * scale_, found.y * scale_, found.width * scale_, found.height * scale_);
     return true;
   }
-  cv::Rect2d found = box;
+  cv::Rect2d found(box.x / scale_, box.y / scale_, box.width / scale_, box.height / scale_);
   if (!backend_->legacy->update(bgr, found)) return false;
-  box = found;
+  box = cv::Rect2d(found.x * scale_, found.y * scale_, found.width * scale_, found.height * scale_);
   return true;
 }
 

@@ -31,11 +31,14 @@ class VisualTracker {
  private:
   struct Backend;  // the OpenCV object: modern cv::Tracker or cv::legacy::Tracker
   // OpenCV trackers expect BGR; converted into this reused buffer (no per-step allocation).
+  // ... and, when the tracker works at a reduced scale, area-resized by 1 / scale_.
   const cv::Mat& to_bgr(const cv::Mat& rgb);
 
   TrackerKind kind_;
   std::unique_ptr<Backend> backend_;
+  int scale_ = 1;  // image px per tracker px, fixed at init for the episode (a power of two)
   cv::Mat bgr_;
+  cv::Mat small_bgr_;
 };
 
 }  // namespace avt

@@ -15,7 +15,7 @@ std::string train_command_line(const TrainOptions& o) {
     << " --target-update " << o.target_update_episodes << " --gamma " << o.gamma << " --lr " << o.learning_rate
     << " --batch " << o.batch << " --eps-start " << o.epsilon_start << " --eps-end " << o.epsilon_end
     << " --eps-decay " << o.epsilon_decay_episodes << " --update-every " << o.update_every << " --resolution "
-    << o.resolution << " --history " << o.history << " --loss " << o.loss << " --checkpoint-every "
+    << o.resolution << " --history " << o.history << " --threads " << o.threads << " --loss " << o.loss << " --checkpoint-every "
     << o.checkpoint_every << " --eval-every " << o.eval_every << " --eval-repeats " << o.eval_repeats
     << " --eval-max-steps " << o.eval_max_steps << " --seed " << o.seed << " --out " << o.out;
   return c.str();
@@ -60,7 +60,7 @@ void add_train_command(CLI::App& app, TrainOptions& o) {
   t->add_option("--resolution", o.resolution, "Network input side in px (0: the network's default)")
       ->check(CLI::Range(0, 256))->capture_default_str();
   t->add_option("--history", o.history, "Frames per state")->check(CLI::Range(1, 16))->capture_default_str();
-  t->add_option("--threads", o.threads, "Torch threads (0: $AVT_TORCH_THREADS or 2)")->check(CLI::Range(0, 64))
+  t->add_option("--threads", o.threads, "Torch threads (0: $AVT_TORCH_THREADS or 1; use 1 on a shared machine)")->check(CLI::Range(0, 64))
       ->capture_default_str();
   t->add_option("--loss", o.loss, "TD loss")->check(CLI::IsMember({"huber", "mse"}))->capture_default_str();
   // Bookkeeping.

@@ -34,7 +34,7 @@ struct TrainOptions {
   int update_every = 4;               // env steps per Adam step
   int resolution = 0;                 // px, network input side (0: the network's default)
   int history = 4;                    // frames per state
-  int threads = 0;                    // torch intra-op threads (0: $AVT_TORCH_THREADS or 2)
+  int threads = 2;                    // torch intra-op threads (0: $AVT_TORCH_THREADS or 1); 1 on a shared machine
   std::string loss = "huber";         // huber | mse
 
   // Bookkeeping.

@@ -1,7 +1,6 @@
 #include "app/train/trainer.h"
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -13,12 +12,10 @@
 #include "app/cli/interrupt.h"
 #include "app/cli/progress_line.h"
 #include "app/eval/episode_runner.h"
-#include "app/eval/evaluation.h"
-#include "app/eval/metrics.h"
 #include "app/train/epsilon_greedy_agent.h"
 #include "app/train/experience_recorder.h"
-#include "app/train/resumable_csv.h"
-#include "app/train/training_plots.h"
+#include "app/train/held_out_eval.h"
+#include "app/train/training_log.h"
 #include "app/train/training_scene.h"
 #include "engine/env/environment.h"
 #include "engine/io/atomic_file.h"
@@ -71,52 +68,18 @@ std::string episode_folder(int episode) {
   return name;
 }
 
-std::string cell(double value) { return std::isnan(value) ? "" : csv_number(value); }
-
 // The library model a scene tracks, or the scene's name for a mesh file.
 std::string target_label(const SceneSpec& scene) {
   return scene.targets[0].model.empty() ? scene.name : scene.targets[0].model;
 }
 
-double number(const std::string& text) { return text.empty() ? std::nan("") : std::stod(text); }
-
-// log.csv: one row per training episode.
-const std::vector<std::string> kLogHeader = {"episode", "target", "length", "return", "mean_max_q", "loss",
-                                             "epsilon", "env_steps", "updates", "wall_s"};
-// eval.csv: one row per held-out evaluation.
-const std::vector<std::string> kEvalHeader = {"episode", "ael", "aer", "ael_std", "aer_std", "episodes",
-                                              "decisions_per_s", "wall_s"};
-
-TrainingCurves curves_of(const TrainOptions& o, const ResumableCsv& log, const ResumableCsv& evals) {
-  TrainingCurves curves;
-  curves.title = o.net + " " + o.input + ", " + o.reward + " reward, targets " + o.targets;
-  for (const auto& row : log.rows()) {
-    curves.episode.push_back(number(row[0]));
-    curves.length.push_back(number(row[2]));
-    curves.mean_max_q.push_back(number(row[4]));
-  }
-  for (const auto& row : evals.rows()) {
-    curves.eval_episode.push_back(number(row[0]));
-    curves.eval_ael.push_back(number(row[1]));
-  }
-  return curves;
-}
-
-// The greedy policy on the held-out split with avt eval's protocol and files.
-Aggregate evaluate_held_out(const TrainOptions& o, const std::filesystem::path& model, const std::filesystem::path& out) {
-  EvalOptions eval;
-  eval.agent = "dqn:" + model.string();
-  eval.actuator = o.actuator;
-  eval.split = "eval";
-  eval.repeats = o.eval_repeats;
-  eval.max_steps = o.eval_max_steps;
-  eval.scene = o.scene;
-  eval.out = out.string();
-  eval.seed = o.seed;
-  eval.plot_episodes = 1;
-  eval.quiet = true;
-  return aggregate(run_evaluation(eval).rows);
-}
+// What a training checkpoint restores besides the networks and Adam.
+struct Counters {
+  int episode = 0;       // training episodes finished
+  long env_steps = 0;    // warm-up included
+  long updates = 0;      // Adam steps
+  double wall_s = 0;     // s spent by the earlier parts of the run
+};
 
 }  // namespace
 
@@ -137,19 +100,16 @@ TrainResult train_dqn(const TrainOptions& o) {
   // The learner, fresh or restored with its counters and exploration stream.
   DqnLearner learner(spec, config, o.seed);
   std::mt19937_64 rng(o.seed ^ 0x5DEECE66DULL);
-  int first_episode = 0;
-  long restored_steps = 0, restored_updates = 0;
-  double earlier_wall_s = 0;
+  Counters restored;
   if (o.resume) {
     const nlohmann::json state = learner.load_checkpoint(checkpoint);
-    first_episode = state.at("episode").get<int>();
-    restored_steps = state.at("env_steps").get<long>();
-    restored_updates = state.at("updates").get<long>();
-    earlier_wall_s = state.at("wall_s").get<double>();
+    restored = {state.at("episode").get<int>(), state.at("env_steps").get<long>(), state.at("updates").get<long>(),
+                state.at("wall_s").get<double>()};
     std::istringstream(state.at("rng").get<std::string>()) >> rng;
   }
   std::filesystem::create_directories(out / "models");
-  write_file_atomically(out / "command.txt", train_command_line(o) + "\n");
+  const std::string command = train_command_line(o);
+  write_file_atomically(out / "command.txt", command + (o.resume ? " --resume" : "") + "\n");
   install_interrupt_handler();
 
   // Replay, acting history, the learning agent and the recorder that ties them together.
@@ -157,7 +117,7 @@ TrainResult train_dqn(const TrainOptions& o) {
   FrameHistory history(spec);
   EpsilonGreedyAgent agent(learner, history, rng);
   ExperienceRecorder recorder(learner, history, replay, rng, o.update_every, o.batch);
-  recorder.restore_counts(restored_steps, restored_updates);
+  recorder.restore_counts(restored.env_steps, restored.updates);
   const auto observe = [&](const StepResult& r, const ChaserCommand* c) { recorder.observe(r, c); };
   std::vector<std::unique_ptr<Environment>> envs(scenes.size());
   const auto env_for = [&](long index) -> Environment& {
@@ -165,41 +125,37 @@ TrainResult train_dqn(const TrainOptions& o) {
     if (!env) env = std::make_unique<Environment>(scenes[static_cast<std::size_t>(index) % scenes.size()]);
     return *env;
   };
-  ResumableCsv log(out / "log.csv", kLogHeader, first_episode);
-  ResumableCsv evals(out / "eval.csv", kEvalHeader, first_episode + 1);
+  TrainingLog log(out, restored.episode);
+  const std::string title = o.net + " " + o.input + ", " + o.reward + " reward, targets " + o.targets;
   const auto t0 = Clock::now();
-  const auto wall_s = [&] { return earlier_wall_s + std::chrono::duration<double>(Clock::now() - t0).count(); };
-  TrainResult result;
-  result.replay_bytes = replay.memory_bytes();
-  result.model = model;
+  const auto wall_s = [&] { return restored.wall_s + std::chrono::duration<double>(Clock::now() - t0).count(); };
   if (!o.quiet)
     std::fprintf(stderr, "train %s %s: %zu targets, replay %d frames = %.0f MB, input %dx%dx%d, %d threads%s\n",
                  o.net.c_str(), o.input.c_str(), scenes.size(), o.replay_capacity, replay.memory_bytes() / 1e6,
                  spec.input_channels(), spec.resolution_px, spec.resolution_px, torch_threads(),
-                 o.resume ? (", resuming at episode " + std::to_string(first_episode)).c_str() : "");
+                 o.resume ? (", resuming at episode " + std::to_string(restored.episode)).c_str() : "");
 
   // Warm-up: fill the replay before learning (uniform actions; on resume the restored policy
   // at its restored epsilon, since the replay itself is not saved).
-  agent.set_epsilon(o.resume ? epsilon_at(o, first_episode) : 1.0);
+  agent.set_epsilon(o.resume ? epsilon_at(o, restored.episode) : 1.0);
   for (long w = 0; static_cast<int>(replay.size()) < o.initial_experiences && !interrupted(); ++w)
-    run_episode(env_for(w), agent, training_seed(o.seed, kWarmupSeedOffset, w + first_episode * 1000L),
+    run_episode(env_for(w), agent, training_seed(o.seed, kWarmupSeedOffset, w + restored.episode * 1000L),
                 o.max_steps, observe);
   recorder.set_learning(true);
 
   // Training episodes: cycle the targets, decay epsilon, sync the target network, checkpoint.
-  ProgressLine progress("train " + o.net + " " + o.input, o.episodes - first_episode, "episodes");
+  ProgressLine progress("train " + o.net + " " + o.input, o.episodes - restored.episode, "episodes");
   double agent_s = 0, env_s = 0;
-  int episode = first_episode;
+  int episode = restored.episode;
   std::string last_eval = "-";
   const auto save_checkpoint = [&] {
-    const nlohmann::json state = {{"episode", episode}, {"env_steps", recorder.env_steps()},
-                                  {"updates", recorder.updates()}, {"wall_s", wall_s()},
-                                  {"rng", (std::ostringstream() << rng).str()}, {"command", train_command_line(o)}};
-    learner.save_checkpoint(checkpoint, state);
-    learner.save_model(model, {{"episodes", episode}, {"command", train_command_line(o)}});
-    write_training_curves(curves_of(o, log, evals), out / "curves.png");
+    learner.save_checkpoint(checkpoint, {{"episode", episode}, {"env_steps", recorder.env_steps()},
+                                         {"updates", recorder.updates()}, {"wall_s", wall_s()},
+                                         {"rng", (std::ostringstream() << rng).str()}, {"command", command}});
+    learner.save_model(model, {{"episodes", episode}, {"command", command}});
+    write_training_curves(log.curves(title), out / "curves.png");
   };
-  for (; episode < o.episodes && !interrupted(); ) {
+  while (episode < o.episodes && !interrupted()) {
     const double epsilon = epsilon_at(o, episode);
     agent.set_epsilon(epsilon);
     const EpisodeStats stats =
@@ -207,22 +163,20 @@ TrainResult train_dqn(const TrainOptions& o) {
     if (stats.interrupted) break;
     agent_s += stats.agent_seconds;
     env_s += stats.env_seconds;
-    log.write_row({std::to_string(episode), target_label(scenes[episode % scenes.size()]), std::to_string(stats.length), csv_number(stats.episode_return), csv_number(agent.mean_max_q()),
-                   cell(recorder.take_mean_loss()), csv_number(epsilon), std::to_string(recorder.env_steps()),
-                   std::to_string(recorder.updates()), csv_number(wall_s())});
+    log.write_episode({episode, target_label(scenes[episode % scenes.size()]), stats.length, stats.episode_return,
+                       agent.mean_max_q(), recorder.take_mean_loss(), epsilon, recorder.env_steps(), recorder.updates(),
+                       wall_s()});
     ++episode;
     if (episode % o.target_update_episodes == 0) learner.sync_target();
     // Held-out evaluation of the greedy policy (its files under eval/epNNNN).
     if (o.eval_every > 0 && (episode % o.eval_every == 0 || episode == o.episodes)) {
       const std::filesystem::path snapshot = out / "models" / (episode_folder(episode) + ".avtdqn");
-      learner.save_model(snapshot, {{"episodes", episode}, {"command", train_command_line(o)}});
-      const Aggregate a = evaluate_held_out(o, snapshot, out / "eval" / episode_folder(episode));
+      learner.save_model(snapshot, {{"episodes", episode}, {"command", command}});
+      const Aggregate held_out = evaluate_held_out(o, snapshot, out / "eval" / episode_folder(episode));
       if (interrupted()) break;
-      evals.write_row({std::to_string(episode), csv_number(a.ael), csv_number(a.aer), csv_number(a.ael_std),
-                       csv_number(a.aer_std), std::to_string(a.episodes), csv_number(a.decisions_per_s),
-                       csv_number(wall_s())});
+      log.write_eval(episode, held_out, wall_s());
       char text[64];
-      std::snprintf(text, sizeof text, "%.0f/%.0f", a.ael, a.aer);
+      std::snprintf(text, sizeof text, "%.0f/%.0f", held_out.ael, held_out.aer);
       last_eval = text;
     }
     if (episode % o.checkpoint_every == 0 || episode == o.episodes) save_checkpoint();
@@ -231,23 +185,25 @@ TrainResult train_dqn(const TrainOptions& o) {
       std::snprintf(extra, sizeof extra, "len %d ret %.0f eps %.2f Q %.1f steps %ld | held-out AEL/AER %s",
                     stats.length, stats.episode_return, epsilon, agent.mean_max_q(), recorder.env_steps(),
                     last_eval.c_str());
-      progress.update(episode - first_episode, extra);
+      progress.update(episode - restored.episode, extra);
     }
   }
   progress.finish();
 
   // An interrupted run keeps what it finished: checkpoint at the last whole episode.
+  TrainResult result;
   result.interrupted = interrupted();
-  if (result.interrupted && episode > first_episode) save_checkpoint();
+  if (result.interrupted && episode > restored.episode) save_checkpoint();
   log.close();
-  evals.close();
   result.episodes_done = episode;
   result.env_steps = recorder.env_steps();
   result.updates = recorder.updates();
   result.wall_s = wall_s();
+  result.replay_bytes = replay.memory_bytes();
+  result.model = model;
   const double run_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const nlohmann::json summary = {
-      {"command", train_command_line(o)},
+      {"command", command},
       {"network", to_json(spec)},
       {"episodes_done", result.episodes_done},
       {"env_steps", result.env_steps},
@@ -257,8 +213,8 @@ TrainResult train_dqn(const TrainOptions& o) {
       {"torch_threads", torch_threads()},
       {"replay", {{"capacity_frames", o.replay_capacity}, {"frame_bytes", spec.frame_bytes()},
                   {"memory_bytes", result.replay_bytes}}},
-      // This run's wall time split: act (forward + epsilon), env.step, and the rest (encode,
-      // replay, Adam steps, logs, evaluations).
+      // This part's wall time split: act (forward + epsilon), env.step, and the rest (encode,
+      // replay, Adam steps, warm-up, logs, evaluations).
       {"this_run_s", {{"total", run_s}, {"act", agent_s}, {"env", env_s}, {"learn_and_other", run_s - agent_s - env_s}}},
   };
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
