@@ -6,6 +6,7 @@ include(GoogleTest)
 function(avt_test name source)
   add_executable(${name} ${source})
   target_compile_options(${name} PRIVATE ${AVT_WARNINGS})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     AVT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AVT_BINARY_DIR="${CMAKE_BINARY_DIR}")
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/studio/panels/panel_window.h"
 #include "app/studio/widgets/flow_layout.h"
@@ -48,7 +49,13 @@ void draw_telemetry(const SimSnapshot& s) {
 
 }  // namespace
 
-AgentPanel::AgentPanel(const std::string& registry_help) : choices_(agent_choices(registry_help)) {}
+// The shipped model is the checkpoint a newcomer wants first, when the studio runs from the
+// repository root.
+constexpr const char* kShippedModel = "assets/models/convnet_rgbd.avtdqn";
+
+AgentPanel::AgentPanel(const std::string& registry_help) : choices_(agent_choices(registry_help)) {
+  if (std::filesystem::exists(kShippedModel)) arguments_["dqn:"] = kShippedModel;
+}
 
 void AgentPanel::draw_switcher(const PanelContext& ctx) {
   const std::string& current = ctx.snapshot.agent_spec;

@@ -1,6 +1,8 @@
 // `avt eval --quick` end to end, as a user runs it, and its bad-input exits.
 #include <gtest/gtest.h>
 
+#include "tests/app/avt_command.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,23 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& arguments, const fs::path& log) {
-  const std::string command = std::string(AVT_BINARY_DIR) + "/bin/avt " + arguments + " >" + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("avt_eval_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+int run(const std::string& arguments, const fs::path& log) { return avt::testing::run_avt(arguments, log); }
+std::string read(const fs::path& path) { return avt::testing::read_text(path); }
+fs::path fresh_dir(const std::string& name) { return avt::testing::fresh_dir("eval_" + name); }
 
 TEST(EvalCommand, QuickRunProducesEveryFile) {
   const fs::path dir = fresh_dir("quick");

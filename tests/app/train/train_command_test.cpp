@@ -1,6 +1,8 @@
 // `avt train` end to end: a short training that beats random, a killed run that resumes, and
 // bad checkpoints that exit 2 with a message naming the file.
 #include <gtest/gtest.h>
+
+#include "tests/app/avt_command.h"
 #include <signal.h>
 
 #include <chrono>
@@ -21,23 +23,9 @@ namespace fs = std::filesystem;
 
 const std::string kStillScene = std::string(AVT_SOURCE_DIR) + "/tests/testdata/dqn/still_target.json";
 
-int run(const std::string& arguments, const fs::path& log) {
-  const std::string command = std::string(AVT_BINARY_DIR) + "/bin/avt " + arguments + " >" + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("avt_train_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+int run(const std::string& arguments, const fs::path& log) { return avt::testing::run_avt(arguments, log); }
+std::string read(const fs::path& path) { return avt::testing::read_text(path); }
+fs::path fresh_dir(const std::string& name) { return avt::testing::fresh_dir("train_" + name); }
 
 // A small, fast training on the still-target scene (32 px, one update per step).
 std::string small_training(const fs::path& out, int episodes) {
