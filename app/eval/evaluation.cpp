@@ -1,5 +1,8 @@
 #include "app/eval/evaluation.h"
 
+#include <fstream>
+#include <sstream>
+
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
@@ -80,6 +83,30 @@ cv::Mat annotated_frame(const StepResult& r, const AgentTelemetry& telemetry) {
 
 std::uint64_t episode_seed(std::uint64_t base, std::size_t target_index, int repeat) {
   return base * 1000003ULL + target_index * 1000ULL + static_cast<std::uint64_t>(repeat);
+}
+
+std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), "results", "cannot be read");
+  std::string line;
+  std::getline(in, line);
+  std::vector<EpisodeRow> rows;
+  // Columns in results_header() order; cells hold no commas (names, numbers, flags).
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::stringstream split(line);
+    for (std::string cell; std::getline(split, cell, ',');) cells.push_back(cell);
+    if (cells.size() != results_header().size())
+      throw InputError(path.string(), "line " + std::to_string(number), "has " + std::to_string(cells.size()) + " cells");
+    try {
+      rows.push_back({cells[0], std::stoi(cells[1]), std::stoull(cells[2]), std::stoi(cells[3]), std::stod(cells[4]),
+                      std::stod(cells[5]), std::stod(cells[6]), cells[7] == "1", cells[8] == "1", std::stoi(cells[9])});
+    } catch (const std::exception&) {
+      throw InputError(path.string(), "line " + std::to_string(number), "holds a cell that is not a number");
+    }
+  }
+  return rows;
 }
 
 EvalResult run_evaluation(EvalOptions o) {

@@ -54,6 +54,10 @@ struct EvalResult {
 // Seed of episode (target index, repeat): fixed, so every run of the protocol is identical.
 std::uint64_t episode_seed(std::uint64_t base, std::size_t target_index, int repeat);
 
+// The finished rows of a results.csv written by run_evaluation. Throws InputError naming the
+// file and line when it is not one.
+std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path);
+
 // Runs the protocol and writes results.csv (row by row), summary.json, report.md, plots and
 // videos into options.out. Throws InputError on bad options.
 EvalResult run_evaluation(EvalOptions options);

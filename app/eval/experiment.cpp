@@ -106,6 +106,11 @@ std::optional<nlohmann::json> finished_summary(const EvalOptions& eval) {
   try {
     nlohmann::json summary = nlohmann::json::parse(std::ifstream(path));
     if (summary.at("interrupted").get<bool>() || summary.at("repeats").get<int>() != eval.repeats) return std::nullopt;
+    // An older summary averaged per-episode speeds; its episodes give the current figures.
+    if (!summary.contains("speed_weighting") && summary.contains("overall")) {
+      rescore_summary(summary, read_results_csv(std::filesystem::path(eval.out) / "results.csv"));
+      write_file_atomically(path, summary.dump(2) + "\n");
+    }
     return summary;
   } catch (const std::exception&) {
     return std::nullopt;

@@ -8,18 +8,23 @@ Aggregate aggregate(const std::vector<EpisodeRow>& rows) {
   Aggregate a;
   a.episodes = static_cast<int>(rows.size());
   if (rows.empty()) return a;
+  // Speeds are all decisions over all the time they took, not a mean of per-episode rates:
+  // PBVS decides almost for free once its tracker is lost, so short lost episodes would
+  // otherwise dominate the mean.
+  double steps = 0, agent_s = 0, env_s = 0;
   for (const EpisodeRow& r : rows) {
     a.ael += r.length;
     a.aer += r.episode_return;
-    a.decisions_per_s += r.decisions_per_s;
-    a.env_steps_per_s += r.env_steps_per_s;
+    steps += r.length;
+    if (r.decisions_per_s > 0) agent_s += r.length / r.decisions_per_s;
+    if (r.env_steps_per_s > 0) env_s += r.length / r.env_steps_per_s;
     a.truncated_share += r.truncated ? 1 : 0;
   }
   const double n = static_cast<double>(rows.size());
   a.ael /= n;
   a.aer /= n;
-  a.decisions_per_s /= n;
-  a.env_steps_per_s /= n;
+  a.decisions_per_s = agent_s > 0 ? steps / agent_s : 0;
+  a.env_steps_per_s = env_s > 0 ? steps / env_s : 0;
   a.truncated_share /= n;
   for (const EpisodeRow& r : rows) {
     a.ael_std += (r.length - a.ael) * (r.length - a.ael);

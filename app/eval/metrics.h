@@ -26,8 +26,8 @@ struct Aggregate {
   double aer = 0;                // mean episode return
   double ael_std = 0;            // population std of the length, steps
   double aer_std = 0;            // population std of the return
-  double decisions_per_s = 0;    // mean agent decisions per second
-  double env_steps_per_s = 0;    // mean environment steps per second
+  double decisions_per_s = 0;    // agent decisions per second: all decisions / all Agent::act time
+  double env_steps_per_s = 0;    // environment steps per second: all steps / all Environment::step time
   double truncated_share = 0;    // share of episodes that lasted to max_steps
 };
 

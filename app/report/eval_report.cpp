@@ -18,6 +18,15 @@ nlohmann::json aggregate_json(const Aggregate& a) {
           {"env_steps_per_s", a.env_steps_per_s}, {"truncated_share", a.truncated_share}};
 }
 
+nlohmann::json per_target_json(const std::vector<EpisodeRow>& rows) {
+  nlohmann::json per_target = nlohmann::json::object();
+  for (const auto& [target, a] : aggregate_by_target(rows)) per_target[target] = aggregate_json(a);
+  return per_target;
+}
+
+// How the speeds are averaged; a summary without this key predates per-decision weighting.
+constexpr const char* kSpeedWeighting = "all decisions / all time";
+
 }  // namespace
 
 std::string markdown_number(double value, int decimals) {
@@ -35,10 +44,14 @@ std::string reward_description(const EpisodeSpec& e) {
          " m), truncated at " + std::to_string(e.max_steps) + " steps";
 }
 
+void rescore_summary(nlohmann::json& summary, const std::vector<EpisodeRow>& rows) {
+  summary["overall"] = aggregate_json(aggregate(rows));
+  summary["per_target"] = per_target_json(rows);
+  summary["speed_weighting"] = kSpeedWeighting;
+}
+
 nlohmann::json eval_summary_json(const EvalResult& r) {
   const EvalOptions& o = r.options;
-  nlohmann::json per_target = nlohmann::json::object();
-  for (const auto& [target, a] : aggregate_by_target(r.rows)) per_target[target] = aggregate_json(a);
   nlohmann::json summary = {
       {"agent", o.agent},
       {"agent_name", r.agent_name},
@@ -52,7 +65,8 @@ nlohmann::json eval_summary_json(const EvalResult& r) {
       {"interrupted", r.interrupted},
       {"wall_s", r.wall_s},
       {"overall", aggregate_json(aggregate(r.rows))},
-      {"per_target", per_target},
+      {"per_target", per_target_json(r.rows)},
+      {"speed_weighting", kSpeedWeighting},
   };
   if (const auto paper = paper_table2(o.agent, o.actuator); paper && r.perturbations == "none")
     summary["paper"] = {{"row", paper->row}, {"ael", paper->ael}, {"aer", paper->aer}, {"speed_hz", paper->speed_hz}};

@@ -10,6 +10,9 @@ namespace avt {
 
 nlohmann::json eval_summary_json(const EvalResult& result);
 void write_eval_summary(const EvalResult& result, const std::filesystem::path& path);
+// Recomputes a summary's overall and per-target figures from its episodes (for summaries
+// written before the speeds were weighted per decision).
+void rescore_summary(nlohmann::json& summary, const std::vector<EpisodeRow>& rows);
 void write_eval_report(const EvalResult& result, const std::filesystem::path& path);
 
 // "| a | b |" rows shared with the experiment reports.

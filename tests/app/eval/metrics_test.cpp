@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "app/eval/evaluation.h"
 #include "app/eval/perturbation_list.h"
 #include "engine/io/input_error.h"
@@ -21,8 +24,10 @@ TEST(Metrics, AelAndAerAreMeansOverEpisodes) {
   EXPECT_EQ(a.episodes, 4);
   EXPECT_DOUBLE_EQ(a.ael, (100 + 300 + 1000 + 600) / 4.0);
   EXPECT_DOUBLE_EQ(a.aer, (-50 + 150 + 600 + 100) / 4.0);
-  EXPECT_DOUBLE_EQ(a.decisions_per_s, 250.0);
-  EXPECT_DOUBLE_EQ(a.env_steps_per_s, 1000.0);
+  // Speeds weight every decision alike: 2000 decisions in 0.5 + 0.75 + 10/3 + 6 s, 2000 steps
+  // in 0.1 + 0.25 + 1.25 + 0.6 s.
+  EXPECT_NEAR(a.decisions_per_s, 2000.0 / (0.5 + 0.75 + 10.0 / 3.0 + 6.0), 1e-9);
+  EXPECT_NEAR(a.env_steps_per_s, 2000.0 / 2.2, 1e-9);
   EXPECT_DOUBLE_EQ(a.truncated_share, 0.25);
   // Population std of {100, 300, 1000, 600} around 500.
   EXPECT_NEAR(a.ael_std, std::sqrt((160000 + 40000 + 250000 + 10000) / 4.0), 1e-9);
@@ -39,6 +44,30 @@ TEST(Metrics, EmptyRowsGiveZeros) {
   const Aggregate a = aggregate({});
   EXPECT_EQ(a.episodes, 0);
   EXPECT_EQ(a.ael, 0);
+}
+
+TEST(Protocol, ResultsCsvReadsBackItsRows) {
+  const std::filesystem::path csv = std::filesystem::temp_directory_path() / "avt_metrics_results.csv";
+  std::ofstream(csv) << "target,repeat,seed,length,return,decisions_per_s,env_steps_per_s,terminated,truncated,"
+                        "collisions\nrocket_03,1,2001,1000,-12.5,612.25,1400,0,1,3\n";
+  const std::vector<EpisodeRow> rows = read_results_csv(csv);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].target, "rocket_03");
+  EXPECT_EQ(rows[0].seed, 2001u);
+  EXPECT_EQ(rows[0].length, 1000);
+  EXPECT_DOUBLE_EQ(rows[0].episode_return, -12.5);
+  EXPECT_DOUBLE_EQ(rows[0].decisions_per_s, 612.25);
+  EXPECT_TRUE(rows[0].truncated);
+  EXPECT_FALSE(rows[0].terminated);
+  EXPECT_EQ(rows[0].collisions, 3);
+  // A short or non-numeric line names the file and the line.
+  std::ofstream(csv) << "header\nrocket_03,1,x,1000,-12.5,612.25,1400,0,1,3\n";
+  try {
+    read_results_csv(csv);
+    ADD_FAILURE() << "a corrupt results.csv was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Protocol, EpisodeSeedsAreFixedAndDistinct) {
