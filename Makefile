@@ -14,8 +14,10 @@ configure: setup
 build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
+# The main job: the shipped DQN keeps the default scene's held-out satellite at r* (the
+# default scene with position actuation, which the model was trained for).
 demo: build
-	$(BUILD_DIR)/bin/avt run scenes/examples/default.json --agent random --seed 1 --out out/demo
+	$(BUILD_DIR)/bin/avt run scenes/examples/demo_dqn.json --agent dqn:assets/models/convnet_rgbd.avtdqn --seed 1 --out out/demo
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
