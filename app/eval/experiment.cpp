@@ -181,9 +181,9 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
       const nlohmann::json& s = summaries[i];
       const nlohmann::json& a = s.at("overall");
       const std::string perturbations = s.at("perturbations");
-      const std::optional<PaperFigure> paper = row.paper                  ? row.paper
-                                               : perturbations == "none" ? paper_table2(row.eval.agent, row.eval.actuator)
-                                                                          : paper_table3(perturbations);
+      const std::optional<PaperFigure> paper =
+          row.paper ? row.paper
+                    : paper_reference(row.eval.agent, s.value("agent_name", ""), row.eval.actuator, perturbations);
       md << "| " << row.label << " | " << row.eval.actuator << " | " << perturbations << " | "
          << a.at("episodes").get<int>() << " | " << markdown_number(a.at("ael")) << " | "
          << markdown_number(a.at("aer")) << " | " << markdown_number(a.at("decisions_per_s"), 0) << " | "

@@ -38,4 +38,29 @@ std::optional<PaperFigure> paper_table3(const std::string& perturbations) {
   return it->second;
 }
 
+std::optional<PaperFigure> paper_table3_drlavt(const std::string& perturbations) {
+  static const std::map<std::string, PaperFigure> table = {
+      {"noise", {"DRLAVT (ConvNet), actuator noise", 985.54, -89.90, 0}},
+      {"delay", {"DRLAVT (ConvNet), time delay", 997.04, -36.80, 0}},
+      {"blur1", {"DRLAVT (ConvNet), blur 1", 1001, 211.26, 0}},
+      {"blur2", {"DRLAVT (ConvNet), blur 2", 1001, 112.13, 0}},
+      {"blur3", {"DRLAVT (ConvNet), blur 3", 1001, 35.85, 0}},
+      {"blur4", {"DRLAVT (ConvNet), blur 4", 1001, -37.66, 0}},
+      {"noise+delay+blur3", {"DRLAVT (ConvNet), noise + delay + blur 3", 983.50, -60.78, 0}},
+  };
+  const auto it = table.find(perturbations);
+  if (it == table.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<PaperFigure> paper_reference(const std::string& agent_spec, const std::string& agent_name,
+                                           const std::string& actuator, const std::string& perturbations) {
+  // "dqn-convnet-rgbd" -> the table key "dqn:convnet-rgbd"; other networks have no paper row here.
+  const bool convnet = agent_name.rfind("dqn-convnet-", 0) == 0;
+  if (perturbations == "none")
+    return paper_table2(convnet ? "dqn:" + agent_name.substr(4) : agent_spec, actuator);
+  if (convnet) return agent_name == "dqn-convnet-rgbd" ? paper_table3_drlavt(perturbations) : std::nullopt;
+  return agent_spec.rfind("pbvs:", 0) == 0 ? paper_table3(perturbations) : std::nullopt;
+}
+
 }  // namespace avt

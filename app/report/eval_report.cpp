@@ -68,7 +68,8 @@ nlohmann::json eval_summary_json(const EvalResult& r) {
       {"per_target", per_target_json(r.rows)},
       {"speed_weighting", kSpeedWeighting},
   };
-  if (const auto paper = paper_table2(o.agent, o.actuator); paper && r.perturbations == "none")
+  if (const auto paper = paper_reference(o.agent, r.agent_name, o.actuator, r.perturbations);
+      paper && r.perturbations == "none")
     summary["paper"] = {{"row", paper->row}, {"ael", paper->ael}, {"aer", paper->aer}, {"speed_hz", paper->speed_hz}};
   return summary;
 }
@@ -96,8 +97,7 @@ void write_eval_report(const EvalResult& r, const std::filesystem::path& path) {
   md << "## Result in the shape of paper Table " << (r.perturbations == "none" ? "2" : "3") << "\n\n"
      << "| agent | input | output | perturbations | AEL | AER | decisions/s | env steps/s | paper AEL | paper AER | paper speed |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::optional<PaperFigure> paper =
-      r.perturbations == "none" ? paper_table2(o.agent, o.actuator) : paper_table3(r.perturbations);
+  const std::optional<PaperFigure> paper = paper_reference(o.agent, r.agent_name, o.actuator, r.perturbations);
   md << "| " << r.agent_name << " | RGB-D | " << o.actuator << " | " << r.perturbations << " | "
      << markdown_number(all.ael) << " ± " << markdown_number(all.ael_std, 1) << " | " << markdown_number(all.aer)
      << " ± " << markdown_number(all.aer_std, 1) << " | " << markdown_number(all.decisions_per_s, 0) << " | "
