@@ -28,6 +28,11 @@ int working_scale(TrackerKind kind, const cv::Rect& box) {
   return scale;
 }
 
+// A box in image px <-> tracker px: one multiplication by the working scale (or its inverse).
+cv::Rect2d scaled(const cv::Rect2d& box, double factor) {
+  return {box.x * factor, box.y * factor, box.width * factor, box.height * factor};
+}
+
 }  // namespace
 
 std::optional<TrackerKind> tracker_kind_from_name(const std::string& name) {
@@ -83,12 +88,12 @@ bool VisualTracker::update(const cv::Mat& rgb, cv::Rect2d& box) {
   if (backend_->modern) {
     cv::Rect found;
     if (!backend_->modern->update(bgr, found)) return false;
-    box = cv::Rect2d(found.x * scale_, found.y * scale_, found.width * scale_, found.height * scale_);
+    box = scaled(found, scale_);
     return true;
   }
-  cv::Rect2d found(box.x / scale_, box.y / scale_, box.width / scale_, box.height / scale_);
+  cv::Rect2d found = scaled(box, 1.0 / scale_);
   if (!backend_->legacy->update(bgr, found)) return false;
-  box = cv::Rect2d(found.x * scale_, found.y * scale_, found.width * scale_, found.height * scale_);
+  box = scaled(found, scale_);
   return true;
 }
 

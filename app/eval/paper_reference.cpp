@@ -5,6 +5,17 @@
 
 namespace avt {
 
+namespace {
+
+// The row of a perturbation table, if the paper published one.
+std::optional<PaperFigure> find_figure(const std::map<std::string, PaperFigure>& table, const std::string& key) {
+  const auto it = table.find(key);
+  if (it == table.end()) return std::nullopt;
+  return it->second;
+}
+
+}  // namespace
+
 std::optional<PaperFigure> paper_table2(const std::string& agent, const std::string& actuator) {
   static const std::map<std::pair<std::string, std::string>, PaperFigure> table = {
       {{"random", "force"}, {"Random, force", 60.72, -863.89, 7194.12}},
@@ -33,9 +44,7 @@ std::optional<PaperFigure> paper_table3(const std::string& perturbations) {
       {"blur4", {"PBVS (SiamRPN), blur 4", 393.74, 1072.30, 0}},
       {"noise+delay+blur3", {"PBVS (SiamRPN), noise + delay + blur 3", 189.41, -83.41, 0}},
   };
-  const auto it = table.find(perturbations);
-  if (it == table.end()) return std::nullopt;
-  return it->second;
+  return find_figure(table, perturbations);
 }
 
 std::optional<PaperFigure> paper_table3_drlavt(const std::string& perturbations) {
@@ -48,9 +57,7 @@ std::optional<PaperFigure> paper_table3_drlavt(const std::string& perturbations)
       {"blur4", {"DRLAVT (ConvNet), blur 4", 1001, -37.66, 0}},
       {"noise+delay+blur3", {"DRLAVT (ConvNet), noise + delay + blur 3", 983.50, -60.78, 0}},
   };
-  const auto it = table.find(perturbations);
-  if (it == table.end()) return std::nullopt;
-  return it->second;
+  return find_figure(table, perturbations);
 }
 
 std::optional<PaperFigure> paper_reference(const std::string& agent_spec, const std::string& agent_name,
