@@ -11,8 +11,15 @@ add_library(avt_cli
   eval/metrics.cpp
   eval/perturbation_list.cpp
   eval/paper_reference.cpp
+  eval/shard.cpp
   eval/evaluation.cpp
+  eval/eval_merge.cpp
   eval/eval_command.cpp
+  eval/experiment_plan.cpp
+  eval/experiment_report.cpp
+  eval/experiment_merge.cpp
+  eval/experiment_status.cpp
+  eval/slurm_plan.cpp
   eval/experiment.cpp
   report/gnuplot.cpp
   report/eval_plots.cpp

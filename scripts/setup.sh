@@ -7,6 +7,7 @@ packages=(
   libassimp-dev libopencv-dev libopencv-contrib-dev libtorch-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libmeshoptimizer-dev
   ffmpeg gnuplot-nox xvfb xdotool
+  slurm-wlm munge
 )
 # Only call apt when something is missing, so repeated runs are instant.
 missing=()

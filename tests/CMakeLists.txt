@@ -47,6 +47,18 @@ avt_test(metrics_test app/eval/metrics_test.cpp avt_cli)
 avt_test(paper_reference_test app/eval/paper_reference_test.cpp avt_cli)
 avt_test(eval_command_test app/eval/eval_command_test.cpp nlohmann_json::nlohmann_json)
 add_dependencies(eval_command_test avt)
+avt_test(shard_merge_test app/eval/shard_merge_test.cpp nlohmann_json::nlohmann_json)
+add_dependencies(shard_merge_test avt)
+# A real single-node Slurm (slurm-wlm, munge) started by the test itself.
+add_executable(slurm_experiment_test app/eval/slurm_experiment_test.cpp)
+target_compile_options(slurm_experiment_test PRIVATE ${AVT_WARNINGS})
+target_include_directories(slurm_experiment_test PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(slurm_experiment_test PRIVATE
+  AVT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AVT_BINARY_DIR="${CMAKE_BINARY_DIR}")
+target_link_libraries(slurm_experiment_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+gtest_discover_tests(slurm_experiment_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS slow TIMEOUT 1800)
+add_dependencies(slurm_experiment_test avt)
 avt_test(mesh_loader_test engine/io/mesh_loader_test.cpp avt_engine assimp::assimp)
 
 # The studio: tests/app/studio mirrors app/studio.

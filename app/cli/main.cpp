@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   avt::RunOptions run;
   avt::BenchOptions bench;
   avt::SceneOptions scene;
-  avt::EvalOptions eval;
+  avt::EvalCommandOptions eval;
   avt::ExperimentOptions experiment;
   avt::TrainOptions train;
   avt::StudyOptions study;

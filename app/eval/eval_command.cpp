@@ -1,12 +1,16 @@
 #include "app/eval/eval_command.h"
 
+#include <chrono>
 #include <cstdio>
 
 #include "agents/registry.h"
+#include "app/eval/eval_merge.h"
+#include "engine/io/input_error.h"
 
 namespace avt {
 
-void add_eval_command(CLI::App& app, EvalOptions& o) {
+void add_eval_command(CLI::App& app, EvalCommandOptions& command) {
+  EvalOptions& o = command.eval;
   CLI::App* eval = app.add_subcommand(
       "eval", "One-shot evaluation: N targets x R repeats -> results.csv, summary.json, report.md, plots");
   eval->add_option("--agent", o.agent, "Agent spec: " + agent_specs_help())->capture_default_str();
@@ -28,10 +32,32 @@ void add_eval_command(CLI::App& app, EvalOptions& o) {
   eval->add_option("--plot-episodes", o.plot_episodes, "Episodes traced in the plots")->check(CLI::Range(1, 20))
       ->capture_default_str();
   eval->add_flag("--quick", o.quick, "2 repeats and 300-step episodes: checks the plumbing in minutes");
+  eval->add_flag("--resume", o.resume, "Keep the episodes an interrupted run of the same options left in --out");
+  eval->add_option("--shard", command.shard, "Run only shard K of N (\"K/N\") into OUT/shards/K-of-N");
+  eval->add_flag("--merge", command.merge, "Merge OUT/shards/*-of-N (same options) into OUT instead of running");
 }
 
-int eval_command(const EvalOptions& o) {
+int eval_command(const EvalCommandOptions& command) {
+  EvalOptions o = command.eval;
+  if (command.merge && !command.shard.empty())
+    throw InputError("command line", "--merge", "merges every shard: give it without --shard");
+  if (command.merge) {
+    const nlohmann::json s = merge_evaluation(o, complete_shard_set(o.out), evaluation_fingerprint(o));
+    std::printf("merged %zu shards: %d episodes, AEL %.2f, AER %.2f -> %s\n", s.at("shards").size(),
+                s.at("overall").at("episodes").get<int>(), s.at("overall").at("ael").get<double>(),
+                s.at("overall").at("aer").get<double>(), o.out.c_str());
+    return 0;
+  }
+  std::optional<ShardSpec> shard;
+  if (!command.shard.empty()) {
+    shard = parse_shard(command.shard);
+    o.shard = *shard;
+    o.out = shard_folder(o.out, *shard).string();
+    o.resume = true;  // a requeued shard continues where it stopped
+  }
   const EvalResult r = run_evaluation(o);
+  if (shard && !r.interrupted)
+    write_shard_marker(o.out, {evaluation_fingerprint(o), shard->label(), r.planned_episodes, r.wall_s});
   const Aggregate all = aggregate(r.rows);
   std::printf("%s %s %s: %d episodes, AEL %.2f, AER %.2f, %.0f decisions/s, %.0f env steps/s -> %s\n",
               r.agent_name.c_str(), o.actuator.c_str(), r.perturbations.c_str(), all.episodes, all.ael, all.aer,

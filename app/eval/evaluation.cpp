@@ -1,11 +1,11 @@
 #include "app/eval/evaluation.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <chrono>
+#include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 #include <sstream>
 
 #include "agents/registry.h"
@@ -16,6 +16,7 @@
 #include "app/eval/perturbation_list.h"
 #include "app/report/eval_plots.h"
 #include "app/report/eval_report.h"
+#include "engine/io/atomic_file.h"
 #include "engine/io/csv_writer.h"
 #include "engine/io/input_error.h"
 #include "engine/io/target_library.h"
@@ -38,7 +39,50 @@ ActuatorMode parse_actuator(const std::string& name) {
   throw InputError("command line", "--actuator", "must be force, velocity or position (got \"" + name + "\")");
 }
 
-std::vector<std::string> chosen_targets(const EvalOptions& o) {
+// The cells of one CSV line (cells hold no commas: names, numbers, flags).
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream split(line);
+  for (std::string cell; std::getline(split, cell, ',');) cells.push_back(cell);
+  return cells;
+}
+
+std::vector<std::string> traces_header() {
+  return {"episode", "label", "time_s", "error_m", "chaser_x_m", "chaser_y_m", "chaser_z_m",
+          "target_x_m", "target_y_m", "target_z_m"};
+}
+
+// One results.csv line's cells as an episode; nullopt when they do not form one.
+std::optional<EpisodeRow> parse_result_cells(const std::vector<std::string>& cells) {
+  if (cells.size() != 10) return std::nullopt;  // results_header()'s columns
+  try {
+    return EpisodeRow{cells[0], std::stoi(cells[1]), std::stoull(cells[2]), std::stoi(cells[3]), std::stod(cells[4]),
+                      std::stod(cells[5]), std::stod(cells[6]), cells[7] == "1", cells[8] == "1", std::stoi(cells[9])};
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// Episodes a killed or interrupted run left in `out` (results.csv, or the .part.csv a kill
+// leaves), keyed by (target, repeat). Reading stops at a line the kill cut off.
+std::map<std::pair<std::string, int>, EpisodeRow> earlier_rows(const std::filesystem::path& out) {
+  std::map<std::pair<std::string, int>, EpisodeRow> rows;
+  for (const std::filesystem::path& path : {partial_path(out / "results.csv"), out / "results.csv"}) {
+    std::ifstream in(path);
+    std::string line;
+    for (std::getline(in, line); std::getline(in, line);) {
+      const std::optional<EpisodeRow> row = parse_result_cells(csv_cells(line));
+      if (!row) break;
+      rows[{row->target, row->repeat}] = *row;
+    }
+    if (!rows.empty()) break;
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::vector<std::string> evaluation_targets(const EvalOptions& o) {
   const TargetLibrary& library = TargetLibrary::shipped();
   std::vector<std::string> names;
   if (!o.targets.empty()) {
@@ -56,6 +100,22 @@ std::vector<std::string> chosen_targets(const EvalOptions& o) {
   for (const LibraryEntry& entry : library.split(o.split)) names.push_back(entry.name);
   return names;
 }
+
+std::string evaluation_fingerprint(const EvalOptions& requested) {
+  const EvalOptions o = resolved_options(requested);
+  const std::string model = o.agent.rfind("dqn:", 0) == 0 ? file_bytes(o.agent.substr(4)) : "";
+  const nlohmann::json inputs = {{"agent", o.agent},       {"actuator", o.actuator}, {"split", o.split},
+                                 {"targets", o.targets},   {"repeats", o.repeats},   {"perturb", o.perturb},
+                                 {"seed", o.seed},         {"max_steps", o.max_steps}, {"quick", o.quick},
+                                 {"scene", stable_digest(file_bytes(o.scene))}, {"model", stable_digest(model)}};
+  return stable_digest(inputs.dump());
+}
+
+long episode_unit(const EvalOptions& o, std::size_t target_index, int repeat) {
+  return o.unit_offset + static_cast<long>(target_index) * o.repeats + repeat;
+}
+
+namespace {
 
 std::vector<std::string> results_header() {
   return {"target", "repeat", "seed", "length", "return", "decisions_per_s", "env_steps_per_s",
@@ -91,62 +151,125 @@ std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path) {
   std::string line;
   std::getline(in, line);
   std::vector<EpisodeRow> rows;
-  // Columns in results_header() order; cells hold no commas (names, numbers, flags).
+  // Columns in results_header() order.
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
-    std::vector<std::string> cells;
-    std::stringstream split(line);
-    for (std::string cell; std::getline(split, cell, ',');) cells.push_back(cell);
+    const std::vector<std::string> cells = csv_cells(line);
     if (cells.size() != results_header().size())
       throw InputError(path.string(), "line " + std::to_string(number), "has " + std::to_string(cells.size()) + " cells");
-    try {
-      rows.push_back({cells[0], std::stoi(cells[1]), std::stoull(cells[2]), std::stoi(cells[3]), std::stod(cells[4]),
-                      std::stod(cells[5]), std::stod(cells[6]), cells[7] == "1", cells[8] == "1", std::stoi(cells[9])});
-    } catch (const std::exception&) {
-      throw InputError(path.string(), "line " + std::to_string(number), "holds a cell that is not a number");
-    }
+    const std::optional<EpisodeRow> row = parse_result_cells(cells);
+    if (!row) throw InputError(path.string(), "line " + std::to_string(number), "holds a cell that is not a number");
+    rows.push_back(*row);
   }
   return rows;
 }
 
-EvalResult run_evaluation(EvalOptions o) {
+void write_traces_csv(const std::vector<EpisodeTrace>& traces, const std::filesystem::path& path) {
+  CsvWriter csv(path, traces_header());
+  for (const EpisodeTrace& t : traces)
+    for (std::size_t k = 0; k < t.time_s.size(); ++k)
+      csv.write_row({std::to_string(t.episode), t.label, csv_number(t.time_s[k]), csv_number(t.error_m[k]),
+                     csv_number(t.chaser_I[k].x()), csv_number(t.chaser_I[k].y()), csv_number(t.chaser_I[k].z()),
+                     csv_number(t.target_I[k].x()), csv_number(t.target_I[k].y()), csv_number(t.target_I[k].z())});
+  csv.close();
+}
+
+std::vector<EpisodeTrace> read_traces_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), "traces", "cannot be read");
+  std::string line;
+  std::getline(in, line);
+  std::vector<EpisodeTrace> traces;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const std::vector<std::string> c = csv_cells(line);
+    if (c.size() != traces_header().size())
+      throw InputError(path.string(), "line " + std::to_string(number), "has " + std::to_string(c.size()) + " cells");
+    try {
+      const int episode = std::stoi(c[0]);
+      if (traces.empty() || traces.back().episode != episode) traces.push_back(EpisodeTrace{episode, c[1], {}, {}, {}, {}});
+      EpisodeTrace& t = traces.back();
+      t.time_s.push_back(std::stod(c[2]));
+      t.error_m.push_back(std::stod(c[3]));
+      t.chaser_I.emplace_back(std::stod(c[4]), std::stod(c[5]), std::stod(c[6]));
+      t.target_I.emplace_back(std::stod(c[7]), std::stod(c[8]), std::stod(c[9]));
+    } catch (const std::exception&) {
+      throw InputError(path.string(), "line " + std::to_string(number), "holds a cell that is not a number");
+    }
+  }
+  return traces;
+}
+
+EvalOptions resolved_options(EvalOptions o) {
   if (o.quick) {
     o.repeats = std::min(o.repeats, kQuickRepeats);
     o.max_steps = o.max_steps > 0 ? std::min(o.max_steps, kQuickMaxSteps) : kQuickMaxSteps;
   }
+  return o;
+}
+
+void write_results_csv(const std::vector<EpisodeRow>& rows, const std::filesystem::path& path) {
+  CsvWriter csv(path, results_header());
+  for (const EpisodeRow& row : rows) csv.write_row(results_cells(row));
+  csv.close();
+}
+
+EvalResult run_evaluation(EvalOptions o) {
+  o = resolved_options(o);
   if (o.repeats < 1) throw InputError("command line", "--repeats", "must be at least 1");
   SceneSpec base = load_scene(o.scene);
   base.chaser.actuator = parse_actuator(o.actuator);
   base.perturbations = parse_perturbations(o.perturb, base.perturbations);
   if (o.max_steps > 0) base.episode.max_steps = o.max_steps;
-  const std::vector<std::string> targets = chosen_targets(o);
+  const std::vector<std::string> targets = evaluation_targets(o);
   std::unique_ptr<Agent> agent = make_agent(o.agent);  // validates the spec before any work
 
   EvalResult result;
   result.options = o;
   result.agent_name = agent->name();
   result.perturbations = describe_perturbations(base.perturbations);
-  result.planned_episodes = static_cast<int>(targets.size()) * o.repeats;
+  for (std::size_t t = 0; t < targets.size(); ++t)
+    for (int repeat = 0; repeat < o.repeats; ++repeat) result.planned_episodes += o.shard.owns(episode_unit(o, t, repeat));
   const std::filesystem::path out(o.out);
   std::filesystem::create_directories(out);
   install_interrupt_handler();
 
+  // Resuming: episodes already finished with the same seeds are kept, except those the plots
+  // and the frame strip trace, which are cheap to rerun and deterministic.
+  // protocol.json names the inputs, so a resume never mixes in episodes of other options.
+  const std::string fingerprint = evaluation_fingerprint(o);
+  const std::filesystem::path protocol = out / "protocol.json";
+  std::map<std::pair<std::string, int>, EpisodeRow> kept;
+  const nlohmann::json earlier = nlohmann::json::parse(file_bytes(protocol), nullptr, false);
+  if (o.resume && earlier.is_object() && earlier.value("fingerprint", "") == fingerprint) kept = earlier_rows(out);
+  write_file_atomically(protocol, nlohmann::json{{"fingerprint", fingerprint}}.dump() + "\n");
+  int reused = 0;  // episodes taken from the earlier run
   CsvWriter results(out / "results.csv", results_header());
   ProgressLine progress("eval " + o.agent + " " + o.actuator, result.planned_episodes, "episodes");
   const auto t0 = std::chrono::steady_clock::now();
-  int episode_index = 0;
   for (std::size_t t = 0; t < targets.size() && !interrupted(); ++t) {
     SceneSpec scene = base;
     scene.name = base.name + "_" + targets[t];
     scene.targets.resize(1);
     scene.targets[0].model = targets[t];
     scene.targets[0].mesh_path.clear();
-    Environment env(scene);
-    for (int repeat = 0; repeat < o.repeats && !interrupted(); ++repeat, ++episode_index) {
+    std::unique_ptr<Environment> env_holder;  // built on this target's first owned episode
+    for (int repeat = 0; repeat < o.repeats && !interrupted(); ++repeat) {
+      if (!o.shard.owns(episode_unit(o, t, repeat))) continue;
+      const int episode_index = static_cast<int>(t) * o.repeats + repeat;
       const std::uint64_t seed = episode_seed(o.seed, t, repeat);
       // Optional per-episode extras: a trace for the plots, the strip frames, a video.
       const bool traced = episode_index < o.plot_episodes;
       const bool strip = episode_index == 0;
+      if (const auto earlier = kept.find({targets[t], repeat});
+          earlier != kept.end() && earlier->second.seed == seed && !traced && !strip) {
+        results.write_row(results_cells(earlier->second));
+        result.rows.push_back(earlier->second);
+        ++reused;
+        continue;
+      }
+      if (!env_holder) env_holder = std::make_unique<Environment>(scene);
+      Environment& env = *env_holder;
       std::unique_ptr<VideoWriter> video;
       if (o.video_every > 0 && episode_index % o.video_every == 0) {
         std::filesystem::create_directories(out / "videos");
@@ -155,6 +278,7 @@ EvalResult run_evaluation(EvalOptions o) {
             out / "videos" / (targets[t] + "_r" + std::to_string(repeat) + ".mp4"), cv::Size(2 * side, side), 10.0);
       }
       EpisodeTrace trace;
+      trace.episode = episode_index;
       trace.label = targets[t] + " #" + std::to_string(repeat);
       std::vector<cv::Mat> strip_candidates;
       cv::Mat video_frame;
@@ -192,8 +316,12 @@ EvalResult run_evaluation(EvalOptions o) {
   }
   progress.finish();
   results.close();
+  if (reused > 0)
+    std::fprintf(stderr, "  resumed %s: kept %d finished episode%s of an earlier run\n", o.out.c_str(), reused,
+                 reused == 1 ? "" : "s");
   result.interrupted = interrupted();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_traces_csv(result.traces, out / "traces.csv");
   write_eval_summary(result, out / "summary.json");
   write_eval_plots(result, out);
   write_eval_report(result, out / "report.md");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/eval/metrics.h"
+#include "app/eval/shard.h"
 #include "engine/scene/scene_spec.h"
 
 namespace avt {
@@ -28,10 +29,14 @@ struct EvalOptions {
   int plot_episodes = 3;                            // episodes traced for the plots
   bool quick = false;                               // 2 repeats, 300 steps: plumbing check
   bool quiet = false;                               // no progress line
+  bool resume = false;                              // keep the finished episodes a killed run left in out
+  ShardSpec shard;                                  // run only this shard's episodes (default 1/1: all)
+  long unit_offset = 0;                             // unit number of episode (0, 0) in the shard deal
 };
 
 // Per-step trace of an episode, for the tracking-error and trajectory plots.
 struct EpisodeTrace {
+  int episode = 0;                   // protocol index: target index x repeats + repeat
   std::string label;                 // "target #repeat"
   std::vector<double> time_s;        // s
   std::vector<double> error_m;       // m, e
@@ -51,6 +56,19 @@ struct EvalResult {
   double wall_s = 0;                 // s
 };
 
+// The options as run_evaluation applies them: --quick caps the repeats and the step limit.
+EvalOptions resolved_options(EvalOptions options);
+
+// The targets the options name, in protocol order. Throws InputError on an unknown one.
+std::vector<std::string> evaluation_targets(const EvalOptions& options);
+
+// Episode (target index, repeat) is work unit unit_offset + target index x repeats + repeat.
+long episode_unit(const EvalOptions& options, std::size_t target_index, int repeat);
+
+// Digest of everything that decides the episodes' outcomes (agent and its model file,
+// actuator, targets, repeats, perturbations, seed, scene file, step limit), not where they go.
+std::string evaluation_fingerprint(const EvalOptions& options);
+
 // Seed of episode (target index, repeat): fixed, so every run of the protocol is identical.
 std::uint64_t episode_seed(std::uint64_t base, std::size_t target_index, int repeat);
 
@@ -58,8 +76,17 @@ std::uint64_t episode_seed(std::uint64_t base, std::size_t target_index, int rep
 // file and line when it is not one.
 std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path);
 
-// Runs the protocol and writes results.csv (row by row), summary.json, report.md, plots and
-// videos into options.out. Throws InputError on bad options.
+// results.csv: one line per finished episode, in the order given.
+void write_results_csv(const std::vector<EpisodeRow>& rows, const std::filesystem::path& path);
+
+// The per-step traces of the plotted episodes, as traces.csv holds them.
+void write_traces_csv(const std::vector<EpisodeTrace>& traces, const std::filesystem::path& path);
+std::vector<EpisodeTrace> read_traces_csv(const std::filesystem::path& path);
+
+// Runs the protocol (the episodes options.shard owns) and writes results.csv (row by row),
+// traces.csv, summary.json, report.md, plots and videos into options.out. With resume, the
+// episodes an earlier run of the same options finished there are kept, not rerun. Throws
+// InputError on bad options.
 EvalResult run_evaluation(EvalOptions options);
 
 }  // namespace avt

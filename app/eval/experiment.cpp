@@ -1,103 +1,24 @@
 #include "app/eval/experiment.h"
 
-#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "app/cli/interrupt.h"
-#include "app/eval/evaluation.h"
-#include "app/eval/paper_reference.h"
-#include "app/eval/perturbation_list.h"
+#include "app/eval/experiment_merge.h"
+#include "app/eval/experiment_plan.h"
+#include "app/eval/experiment_report.h"
+#include "app/eval/experiment_status.h"
+#include "app/eval/slurm_plan.h"
 #include "app/report/eval_report.h"
 #include "app/study/motion_study.h"
-#include "app/train/training_jobs.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/input_error.h"
-#include "engine/io/json_reader.h"
-#include "engine/scene/scene_json.h"
 
 namespace avt {
 
 namespace {
-
-struct ExperimentRow {
-  std::string label;             // row name in the table
-  EvalOptions eval;              // the evaluation it runs
-  std::string study;             // "" (evaluation) or "motion" (paper Fig. 16, same agent and targets)
-  std::optional<PaperFigure> paper;  // the file's paper_ael/paper_aer, else the built-in tables
-};
-
-struct Experiment {
-  std::string title;
-  std::vector<ExperimentRow> rows;
-  std::vector<TrainingJob> training;  // trainings the rows' dqn:@ID agents need (Tables 5, 6)
-  bool per_target = false;            // report each target's AEL/AER too (Table 5)
-  nlohmann::json paper_per_target = nlohmann::json::object();  // {row label: {target: [AEL, AER]}} from the file, for those tables
-};
-
-Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::path& out) {
-  const std::filesystem::path file = std::filesystem::path(o.folder) / (o.name + ".json");
-  if (!std::filesystem::exists(file)) {
-    std::string known;
-    for (const auto& entry : std::filesystem::directory_iterator(o.folder))
-      if (entry.path().extension() == ".json" && entry.path().stem() != "base")
-        known += (known.empty() ? "" : ", ") + entry.path().stem().string();
-    throw InputError("command line", "experiment", "unknown experiment \"" + o.name + "\" (known: " + known + ")");
-  }
-  const nlohmann::json document = read_json_file(file, "experiment file");  // JsonReader keeps a reference
-  JsonReader in(document, file.string(), "$");
-  Experiment experiment;
-  std::string name, split = "eval", scene = "scenes/experiments/base.json";
-  int repeats = 20, quick_repeats = 2, quick_max_steps = 300;
-  in.string("name", name);
-  in.string("title", experiment.title);
-  in.string("split", split);
-  in.string("scene", scene);
-  in.integer("repeats", repeats, 1, 100000);
-  in.integer("quick_repeats", quick_repeats, 1, 100000);
-  in.integer("quick_max_steps", quick_max_steps, 1, 1000000);
-  in.boolean("per_target", experiment.per_target);
-  if (in.object("paper_per_target")) experiment.paper_per_target = document.at("paper_per_target");
-  experiment.training = read_training_jobs(in, out, o.quick);
-  int index = 0;
-  for (const auto& [element, path] : in.array("runs")) {
-    JsonReader run(*element, file.string(), path);
-    ExperimentRow row;
-    run.string("label", row.label);
-    run.string("agent", row.eval.agent);
-    run.string("actuator", row.eval.actuator);
-    run.string("perturb", row.eval.perturb);
-    run.string("study", row.study);
-    if (!row.study.empty() && row.study != "motion") run.fail("study", "must be \"motion\" when given");
-    if (run.has("paper_ael") || run.has("paper_aer")) {
-      row.paper = PaperFigure{row.label, 0, 0, 0};
-      run.number("paper_ael", row.paper->ael, 0, 1e6);
-      run.number("paper_aer", row.paper->aer, -1e9, 1e9);
-    }
-    // A slow agent (CSRT at ~40 decisions/s) may run fewer repeats; the report says how many.
-    int run_repeats = repeats;
-    run.integer("repeats", run_repeats, 1, 100000);
-    run.reject_unknown_keys();
-    row.eval.split = split;
-    row.eval.scene = scene;
-    row.eval.repeats = o.quick ? std::min(quick_repeats, run_repeats) : run_repeats;
-    if (o.max_repeats > 0) row.eval.repeats = std::min(row.eval.repeats, o.max_repeats);
-    row.eval.max_steps = o.quick ? quick_max_steps : 0;
-    char folder[32];
-    std::snprintf(folder, sizeof folder, "%02d_", index++);
-    std::string slug = row.eval.agent + "_" + row.eval.actuator + "_" + row.eval.perturb;
-    for (char& c : slug)
-      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    row.eval.out = (out / (folder + slug)).string();
-    row.eval.agent = resolve_trained_agent(row.eval.agent, experiment.training, file.string());
-    experiment.rows.push_back(row);
-  }
-  in.reject_unknown_keys();
-  if (experiment.rows.empty()) throw InputError(file.string(), "$.runs", "needs at least one run");
-  return experiment;
-}
 
 // A row already finished with the same settings is reused, so an interrupted experiment resumes.
 std::optional<nlohmann::json> finished_summary(const EvalOptions& eval) {
@@ -126,83 +47,106 @@ nlohmann::json run_motion_row(const ExperimentRow& row, bool quick) {
   m.scene = row.eval.scene;
   m.out = row.eval.out;
   m.quick = quick;
-  return motion_summary_json(run_motion_study(m), m);
+  run_motion_study(m);
+  // The study's own summary.json: it records the options as run (--quick shortens them).
+  return nlohmann::json::parse(file_bytes(std::filesystem::path(m.out) / "summary.json"));
 }
 
-// Table 5's per-target rows: each evaluation's AEL and AER per target (paper figures from the file).
-void write_per_target(std::ostringstream& md, const ExperimentRow& row, const nlohmann::json& summary,
-                      const nlohmann::json& paper_per_target) {
-  md << "\n### " << row.label << " per target\n\n| target | episodes | AEL | AER | paper AEL | paper AER |\n"
-     << "|---|---|---|---|---|---|\n";
-  for (const auto& [target, a] : summary.at("per_target").items()) {
-    const nlohmann::json paper = paper_per_target.value(row.label, nlohmann::json::object()).value(target, nlohmann::json());
-    md << "| " << target << " | " << a.at("episodes").get<int>() << " | " << markdown_number(a.at("ael")) << " | "
-       << markdown_number(a.at("aer")) << " | " << (paper.is_array() ? markdown_number(paper[0]) : "-") << " | "
-       << (paper.is_array() ? markdown_number(paper[1]) : "-") << " |\n";
+// Runs one row (its shard's part when sharded); nullopt when interrupted.
+std::optional<nlohmann::json> run_row(const ExperimentRow& row, const ShardSpec& shard, bool quick) {
+  if (row.study == "motion") {
+    if (!shard.owns(row.unit_offset)) return nlohmann::json::object();
+    std::filesystem::create_directories(row.eval.out);
+    return run_motion_row(row, quick);
+  }
+  EvalOptions eval = row.eval;
+  eval.shard = shard;
+  eval.unit_offset = row.unit_offset;
+  eval.resume = true;  // keep the episodes a killed or requeued run finished
+  const EvalResult result = run_evaluation(eval);
+  if (result.interrupted) return std::nullopt;
+  return eval_summary_json(result);
+}
+
+// Rows a sharded run must not start: their training is neither finished nor this shard's.
+void require_trainings(const Experiment& experiment, const std::vector<const ExperimentRow*>& rows,
+                       const ShardSpec& shard, bool runs_own_trainings) {
+  for (const ExperimentRow* row : rows) {
+    if (row->training.empty()) continue;
+    const TrainingJob& job = training_job(experiment, row->training, "agent");
+    const std::size_t index = static_cast<std::size_t>(&job - experiment.training.data());
+    if (training_finished(job) || (runs_own_trainings && shard.owns(static_cast<long>(index)))) continue;
+    throw InputError(job.options.out, "model.avtdqn",
+                     "row \"" + row->label + "\" needs training \"" + job.id + "\", which has not finished: run it first (`--train-job " +
+                         job.id + "`, which shard " + std::to_string(index % shard.count + 1) + "/" +
+                         std::to_string(shard.count) + " runs), or use --slurm, which orders the jobs");
   }
 }
 
-// Fig. 16 rows: agreement of the chosen actions with each motion pattern.
-void write_motion_rows(std::ostringstream& md, const Experiment& experiment, const std::vector<nlohmann::json>& summaries) {
-  md << "| row | agent | left | right | up | down | forward | backward | overall |\n|---|---|---|---|---|---|---|---|---|\n";
-  for (std::size_t i = 0; i < summaries.size(); ++i) {
-    if (experiment.rows[i].study != "motion") continue;
-    const nlohmann::json& s = summaries[i];
-    md << "| " << experiment.rows[i].label << " | " << s.at("agent_name").get<std::string>();
-    for (const char* pattern : {"left", "right", "up", "down", "forward", "backward"})
-      md << " | " << markdown_number(s.at("agreement_per_pattern").at(pattern));
-    md << " | " << markdown_number(s.at("agreement")) << " |\n";
-  }
-  md << "\nAgreement: share of the chosen actions whose translation has a positive component along the "
-        "target's motion relative to the (held) chaser; action 0 never agrees. Each row's folder holds "
-        "motion_actions.csv, motion_agreement.csv and the figures actions_by_pattern.png, agreement.png.\n";
-}
+int run_experiment(const ExperimentOptions& o, const Experiment& experiment, const std::filesystem::path& out) {
+  const bool sharded = !o.shard.empty();
+  const ShardSpec shard = sharded ? parse_shard(o.shard) : ShardSpec{};
+  if (!o.row_group.empty() && o.row_group != kUntrainedGroup) training_job(experiment, o.row_group, "--row-group");
+  if (!o.train_job.empty() && !o.row_group.empty())
+    throw InputError("command line", "--train-job", "runs one training only: give it without --row-group");
 
-void write_experiment_report(const ExperimentOptions& o, const Experiment& experiment,
-                             const std::vector<nlohmann::json>& summaries, const std::filesystem::path& out) {
-  const SceneSpec base = load_scene(experiment.rows.front().eval.scene);
-  std::ostringstream md;
-  md << "# " << experiment.title << (o.quick ? " (quick)" : "") << "\n\n"
-     << "- Command: `avt experiment " << o.name << (o.quick ? " --quick" : "")
-     << (o.max_repeats > 0 ? " --max-repeats " + std::to_string(o.max_repeats) : "") << "`\n"
-     << "- Protocol: one-shot, " << experiment.rows.front().eval.split
-     << " split, fixed seeds; repeats per target as in the episodes column (targets x repeats).\n"
-     << "- Reward: " << reward_description(base.episode) << ".\n\n";
-  const bool motion_only = std::all_of(experiment.rows.begin(), experiment.rows.end(),
-                                       [](const ExperimentRow& r) { return r.study == "motion"; });
-  if (motion_only) {
-    write_motion_rows(md, experiment, summaries);
-  } else {
-    md << "| row | actuator | perturbations | episodes | AEL | AER | decisions/s | env steps/s | paper AEL | paper AER |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|\n";
-    for (std::size_t i = 0; i < summaries.size(); ++i) {
-      const ExperimentRow& row = experiment.rows[i];
-      if (row.study == "motion") continue;
-      const nlohmann::json& s = summaries[i];
-      const nlohmann::json& a = s.at("overall");
-      const std::string perturbations = s.at("perturbations");
-      const std::optional<PaperFigure> paper =
-          row.paper ? row.paper
-                    : paper_reference(row.eval.agent, s.value("agent_name", ""), row.eval.actuator, perturbations);
-      md << "| " << row.label << " | " << row.eval.actuator << " | " << perturbations << " | "
-         << a.at("episodes").get<int>() << " | " << markdown_number(a.at("ael")) << " | "
-         << markdown_number(a.at("aer")) << " | " << markdown_number(a.at("decisions_per_s"), 0) << " | "
-         << markdown_number(a.at("env_steps_per_s"), 0) << " | " << (paper ? markdown_number(paper->ael) : "-")
-         << " | " << (paper ? markdown_number(paper->aer) : "-") << " |\n";
+  // Which trainings and rows this invocation runs.
+  std::vector<TrainingJob> trainings;
+  if (!o.train_job.empty()) {
+    trainings.push_back(training_job(experiment, o.train_job, "--train-job"));
+  } else if (o.row_group.empty()) {
+    for (std::size_t j = 0; j < experiment.training.size(); ++j)
+      if (shard.owns(static_cast<long>(j))) trainings.push_back(experiment.training[j]);
+  }
+  std::vector<const ExperimentRow*> rows;
+  for (const ExperimentRow& row : experiment.rows)
+    if (o.train_job.empty() && (o.row_group.empty() || row_group(row) == o.row_group)) rows.push_back(&row);
+  require_trainings(experiment, rows, shard, o.row_group.empty() && o.train_job.empty());
+
+  std::filesystem::create_directories(out);
+  install_interrupt_handler();
+  if (!run_training_jobs(trainings)) return 130;
+  const std::filesystem::path rows_root = sharded ? shard_folder(out, shard) : out;
+  std::vector<nlohmann::json> summaries;
+  for (std::size_t i = 0; i < rows.size() && !interrupted(); ++i) {
+    ExperimentRow row = *rows[i];
+    row.eval.out = (rows_root / row.folder).string();
+    std::fprintf(stderr, "[%zu/%zu] %s, %s, %s%s\n", i + 1, rows.size(), row.label.c_str(), row.eval.actuator.c_str(),
+                 row.eval.perturb.c_str(), sharded ? (", shard " + shard.label()).c_str() : "");
+    // A finished row is reused: by its shard marker when sharded, by its summary otherwise.
+    const std::optional<ShardMarker> marker = sharded ? read_shard_marker(row.eval.out) : std::nullopt;
+    if (!o.fresh && sharded && marker && marker->fingerprint == experiment.fingerprint) {
+      std::fprintf(stderr, "  reusing %s\n", row.eval.out.c_str());
+      continue;
     }
-    for (std::size_t i = 0; experiment.per_target && i < summaries.size(); ++i)
-      if (experiment.rows[i].study.empty())
-        write_per_target(md, experiment.rows[i], summaries[i], experiment.paper_per_target);
-    md << "\nPaper references: Table 2 rows for Random and PBVS (KCF); PBVS rows of other trackers and all "
-          "Table 3 rows are set beside the paper's PBVS (SiamRPN) figures, the nearest it publishes; rows of "
-          "trained agents carry the figures their experiment file gives. The paper's PBVS AER values exceed "
-          "AEL x 1, which its stated reward cannot give: compare orderings. The oracle reads the true p_C_T and "
-          "is an upper bound, not a baseline.\n\nEach row's folder holds its results.csv, summary.json, "
-          "report.md and figures.\n";
+    if (!o.fresh && !sharded && row.study.empty())
+      if (auto done = finished_summary(row.eval)) {
+        std::fprintf(stderr, "  reusing %s\n", row.eval.out.c_str());
+        summaries.push_back(*done);
+        continue;
+      }
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::optional<nlohmann::json> summary = run_row(row, shard, o.quick);
+    if (!summary) break;
+    summaries.push_back(*summary);
+    if (sharded) {
+      std::filesystem::create_directories(row.eval.out);
+      const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      write_shard_marker(row.eval.out, {experiment.fingerprint, shard.label(), owned_units(row, shard), wall_s});
+    }
   }
-  write_file_atomically(out / "report.md", md.str());
-  write_file_atomically(out / "summary.json", nlohmann::json{{"experiment", o.name}, {"quick", o.quick},
-                                                             {"rows", summaries}}.dump(2) + "\n");
+  if (interrupted()) return 130;
+  if (sharded || !o.row_group.empty() || !o.train_job.empty()) {
+    std::printf("%s: shard %s ran %zu rows%s -> %s; when every shard has finished: avt experiment %s --merge --out %s\n",
+                o.name.c_str(), shard.label().c_str(), rows.size(),
+                trainings.empty() ? "" : (" and " + std::to_string(trainings.size()) + " training(s)").c_str(),
+                rows_root.string().c_str(), o.name.c_str(), out.string().c_str());
+    return 0;
+  }
+  write_experiment_report(o, experiment, summaries, out);
+  std::printf("%s: %zu of %zu rows -> %s\n", o.name.c_str(), summaries.size(), experiment.rows.size(),
+              (out / "report.md").string().c_str());
+  return 0;
 }
 
 }  // namespace
@@ -216,38 +160,37 @@ void add_experiment_command(CLI::App& app, ExperimentOptions& o) {
   experiment->add_flag("--fresh", o.fresh, "Rerun rows that already finished instead of reusing them");
   experiment->add_option("--max-repeats", o.max_repeats, "Cap every row's repeats (a shorter, still full-length run)")
       ->check(CLI::Range(1, 100000));
+  // Splitting the work over machines.
+  experiment->add_option("--shard", o.shard, "Run only shard K of N (\"K/N\") into OUT/shards/K-of-N");
+  experiment->add_option("--row-group", o.row_group,
+                         "Only the rows of one group: \"untrained\", or those using training ID (runs no training)");
+  experiment->add_option("--train-job", o.train_job, "Run only the training job ID (into OUT/train_ID)");
+  experiment->add_flag("--merge", o.merge, "Merge OUT/shards/*-of-N into OUT's usual layout");
+  experiment->add_flag("--status", o.status, "Show which shards, rows and trainings have finished");
+  experiment->add_flag("--slurm", o.slurm, "Write sbatch scripts into OUT/slurm and submit them in dependency order");
+  experiment->add_option("--shards", o.shards, "With --slurm: array tasks per evaluation group")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  experiment->add_option("--partition", o.partition, "With --slurm: sbatch --partition");
+  experiment->add_option("--time", o.time, "With --slurm: sbatch --time of every job")->capture_default_str();
+  experiment->add_flag("--dry-run", o.dry_run, "With --slurm: print the plan and the scripts, submit nothing");
+  experiment->add_flag("--wait", o.wait, "With --slurm: return when the final merge job has ended");
 }
 
 int experiment_command(const ExperimentOptions& o) {
-  const std::filesystem::path out = o.out.empty() ? std::filesystem::path("out/experiments") /
-                                                        (o.name + (o.quick ? "_quick" : ""))
-                                                  : std::filesystem::path(o.out);
+  const int modes = o.merge + o.status + o.slurm;
+  if (modes > 1) throw InputError("command line", "--merge", "--merge, --status and --slurm are separate commands: give one");
+  if (modes == 1 && (!o.shard.empty() || !o.row_group.empty() || !o.train_job.empty()))
+    throw InputError("command line", "--shard", "--shard, --row-group and --train-job run work: give them without " +
+                                                    std::string(o.merge ? "--merge" : o.status ? "--status" : "--slurm"));
+  if (!o.slurm && (o.dry_run || o.wait))
+    throw InputError("command line", o.dry_run ? "--dry-run" : "--wait", "applies to --slurm only");
+  const std::filesystem::path out = experiment_out(o);
   const Experiment experiment = load_experiment(o, out);
-  std::filesystem::create_directories(out);
-  install_interrupt_handler();
-  std::vector<nlohmann::json> summaries;
-  if (!run_training_jobs(experiment.training)) return 130;
-  for (std::size_t i = 0; i < experiment.rows.size() && !interrupted(); ++i) {
-    const ExperimentRow& row = experiment.rows[i];
-    std::fprintf(stderr, "[%zu/%zu] %s, %s, %s\n", i + 1, experiment.rows.size(), row.label.c_str(),
-                 row.eval.actuator.c_str(), row.eval.perturb.c_str());
-    if (auto done = o.fresh ? std::nullopt : finished_summary(row.eval)) {
-      std::fprintf(stderr, "  reusing %s\n", row.eval.out.c_str());
-      summaries.push_back(*done);
-      continue;
-    }
-    if (row.study == "motion") {
-      summaries.push_back(run_motion_row(row, o.quick));
-      continue;
-    }
-    const EvalResult result = run_evaluation(row.eval);
-    if (result.interrupted) break;
-    summaries.push_back(eval_summary_json(result));
-  }
-  if (!summaries.empty()) write_experiment_report(o, experiment, summaries, out);
-  std::printf("%s: %zu of %zu rows -> %s\n", o.name.c_str(), summaries.size(), experiment.rows.size(),
-              (out / "report.md").string().c_str());
-  return interrupted() ? 130 : 0;
+  if (o.merge) return merge_experiment(o, experiment, out);
+  if (o.status) return print_experiment_status(o, experiment, out);
+  if (o.slurm) return run_slurm_plan(o, experiment, out);
+  return run_experiment(o, experiment, out);
 }
 
 }  // namespace avt

@@ -1,6 +1,8 @@
 #pragma once
 // `avt experiment NAME`: reruns one of the paper's tables from scenes/experiments/NAME.json,
-// one evaluation per row, and writes a combined report beside the paper's figures.
+// one evaluation per row, and writes a combined report beside the paper's figures. The same
+// command runs one shard of it (--shard K/N), merges the shards (--merge), reports progress
+// (--status) or spreads it over a Slurm cluster (--slurm).
 #include <CLI/CLI.hpp>
 #include <string>
 
@@ -13,6 +15,21 @@ struct ExperimentOptions {
   bool quick = false;                        // fewer repeats, shorter episodes
   bool fresh = false;                        // rerun rows that already finished
   int max_repeats = 0;                       // caps every row's repeats (0: as in the file)
+
+  // Splitting the work (app/eval/shard.h).
+  std::string shard;                         // "K/N": only shard K's units, into OUT/shards/K-of-N
+  std::string row_group;                     // "untrained" or a training ID: only those rows, no training
+  std::string train_job;                     // run only this training job (into OUT/train_ID)
+  bool merge = false;                        // fold OUT/shards into OUT's usual layout
+  bool status = false;                       // print what has finished, run nothing
+
+  // Slurm (app/eval/slurm_plan.h).
+  bool slurm = false;                        // write sbatch scripts into OUT/slurm and submit them
+  int shards = 4;                            // array tasks per evaluation group
+  std::string partition;                     // sbatch --partition ("" : the cluster's default)
+  std::string time = "24:00:00";             // sbatch --time of every job
+  bool dry_run = false;                      // print the plan and scripts, submit nothing
+  bool wait = false;                         // with --slurm: return when the merge job has ended
 };
 
 void add_experiment_command(CLI::App& app, ExperimentOptions& options);

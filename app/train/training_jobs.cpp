@@ -30,6 +30,8 @@ int finished_episodes(const TrainingJob& job) {
 
 }  // namespace
 
+bool training_finished(const TrainingJob& job) { return finished_episodes(job) >= job.options.episodes; }
+
 std::vector<TrainingJob> read_training_jobs(JsonReader& experiment, const std::filesystem::path& out, bool quick) {
   std::vector<TrainingJob> jobs;
   for (const auto& [element, path] : experiment.array("train")) {
@@ -63,7 +65,7 @@ std::vector<TrainingJob> read_training_jobs(JsonReader& experiment, const std::f
 bool run_training_jobs(const std::vector<TrainingJob>& jobs) {
   for (const TrainingJob& job : jobs) {
     if (interrupted()) return false;
-    if (finished_episodes(job) >= job.options.episodes) {
+    if (training_finished(job)) {
       std::fprintf(stderr, "  reusing training %s (%s)\n", job.id.c_str(), job.options.out.c_str());
       continue;
     }

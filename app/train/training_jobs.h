@@ -21,6 +21,9 @@ struct TrainingJob {
 // quick_episodes, a 2,000-experience warm-up and 300-step episodes.
 std::vector<TrainingJob> read_training_jobs(JsonReader& experiment, const std::filesystem::path& out, bool quick);
 
+// Whether the job's model is trained to its episode count (its summary.json says so).
+bool training_finished(const TrainingJob& job);
+
 // Trains every job not yet finished; false when interrupted.
 bool run_training_jobs(const std::vector<TrainingJob>& jobs);
 

@@ -1,6 +1,6 @@
 #include "engine/io/csv_writer.h"
 
-#include <cstdio>
+#include <charconv>
 #include <stdexcept>
 
 #include "engine/io/atomic_file.h"
@@ -28,9 +28,11 @@ void CsvWriter::close() {
 }
 
 std::string csv_number(double value) {
+  // The shortest text that reads back as the same double, so figures recomputed from a CSV
+  // (a merge of shards, a resumed run) equal the ones computed in memory bit for bit.
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", value);
-  return buffer;
+  const std::to_chars_result written = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, written.ptr);
 }
 
 }  // namespace avt

@@ -24,7 +24,7 @@ class CsvWriter {
   std::ofstream out_;
 };
 
-// Formats a number with enough digits to round-trip doubles.
+// Formats a number in the shortest text that round-trips the double exactly.
 std::string csv_number(double value);
 
 }  // namespace avt
