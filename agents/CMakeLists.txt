@@ -14,6 +14,7 @@ add_library(avt_agents
   pbvs/visual_tracker.cpp
   pbvs/pbvs_agent.cpp
   oracle/oracle_agent.cpp
+  oracle/discrete_oracle_agent.cpp
 )
 target_include_directories(avt_agents PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(avt_agents PRIVATE ${AVT_WARNINGS})

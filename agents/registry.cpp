@@ -4,6 +4,7 @@
 #include "agents/idle/idle_agent.h"
 #include "agents/manual/manual_agent.h"
 #include "agents/manual/script_agent.h"
+#include "agents/oracle/discrete_oracle_agent.h"
 #include "agents/oracle/oracle_agent.h"
 #include "agents/pbvs/pbvs_agent.h"
 #include "agents/random/random_agent.h"
@@ -13,7 +14,8 @@ namespace avt {
 
 std::string agent_specs_help() {
   return "idle, random, script:FILE, manual, pbvs:kcf, pbvs:csrt, pbvs:mosse, pbvs:mil, "
-         "oracle (upper bound: reads ground truth), dqn:PATH (a file written by avt train)";
+         "oracle (upper bound: reads ground truth), oracle:discrete (upper bound of the 11 actions: "
+         "the one-step best on the true state), dqn:PATH (a file written by avt train)";
 }
 
 std::unique_ptr<Agent> make_agent(const std::string& spec) {
@@ -22,6 +24,7 @@ std::unique_ptr<Agent> make_agent(const std::string& spec) {
   if (spec == "random") return std::make_unique<RandomAgent>();
   if (spec == "manual") return std::make_unique<ManualAgent>();
   if (spec == "oracle") return std::make_unique<OracleAgent>();
+  if (spec == "oracle:discrete") return std::make_unique<DiscreteOracleAgent>();
 
   // Specs of the form kind:ARGUMENT.
   const std::string script_prefix = "script:";

@@ -32,6 +32,7 @@ avt_test(frustum_average_test agents/pbvs/frustum_average_test.cpp avt_agents)
 avt_test(initial_box_test agents/pbvs/initial_box_test.cpp avt_agents)
 avt_test(pid_controller_test agents/pbvs/pid_controller_test.cpp avt_agents)
 avt_test(oracle_agent_test agents/oracle/oracle_agent_test.cpp avt_agents)
+avt_test(discrete_oracle_agent_test agents/oracle/discrete_oracle_agent_test.cpp avt_agents)
 avt_test(pbvs_agent_test agents/pbvs/pbvs_agent_test.cpp avt_agents)
 
 # The committed library is exactly what the deterministic generator writes.

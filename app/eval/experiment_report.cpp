@@ -31,13 +31,21 @@ void write_motion_rows(std::ostringstream& md, const Experiment& experiment, con
     if (experiment.rows[i].study != "motion") continue;
     const nlohmann::json& s = summaries[i];
     md << "| " << experiment.rows[i].label << " | " << s.at("agent_name").get<std::string>();
+    // Each score beside its chance level (a uniform choice on the same decisions).
+    const nlohmann::json chance = s.value("chance_per_pattern", nlohmann::json::object());
+    const auto cell = [](const nlohmann::json& score, const nlohmann::json& level) {
+      return markdown_number(score) + (level.is_number() ? " (" + markdown_number(level) + ")" : "");
+    };
     for (const char* pattern : {"left", "right", "up", "down", "forward", "backward"})
-      md << " | " << markdown_number(s.at("agreement_per_pattern").at(pattern));
-    md << " | " << markdown_number(s.at("agreement")) << " |\n";
+      md << " | " << cell(s.at("agreement_per_pattern").at(pattern), chance.value(pattern, nlohmann::json()));
+    md << " | " << cell(s.at("agreement"), s.value("chance", nlohmann::json())) << " |\n";
   }
-  md << "\nAgreement: share of the chosen actions whose translation has a positive component along the "
-        "target's motion relative to the (held) chaser; action 0 never agrees. Each row's folder holds "
-        "motion_actions.csv, motion_agreement.csv and the figures actions_by_pattern.png, agreement.png.\n";
+  md << "\nAgreement: share of the decisions that translate the chaser along the target's motion relative "
+        "to the (held) chaser, or that hold (action 0) while the target is within one action step (0.5 m) of "
+        "r*. In brackets, the chance level: what a uniform choice among the 11 actions scores on the same "
+        "decisions (3/11 for lateral patterns, 1/11 for forward and backward, +1/11 while holding counts). "
+        "Each row's folder holds motion_actions.csv, motion_agreement.csv and the figures "
+        "actions_by_pattern.png, agreement.png.\n";
 }
 
 }  // namespace

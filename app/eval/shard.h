@@ -39,7 +39,7 @@ std::string file_bytes(const std::filesystem::path& path);
 struct ShardMarker {
   std::string fingerprint;  // digest of the run's inputs (experiment file, scene, options)
   std::string shard;        // "K-of-N"
-  int units = 0;            // work units this shard owned in the folder
+  long units = 0;           // work units this shard owned in the folder
   double wall_s = 0;        // s, wall time of the folder's work in this shard
 };
 void write_shard_marker(const std::filesystem::path& folder, const ShardMarker& marker);

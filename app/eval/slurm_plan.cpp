@@ -54,7 +54,11 @@ std::string script(const ExperimentOptions& o, const SlurmSite& site, const std:
     << "\n"
     << "set -euo pipefail\n"
     << "export AVT_ASSET_DIR=" << quoted(site.asset_dir.string()) << "\n"
+    // A task keeps to the cores it was given: LibTorch, Mesa's llvmpipe and OpenCV would
+    // otherwise each start a thread per core of the node.
     << "export AVT_TORCH_THREADS=${SLURM_CPUS_PER_TASK:-1}\n"
+    << "export LP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}\n"
+    << "export OPENCV_FOR_THREADS_NUM=${SLURM_CPUS_PER_TASK:-1}\n"
     << "exec " << quoted(site.avt_binary.string()) << " " << common_arguments(o, site, out) << arguments << "\n";
   return s.str();
 }

@@ -35,11 +35,12 @@ SceneSpec pattern_scene(const SceneSpec& base, const std::string& model, MotionP
 
 void write_csvs(const MotionStudyResult& r, const std::filesystem::path& out) {
   CsvWriter actions(out / "motion_actions.csv", {"agent", "target", "pattern", "action", "count"});
-  CsvWriter agreement(out / "motion_agreement.csv", {"agent", "target", "pattern", "steps", "agreement"});
+  CsvWriter agreement(out / "motion_agreement.csv", {"agent", "target", "pattern", "steps", "agreement", "chance"});
   for (const MotionCell& c : r.cells) {
     for (int a = 0; a < kActionCount; ++a)
       actions.write_row({r.agent_name, c.target, to_string(c.pattern), std::to_string(a), std::to_string(c.counts[a])});
-    agreement.write_row({r.agent_name, c.target, to_string(c.pattern), std::to_string(c.steps), csv_number(c.agreement)});
+    agreement.write_row({r.agent_name, c.target, to_string(c.pattern), std::to_string(c.steps), csv_number(c.agreement),
+                         csv_number(c.chance)});
   }
 }
 
@@ -68,22 +69,26 @@ void plot_actions(const MotionStudyResult& r, const std::vector<std::string>& ta
   render_gnuplot_png(commands + "unset multiplot\n", png, 1200, 700);
 }
 
-// Share of one pattern's decisions (over all targets) that move along the motion.
-double pattern_agreement(const MotionStudyResult& r, MotionPreset pattern) {
+// Share of one pattern's decisions (over all targets) that agree, or (chance) that a uniform
+// choice would have agreed on.
+double pattern_agreement(const MotionStudyResult& r, MotionPreset pattern, double MotionCell::*share = &MotionCell::agreement) {
   double agree = 0;
   int steps = 0;
   for (const MotionCell& c : r.cells)
-    if (c.pattern == pattern) agree += c.agreement * c.steps, steps += c.steps;
+    if (c.pattern == pattern) agree += c.*share * c.steps, steps += c.steps;
   return steps > 0 ? agree / steps : 0;
 }
 
 void plot_agreement(const MotionStudyResult& r, const std::filesystem::path& png) {
   std::ostringstream rows;
-  for (MotionPreset pattern : motion_patterns()) rows << to_string(pattern) << ' ' << pattern_agreement(r, pattern) << '\n';
+  for (MotionPreset pattern : motion_patterns())
+    rows << to_string(pattern) << ' ' << pattern_agreement(r, pattern) << ' '
+         << pattern_agreement(r, pattern, &MotionCell::chance) << '\n';
   render_gnuplot_png(gnuplot_datablock("a", rows.str()) + "set title \"Agreement with the target's motion: " +
-                         r.agent_name + "\" noenhanced\nset yrange [0:1]\nset ylabel 'share of actions along the motion'\n"
+                         r.agent_name + "\" noenhanced\nset yrange [0:1]\nset ylabel 'share of decisions that agree'\n"
                          "set style fill solid 0.7\nset boxwidth 0.6\nset grid ytics\n"
-                         "plot $a using 0:2:xtic(1) with boxes notitle\n",
+                         "plot $a using 0:2:xtic(1) with boxes title 'agent', $a using 0:3 with points pt 7 ps 1.5 "
+                         "lc rgb 'black' title 'chance (uniform choice)'\n",
                      png);
 }
 
@@ -99,15 +104,24 @@ bool action_agrees(int action, MotionPreset pattern) {
   return action_directions()[action].dot(motion_direction_C(pattern)) > 0;
 }
 
+bool decision_agrees(int action, MotionPreset pattern, double error_m, double hold_radius_m) {
+  return action == 0 ? error_m <= hold_radius_m : action_agrees(action, pattern);
+}
+
 nlohmann::json motion_summary_json(const MotionStudyResult& r, const MotionStudyOptions& o) {
-  nlohmann::json per_pattern = nlohmann::json::object();
-  for (MotionPreset pattern : motion_patterns()) per_pattern[to_string(pattern)] = pattern_agreement(r, pattern);
+  nlohmann::json per_pattern = nlohmann::json::object(), chance = nlohmann::json::object();
+  for (MotionPreset pattern : motion_patterns()) {
+    per_pattern[to_string(pattern)] = pattern_agreement(r, pattern);
+    chance[to_string(pattern)] = pattern_agreement(r, pattern, &MotionCell::chance);
+  }
   std::vector<std::string> targets;
   for (const MotionCell& c : r.cells)
     if (targets.empty() || targets.back() != c.target) targets.push_back(c.target);
   return {{"agent", o.agent},   {"agent_name", r.agent_name}, {"actuator", o.actuator},
           {"targets", targets}, {"steps", o.steps},           {"speed_mps", o.speed_mps},
-          {"agreement", r.agreement}, {"agreement_per_pattern", per_pattern}};
+          {"agreement", r.agreement}, {"agreement_per_pattern", per_pattern},
+          {"chance", r.chance},       {"chance_per_pattern", chance},
+          {"hold_rule", "action 0 agrees while e <= the position step"}};
 }
 
 MotionStudyResult run_motion_study(MotionStudyOptions o) {
@@ -123,23 +137,35 @@ MotionStudyResult run_motion_study(MotionStudyOptions o) {
   // One episode per (target, pattern); every decision is counted.
   MotionStudyResult result;
   result.agent_name = agent->name();
-  int agree_total = 0, steps_total = 0;
+  const double hold_radius_m = base.chaser.position_step_m;  // within one action step of r*
+  double agree_total = 0, chance_total = 0;
+  int steps_total = 0;
   for (const std::string& target : targets)
     for (MotionPreset pattern : motion_patterns()) {
       Environment env(pattern_scene(base, target, pattern, o.speed_mps));
-      run_episode(env, held, o.seed, o.steps);
-      MotionCell cell{target, pattern, {}, static_cast<int>(held.chosen().size()), 0};
-      int agree = 0;
-      for (int action : held.chosen()) {
+      // e at each decision: the state after reset, then after every step.
+      std::vector<double> error_m;
+      run_episode(env, held, o.seed, o.steps,
+                  [&](const StepResult& r, const ChaserCommand*) { error_m.push_back(r.info.error_m); });
+      MotionCell cell{target, pattern, {}, static_cast<int>(held.chosen().size()), 0, 0};
+      double agree = 0, chance = 0;
+      for (std::size_t k = 0; k < held.chosen().size(); ++k) {
+        const int action = held.chosen()[k];
         ++cell.counts[action];
-        agree += action_agrees(action, pattern) ? 1 : 0;
+        agree += decision_agrees(action, pattern, error_m[k], hold_radius_m) ? 1 : 0;
+        int agreeing = 0;
+        for (int a = 0; a < kActionCount; ++a) agreeing += decision_agrees(a, pattern, error_m[k], hold_radius_m);
+        chance += static_cast<double>(agreeing) / kActionCount;
       }
-      cell.agreement = cell.steps > 0 ? static_cast<double>(agree) / cell.steps : 0;
+      cell.agreement = cell.steps > 0 ? agree / cell.steps : 0;
+      cell.chance = cell.steps > 0 ? chance / cell.steps : 0;
       agree_total += agree;
+      chance_total += chance;
       steps_total += cell.steps;
       result.cells.push_back(cell);
     }
-  result.agreement = steps_total > 0 ? static_cast<double>(agree_total) / steps_total : 0;
+  result.agreement = steps_total > 0 ? agree_total / steps_total : 0;
+  result.chance = steps_total > 0 ? chance_total / steps_total : 0;
 
   // Files: the counts, the agreement, a summary and the two figures.
   const std::filesystem::path out(o.out);

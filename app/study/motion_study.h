@@ -3,7 +3,11 @@
 // right, up, down, forward or backward; the chaser is held still; the agent's chosen actions
 // are counted. Agreement is the share of chosen actions whose translation has a positive
 // component along the target's motion relative to the chaser (the chaser is still, so that
-// is the pattern's own direction in C; action 0 never agrees).
+// is the pattern's own direction in C); holding (action 0) agrees while the target is still
+// within one action step (the position step, 0.5 m) of r*, where moving would overshoot.
+// Each score comes with its chance level: the agreement a uniform choice among the 11
+// actions would get on the same decisions (3/11 for a lateral pattern, 1/11 for forward or
+// backward, plus 1/11 while holding counts), so patterns can be compared.
 // Writes motion_actions.csv, motion_agreement.csv, summary.json, actions_by_pattern.png and
 // agreement.png into the output folder.
 #include <array>
@@ -35,18 +39,23 @@ struct MotionCell {
   std::array<int, kActionCount> counts{};   // chosen actions
   int steps = 0;                            // decisions made (the episode may end early if lost)
   double agreement = 0;                     // share of decisions along the motion
+  double chance = 0;                        // the same share for a uniform choice of action
 };
 
 struct MotionStudyResult {
   std::string agent_name;
   std::vector<MotionCell> cells;            // targets x six patterns
   double agreement = 0;                     // share over all decisions
+  double chance = 0;                        // a uniform choice's share over the same decisions
 };
 
 // The six Fig. 16 patterns, in the paper's order.
 const std::array<MotionPreset, 6>& motion_patterns();
 // Whether action `action` moves the chaser along `pattern`'s direction.
 bool action_agrees(int action, MotionPreset pattern);
+// Whether a decision agrees: along the motion, or holding while the target is within
+// `hold_radius_m` of r* (its error `error_m` when the decision was made).
+bool decision_agrees(int action, MotionPreset pattern, double error_m, double hold_radius_m);
 
 // Throws InputError on a bad agent, target list or scene.
 MotionStudyResult run_motion_study(MotionStudyOptions options);

@@ -42,6 +42,33 @@ TEST(MotionStudy, OracleMovesAlongEveryPattern) {
     EXPECT_GT(agreement.get<double>(), 0.4) << pattern;
 }
 
+TEST(StudyCommand, MotionScoresComeWithTheirChanceLevels) {
+  const fs::path dir = fresh_dir("motion_chance");
+  ASSERT_EQ(run("study motion --agent random --quick --out " + (dir / "out").string(), dir / "log.txt"), 0)
+      << read(dir / "log.txt");
+  const nlohmann::json summary = nlohmann::json::parse(read(dir / "out" / "summary.json"));
+  // A uniform choice agrees with 3 of 11 actions on a lateral pattern and 1 of 11 along the
+  // optical axis, plus holding (1/11) while the target is within a step of r*.
+  for (const char* lateral : {"left", "right", "up", "down"}) {
+    EXPECT_GE(summary["chance_per_pattern"][lateral].get<double>(), 3.0 / 11 - 1e-9) << lateral;
+    EXPECT_LE(summary["chance_per_pattern"][lateral].get<double>(), 4.0 / 11 + 1e-9) << lateral;
+  }
+  for (const char* axial : {"forward", "backward"}) {
+    EXPECT_GE(summary["chance_per_pattern"][axial].get<double>(), 1.0 / 11 - 1e-9) << axial;
+    EXPECT_LE(summary["chance_per_pattern"][axial].get<double>(), 2.0 / 11 + 1e-9) << axial;
+  }
+}
+
+TEST(StudyCommand, DiscreteOracleAgreesWithEveryPatternAtLeastAsOftenAsChance) {
+  const fs::path dir = fresh_dir("motion_discrete");
+  ASSERT_EQ(run("study motion --agent oracle:discrete --quick --out " + (dir / "out").string(), dir / "log.txt"), 0)
+      << read(dir / "log.txt");
+  const nlohmann::json summary = nlohmann::json::parse(read(dir / "out" / "summary.json"));
+  // It holds while the target is within a step and then follows it: every decision agrees.
+  for (const auto& [pattern, agreement] : summary["agreement_per_pattern"].items())
+    EXPECT_GT(agreement.get<double>(), 0.9) << pattern;
+}
+
 TEST(MotionStudy, WorksForATrackerAgentToo) {
   const fs::path dir = fresh_dir("motion_pbvs");
   ASSERT_EQ(run("study motion --agent pbvs:kcf --quick --targets satellite_03 --out " + (dir / "out").string(),
