@@ -28,6 +28,7 @@ target_sources(avt_agents PRIVATE
   dqn/network_spec.cpp
   dqn/frame_encoder.cpp
   dqn/frame_history.cpp
+  dqn/sum_tree.cpp
   dqn/replay_buffer.cpp
   dqn/torch_runtime.cpp
   dqn/q_network.cpp

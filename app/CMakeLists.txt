@@ -36,7 +36,7 @@ target_sources(avt_cli PRIVATE
   train/experience_recorder.cpp
   train/resumable_csv.cpp
   train/training_log.cpp
-  train/held_out_eval.cpp
+  train/validation_eval.cpp
   train/training_plots.cpp
   train/trainer.cpp
   train/train_command.cpp

@@ -24,6 +24,7 @@ ConvNetImpl::ConvNetImpl(const NetworkSpec& spec) {
   fc1 = register_module("fc1", torch::nn::Linear(kConv3Channels * side * side, kFc1Units));
   fc2 = register_module("fc2", torch::nn::Linear(kFc1Units, kFc2Units));
   head = register_module("head", torch::nn::Linear(kFc2Units, spec.actions));
+  if (spec.dueling) value = register_module("value", torch::nn::Linear(kFc2Units, 1));
   dropout = register_module("dropout", torch::nn::Dropout(spec.dropout));
 }
 
@@ -36,7 +37,10 @@ torch::Tensor ConvNetImpl::forward(torch::Tensor x) {
   // Two hidden FC layers (dropout after the first) and the action values.
   x = dropout(torch::relu(fc1(x.flatten(1))));
   x = torch::relu(fc2(x));
-  return head(x);
+  if (!value) return head(x);
+  // Dueling: Q = V + A - mean_a A, so V is identifiable and learns from every action.
+  const torch::Tensor advantage = head(x);
+  return value(x) + advantage - advantage.mean(1, true);
 }
 
 }  // namespace avt

@@ -16,7 +16,8 @@ struct ConvNetImpl : QNetworkImpl {
   torch::nn::Conv2d conv3{nullptr};  // 3x3, then max-pool 2
   torch::nn::Linear fc1{nullptr};    // features -> 256, then dropout
   torch::nn::Linear fc2{nullptr};    // the extra FC layer: 256 -> 128
-  torch::nn::Linear head{nullptr};   // 128 -> 11 action values
+  torch::nn::Linear head{nullptr};   // 128 -> 11 action values (the advantages A with a dueling head)
+  torch::nn::Linear value{nullptr};  // 128 -> 1, the state value V (dueling head only)
   torch::nn::Dropout dropout{nullptr};
 };
 

@@ -47,27 +47,64 @@ std::vector<float> DqnLearner::q_values(const std::uint8_t* states, int n) const
   return std::vector<float>(q.data_ptr<float>(), q.data_ptr<float>() + q.numel());
 }
 
+namespace {
+
+// DrQ's random shift: each state is padded by `pad` px (edge pixels repeated) and cropped
+// back at a random offset, so the network cannot key on exact pixel positions.
+torch::Tensor random_shift(const torch::Tensor& states, int pad) {
+  const std::int64_t n = states.size(0), side = states.size(2);
+  const torch::Tensor padded = torch::replication_pad2d(states, {pad, pad, pad, pad});
+  const torch::Tensor offsets = torch::randint(0, 2 * pad + 1, {n, 2}, torch::kInt64);
+  std::vector<torch::Tensor> crops;
+  crops.reserve(static_cast<std::size_t>(n));
+  for (std::int64_t i = 0; i < n; ++i) {
+    const std::int64_t dy = offsets[i][0].item<std::int64_t>(), dx = offsets[i][1].item<std::int64_t>();
+    crops.push_back(padded[i].narrow(1, dy, side).narrow(2, dx, side));
+  }
+  return torch::stack(crops);
+}
+
+}  // namespace
+
 UpdateStats DqnLearner::update(const ReplayBatch& batch) {
   Torch& t = *torch_;
   t.online->train();
-  const torch::Tensor states = states_to_tensor(batch.states.data(), batch.size, spec_);
+  torch::Tensor states = states_to_tensor(batch.states.data(), batch.size, spec_);
+  torch::Tensor next_states = states_to_tensor(batch.next_states.data(), batch.size, spec_);
+  if (config_.augment_shift_px > 0) {
+    states = random_shift(states, config_.augment_shift_px);
+    next_states = random_shift(next_states, config_.augment_shift_px);
+  }
   const torch::Tensor actions = vector_tensor(batch.actions, torch::kInt64);
-  // TD target from the frozen network (Eq. 12), outside the graph.
+  // The bootstrap discount per sample: gamma^k of its k-step return, or gamma.
+  const torch::Tensor discounts = batch.discounts.empty()
+                                      ? torch::full({batch.size}, config_.gamma, torch::kFloat32)
+                                      : vector_tensor(batch.discounts, torch::kFloat32);
+  // TD target from the frozen network (Eq. 12), outside the graph; Double DQN lets the
+  // online network choose the next action.
   torch::Tensor y;
   {
     torch::NoGradGuard no_grad;
-    const torch::Tensor next_q = t.target->forward(states_to_tensor(batch.next_states.data(), batch.size, spec_));
+    const torch::Tensor next_q = t.target->forward(next_states);
+    torch::Tensor next_q_online;
+    if (config_.double_dqn) next_q_online = t.online->forward(next_states);
     y = td_targets(vector_tensor(batch.rewards, torch::kFloat32), vector_tensor(batch.terminal, torch::kFloat32),
-                   next_q, config_.gamma);
+                   next_q, discounts, next_q_online);
   }
-  // Q(s, a) of the replayed actions and one Adam step on the TD loss.
+  // Q(s, a) of the replayed actions and one Adam step on the (importance-weighted) TD loss.
   const torch::Tensor q = t.online->forward(states).gather(1, actions.unsqueeze(1)).squeeze(1);
-  const torch::Tensor loss = config_.huber_loss ? torch::smooth_l1_loss(q, y) : torch::mse_loss(q, y);
+  const torch::Tensor per_sample = config_.huber_loss ? torch::smooth_l1_loss(q, y, torch::Reduction::None)
+                                                      : torch::mse_loss(q, y, torch::Reduction::None);
+  const torch::Tensor loss = batch.weights.empty() ? per_sample.mean()
+                                                   : (per_sample * vector_tensor(batch.weights, torch::kFloat32)).mean();
   t.adam->zero_grad();
   loss.backward();
   if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(t.online->parameters(), config_.max_grad_norm);
   t.adam->step();
-  return {loss.item<double>(), q.mean().item<double>()};
+  const torch::Tensor td_error = (y - q.detach()).contiguous();
+  UpdateStats stats{loss.item<double>(), q.mean().item<double>(), {}};
+  stats.td_errors.assign(td_error.data_ptr<float>(), td_error.data_ptr<float>() + td_error.numel());
+  return stats;
 }
 
 void DqnLearner::sync_target() { copy_network(torch_->online, torch_->target); }

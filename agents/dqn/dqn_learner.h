@@ -17,12 +17,15 @@ struct LearnerConfig {
   double learning_rate = 1e-4;  // Adam step size (SNCOAT)
   bool huber_loss = true;       // Huber (Nature DQN's error clipping) instead of the squared error of Eq. 12
   double max_grad_norm = 10.0;  // gradient norm clip (0: off)
+  bool double_dqn = false;      // the online network picks a', the target network values it (van Hasselt 2016)
+  int augment_shift_px = 0;     // px, random shift of every replayed state, pad and crop (DrQ, Kostrikov 2021); 0: off
 };
 
 // What one update measured.
 struct UpdateStats {
-  double loss = 0;    // mean TD loss of the minibatch
-  double mean_q = 0;  // mean Q(s, a) of the replayed actions
+  double loss = 0;                // mean (importance-weighted) TD loss of the minibatch
+  double mean_q = 0;              // mean Q(s, a) of the replayed actions
+  std::vector<float> td_errors;   // y - Q(s, a) per transition, for prioritized replay
 };
 
 class DqnLearner {
@@ -35,7 +38,8 @@ class DqnLearner {
   const NetworkSpec& spec() const { return spec_; }
   // Online-network Q-values (inference mode) for n states: n x 11, row-major.
   std::vector<float> q_values(const std::uint8_t* states, int n = 1) const;
-  // One Adam step on the minibatch's TD error.
+  // One Adam step on the minibatch's TD error (n-step discounts and importance weights when
+  // the batch carries them).
   UpdateStats update(const ReplayBatch& batch);
   // theta- <- theta.
   void sync_target();

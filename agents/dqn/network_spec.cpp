@@ -33,10 +33,13 @@ QInput parse_input(const std::string& name, const std::string& field) {
 int default_resolution_px(QNetKind) { return 64; }
 
 nlohmann::json to_json(const NetworkSpec& s) {
-  return {{"net", to_string(s.net)},         {"input", to_string(s.input)},
-          {"history", s.history},            {"resolution_px", s.resolution_px},
-          {"depth_far_m", s.depth_far_m},    {"dropout", s.dropout},
-          {"actions", s.actions}};
+  nlohmann::json json = {{"net", to_string(s.net)},         {"input", to_string(s.input)},
+                         {"history", s.history},            {"resolution_px", s.resolution_px},
+                         {"depth_far_m", s.depth_far_m},    {"dropout", s.dropout},
+                         {"actions", s.actions}};
+  // Only when on, so files written before the dueling head read and compare as before.
+  if (s.dueling) json["dueling"] = true;
+  return json;
 }
 
 NetworkSpec network_spec_from_json(const nlohmann::json& j, const std::string& file) {
@@ -49,6 +52,7 @@ NetworkSpec network_spec_from_json(const nlohmann::json& j, const std::string& f
     s.depth_far_m = j.at("depth_far_m").get<double>();
     s.dropout = j.at("dropout").get<double>();
     s.actions = j.at("actions").get<int>();
+    s.dueling = j.value("dueling", false);
   } catch (const InputError& e) {
     throw InputError(file, e.field(), "unknown value in the checkpoint header");
   } catch (const nlohmann::json::exception& e) {
@@ -61,6 +65,7 @@ NetworkSpec network_spec_from_json(const nlohmann::json& j, const std::string& f
   if (!(s.depth_far_m > 0)) throw InputError(file, "network.depth_far_m", "must be > 0");
   if (s.dropout < 0 || s.dropout >= 1) throw InputError(file, "network.dropout", "must be in [0, 1)");
   if (s.actions != 11) throw InputError(file, "network.actions", "must be 11 (the discrete action set)");
+  if (s.dueling && s.net != QNetKind::ConvNet) throw InputError(file, "network.dueling", "applies to the convnet only");
   return s;
 }
 

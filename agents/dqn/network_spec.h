@@ -17,6 +17,7 @@ struct NetworkSpec {
   double depth_far_m = 20.0;  // m, depth divisor: the camera's far clip (paper Eq. 16)
   double dropout = 0.1;       // unitless, ConvNet dropout after its first FC layer
   int actions = 11;           // outputs: the discrete action set
+  bool dueling = false;       // ConvNet head: Q = V + A - mean(A) (Wang et al. 2016)
 
   int channels_per_frame() const { return input == QInput::Rgbd ? 4 : 3; }
   int input_channels() const { return history * channels_per_frame(); }

@@ -2,17 +2,20 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstring>
 
 namespace avt {
 
-ReplayBuffer::ReplayBuffer(const NetworkSpec& spec, std::size_t capacity)
+ReplayBuffer::ReplayBuffer(const NetworkSpec& spec, std::size_t capacity, const ReplayOptions& options)
     : spec_(spec),
       capacity_(capacity),
       frame_bytes_(spec.frame_bytes()),
       frames_(capacity * frame_bytes_),
-      slots_(capacity) {
-  assert(capacity_ >= 2);
+      slots_(capacity),
+      options_(options) {
+  assert(capacity_ >= 2 && options_.n_step >= 1);
+  if (options_.prioritized) priorities_.emplace(capacity_);
 }
 
 std::size_t ReplayBuffer::memory_bytes() const {
@@ -24,6 +27,7 @@ void ReplayBuffer::push_frame(const Frame& frame, std::int32_t episode_step) {
   const std::size_t index = written_ % capacity_;
   // The overwritten frame's step (if any) leaves the buffer with it.
   if (written_ >= capacity_ && slots_[index].action >= 0) --transitions_;
+  if (priorities_) priorities_->set(index, 0);
   std::memcpy(&frames_[index * frame_bytes_], frame.data(), frame_bytes_);
   slots_[index] = Slot{episode_step, -1, 0, 0.0f};
   ++written_;
@@ -39,6 +43,8 @@ void ReplayBuffer::add_step(int action, float reward, bool terminated, const Fra
   last.reward = reward;
   last.terminated = terminated ? 1 : 0;
   ++transitions_;
+  // A new transition is drawn at least once soon: it gets the largest priority so far.
+  if (priorities_) priorities_->set((written_ - 1) % capacity_, max_priority_);
   push_frame(next, last.episode_step + 1);
 }
 
@@ -60,7 +66,29 @@ void ReplayBuffer::copy_stack(std::uint64_t id, std::uint8_t* out) const {
   }
 }
 
-void ReplayBuffer::sample(int batch, std::mt19937_64& rng, ReplayBatch& out) const {
+std::uint64_t ReplayBuffer::id_of_index(std::size_t index) const {
+  const std::uint64_t oldest = oldest_id();
+  return oldest + (index + capacity_ - oldest % capacity_) % capacity_;
+}
+
+std::uint64_t ReplayBuffer::draw(std::mt19937_64& rng, int stratum, int strata) const {
+  std::uniform_int_distribution<std::uint64_t> pick(oldest_id(), written_ - 1);
+  // Prioritized: one draw per equal slice of the priority mass (stratified); a slot whose
+  // stack reaches overwritten frames is redrawn, as in the uniform case.
+  for (int attempt = 0; priorities_ && attempt < 16; ++attempt) {
+    std::uniform_real_distribution<double> within(0.0, 1.0);
+    const double slice = priorities_->total() / strata;
+    const double mass = (attempt == 0 ? stratum + within(rng) : within(rng) * strata) * slice;
+    const std::uint64_t id = id_of_index(priorities_->find(mass));
+    if (id < written_ && sampleable(id)) return id;
+  }
+  // Rejection keeps the draw uniform over sampleable transitions (few frames are not).
+  std::uint64_t id = pick(rng);
+  while (!sampleable(id)) id = pick(rng);
+  return id;
+}
+
+void ReplayBuffer::sample(int batch, std::mt19937_64& rng, ReplayBatch& out, double beta) const {
   assert(transitions_ > 0 && batch > 0);
   const std::size_t state_bytes = spec_.state_bytes();
   out.size = batch;
@@ -69,17 +97,51 @@ void ReplayBuffer::sample(int batch, std::mt19937_64& rng, ReplayBatch& out) con
   out.actions.resize(batch);
   out.rewards.resize(batch);
   out.terminal.resize(batch);
-  std::uniform_int_distribution<std::uint64_t> pick(oldest_id(), written_ - 1);
+  out.discounts.resize(batch);
+  out.ids.resize(batch);
+  out.weights.assign(priorities_ ? batch : 0, 1.0f);
+  double max_weight = 0;
   for (int b = 0; b < batch; ++b) {
-    // Rejection keeps the draw uniform over sampleable transitions (few frames are not).
-    std::uint64_t id = pick(rng);
-    while (!sampleable(id)) id = pick(rng);
-    const Slot& slot = slots_[id % capacity_];
+    const std::uint64_t id = draw(rng, b, batch);
+    // The n-step return: rewards until n steps, a termination, or the episode's last frame.
+    double ret = 0, discount = 1;
+    bool terminated = false;
+    std::uint64_t end = id;
+    for (int k = 0; k < options_.n_step; ++k) {
+      const Slot& step = slots_[(id + k) % capacity_];
+      ret += discount * step.reward;
+      discount *= options_.gamma;
+      end = id + k + 1;
+      if (step.terminated) {
+        terminated = true;
+        break;
+      }
+      if (end >= written_ || slots_[end % capacity_].action < 0) break;  // no step taken from `end` yet
+    }
     copy_stack(id, &out.states[b * state_bytes]);
-    copy_stack(id + 1, &out.next_states[b * state_bytes]);
-    out.actions[b] = slot.action;
-    out.rewards[b] = slot.reward;
-    out.terminal[b] = slot.terminated ? 1.0f : 0.0f;
+    copy_stack(end, &out.next_states[b * state_bytes]);
+    out.actions[b] = slots_[id % capacity_].action;
+    out.rewards[b] = static_cast<float>(ret);
+    out.terminal[b] = terminated ? 1.0f : 0.0f;
+    out.discounts[b] = static_cast<float>(discount);
+    out.ids[b] = id;
+    if (priorities_) {
+      const double probability = priorities_->get(id % capacity_) / priorities_->total();
+      out.weights[b] = static_cast<float>(std::pow(static_cast<double>(transitions_) * probability, -beta));
+      max_weight = std::max(max_weight, static_cast<double>(out.weights[b]));
+    }
+  }
+  for (float& w : out.weights) w = static_cast<float>(w / max_weight);
+}
+
+void ReplayBuffer::update_priorities(const std::vector<std::uint64_t>& ids, const std::vector<float>& td_errors) {
+  if (!priorities_) return;
+  assert(ids.size() == td_errors.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (ids[i] < oldest_id()) continue;  // overwritten since it was drawn
+    const double priority = std::pow(std::abs(td_errors[i]) + options_.priority_eps, options_.alpha);
+    priorities_->set(ids[i] % capacity_, priority);
+    max_priority_ = std::max(max_priority_, priority);
   }
 }
 

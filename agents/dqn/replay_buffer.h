@@ -5,11 +5,13 @@
 // first frame, as FrameHistory does when acting, so training and acting see the same states.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "agents/dqn/frame_encoder.h"
 #include "agents/dqn/network_spec.h"
+#include "agents/dqn/sum_tree.h"
 
 namespace avt {
 
@@ -19,14 +21,26 @@ struct ReplayBatch {
   std::vector<std::uint8_t> states;        // size x spec.state_bytes()
   std::vector<std::uint8_t> next_states;   // size x spec.state_bytes()
   std::vector<std::int64_t> actions;       // size, 0..10
-  std::vector<float> rewards;              // size
-  std::vector<float> terminal;             // size, 1 when the episode was terminated there (no bootstrap)
+  std::vector<float> rewards;              // size, the (n-step) discounted return R of the transition
+  std::vector<float> terminal;             // size, 1 when the episode was terminated within it (no bootstrap)
+  std::vector<float> discounts;            // size, gamma^k of the bootstrap after k steps (empty: the learner's gamma)
+  std::vector<float> weights;              // size, importance-sampling weights (empty: all 1)
+  std::vector<std::uint64_t> ids;          // size, which transitions (for update_priorities)
+};
+
+// How transitions are formed and drawn.
+struct ReplayOptions {
+  int n_step = 1;              // steps summed into each return (1: the one-step TD target)
+  double gamma = 0.99;         // unitless, discount of the n-step return
+  bool prioritized = false;    // draw in proportion to |TD error|^alpha (Schaul et al. 2016)
+  double alpha = 0.6;          // unitless, priority exponent
+  double priority_eps = 1e-3;  // added to |TD error| so no transition starves
 };
 
 class ReplayBuffer {
  public:
   // `capacity` frames; an episode of L steps takes L + 1 (its final frame too).
-  ReplayBuffer(const NetworkSpec& spec, std::size_t capacity);
+  ReplayBuffer(const NetworkSpec& spec, std::size_t capacity, const ReplayOptions& options = {});
 
   // The first observation of an episode.
   void begin_episode(const Frame& first);
@@ -39,8 +53,11 @@ class ReplayBuffer {
   std::size_t capacity() const { return capacity_; }
   // Bytes held: frames plus per-frame bookkeeping.
   std::size_t memory_bytes() const;
-  // Uniform over the stored transitions (with replacement). Requires size() > 0.
-  void sample(int batch, std::mt19937_64& rng, ReplayBatch& out) const;
+  // A minibatch (with replacement): uniform over the stored transitions, or in proportion to
+  // their priorities with importance weights (N P(i))^-beta / max. Requires size() > 0.
+  void sample(int batch, std::mt19937_64& rng, ReplayBatch& out, double beta = 0.4) const;
+  // New priorities from the sampled transitions' TD errors (prioritized replay only).
+  void update_priorities(const std::vector<std::uint64_t>& ids, const std::vector<float>& td_errors);
 
  private:
   // Per stored frame: where it sits in its episode and the step taken from it.
@@ -55,6 +72,10 @@ class ReplayBuffer {
   // Copies the k-frame stack ending at frame `id` into `out`.
   void copy_stack(std::uint64_t id, std::uint8_t* out) const;
   std::uint64_t oldest_id() const { return written_ > capacity_ ? written_ - capacity_ : 0; }
+  // The frame id of ring index `index` (the one still stored).
+  std::uint64_t id_of_index(std::size_t index) const;
+  // A sampleable transition id: uniform, or by priority mass when prioritized.
+  std::uint64_t draw(std::mt19937_64& rng, int stratum, int strata) const;
 
   NetworkSpec spec_;
   std::size_t capacity_;
@@ -63,6 +84,9 @@ class ReplayBuffer {
   std::vector<Slot> slots_;           // capacity, ring (same index as frames_)
   std::uint64_t written_ = 0;         // frames pushed since construction (ids 0..written_-1)
   std::size_t transitions_ = 0;       // slots holding a recorded step
+  ReplayOptions options_;
+  std::optional<SumTree> priorities_; // |delta|^alpha per slot (prioritized replay)
+  double max_priority_ = 1.0;         // largest |delta|^alpha seen: what new transitions get
 };
 
 }  // namespace avt

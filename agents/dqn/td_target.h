@@ -10,4 +10,11 @@ namespace avt {
 torch::Tensor td_targets(const torch::Tensor& rewards, const torch::Tensor& terminal, const torch::Tensor& next_q,
                          double gamma);
 
+// The general form: y = R + discount * (1 - terminal) * Q(s', a*; theta-), with `discounts`
+// (B) the gamma^k of each sample's k-step return. a* is argmax_a' of `next_q_online` (B x A,
+// Double DQN: the online network chooses, the target network evaluates; van Hasselt et al.
+// 2016) when it is defined, else of `next_q_target` itself (Eq. 12).
+torch::Tensor td_targets(const torch::Tensor& returns, const torch::Tensor& terminal, const torch::Tensor& next_q_target,
+                         const torch::Tensor& discounts, const torch::Tensor& next_q_online);
+
 }  // namespace avt

@@ -29,8 +29,9 @@ void ExperienceRecorder::observe(const StepResult& result, const ChaserCommand* 
   ++env_steps_;
   // Learning: one minibatch update every update_every steps.
   if (!learning_ || env_steps_ % update_every_ != 0) return;
-  replay_.sample(batch_size_, rng_, batch_);
+  replay_.sample(batch_size_, rng_, batch_, per_beta_);
   const UpdateStats stats = learner_.update(batch_);
+  replay_.update_priorities(batch_.ids, stats.td_errors);
   ++updates_;
   loss_sum_ += stats.loss;
   ++loss_count_;

@@ -21,6 +21,8 @@ class ExperienceRecorder {
   void observe(const StepResult& result, const ChaserCommand* command);
 
   void set_learning(bool learning) { learning_ = learning; }
+  // Prioritized replay's importance exponent for the coming updates.
+  void set_per_beta(double beta) { per_beta_ = beta; }
   // Mean loss of the updates since the last call (NaN when none ran); per episode.
   double take_mean_loss();
   long env_steps() const { return env_steps_; }
@@ -39,6 +41,7 @@ class ExperienceRecorder {
   int update_every_;
   int batch_size_;
   bool learning_ = false;
+  double per_beta_ = 0.4;
   long env_steps_ = 0;      // steps recorded over the run
   long updates_ = 0;        // Adam steps over the run
   double loss_sum_ = 0;

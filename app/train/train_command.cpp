@@ -15,9 +15,13 @@ std::string train_command_line(const TrainOptions& o) {
     << " --target-update " << o.target_update_episodes << " --gamma " << o.gamma << " --lr " << o.learning_rate
     << " --batch " << o.batch << " --eps-start " << o.epsilon_start << " --eps-end " << o.epsilon_end
     << " --eps-decay " << o.epsilon_decay_episodes << " --update-every " << o.update_every << " --resolution "
-    << o.resolution << " --history " << o.history << " --threads " << o.threads << " --loss " << o.loss << " --checkpoint-every "
-    << o.checkpoint_every << " --eval-every " << o.eval_every << " --eval-repeats " << o.eval_repeats
-    << " --eval-max-steps " << o.eval_max_steps << " --seed " << o.seed << " --out " << o.out;
+    << o.resolution << " --history " << o.history << " --threads " << o.threads << " --loss " << o.loss << (o.double_dqn ? " --double" : "")
+    << (o.dueling ? " --dueling" : "") << " --n-step " << o.n_step << (o.prioritized ? " --per" : "")
+    << " --per-alpha " << o.per_alpha << " --per-beta " << o.per_beta << " --augment-shift " << o.augment_shift_px
+    << " --checkpoint-every "
+    << o.checkpoint_every << " --eval-every " << o.eval_every << " --validate " << o.validate << " --eval-repeats " << o.eval_repeats
+    << " --eval-max-steps " << o.eval_max_steps << (o.test_selected ? " --test-selected" : "") << " --seed " << o.seed
+    << " --out " << o.out;
   return c.str();
 }
 
@@ -63,15 +67,31 @@ void add_train_command(CLI::App& app, TrainOptions& o) {
   t->add_option("--threads", o.threads, "Torch threads (0: $AVT_TORCH_THREADS or 1; use 1 on a shared machine)")->check(CLI::Range(0, 64))
       ->capture_default_str();
   t->add_option("--loss", o.loss, "TD loss")->check(CLI::IsMember({"huber", "mse"}))->capture_default_str();
+  // Learner extensions.
+  t->add_flag("--double", o.double_dqn, "Double DQN: the online network picks the next action, the target values it");
+  t->add_flag("--dueling", o.dueling, "Dueling ConvNet head: Q = V + A - mean(A)");
+  t->add_option("--n-step", o.n_step, "Steps summed into each return")->check(CLI::Range(1, 100))->capture_default_str();
+  t->add_flag("--per", o.prioritized, "Prioritized replay (proportional, importance-weighted)");
+  t->add_option("--per-alpha", o.per_alpha, "Priority exponent")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  t->add_option("--per-beta", o.per_beta, "Importance exponent at episode 0 (annealed to 1)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  t->add_option("--augment-shift", o.augment_shift_px, "Random-shift augmentation of replayed states, px (0: off)")
+      ->check(CLI::Range(0, 16))->capture_default_str();
   // Bookkeeping.
   t->add_option("--checkpoint-every", o.checkpoint_every, "Episodes between checkpoints")
       ->check(CLI::Range(1, 100000))->capture_default_str();
-  t->add_option("--eval-every", o.eval_every, "Episodes between held-out evaluations (0: none)")
+  t->add_option("--eval-every", o.eval_every, "Episodes between validation runs (0: none)")
       ->check(CLI::Range(0, 100000))->capture_default_str();
-  t->add_option("--eval-repeats", o.eval_repeats, "Repeats per held-out target")->check(CLI::Range(1, 1000))
+  t->add_option("--validate", o.validate,
+                "Validation targets: train (the 12 training targets) or a comma list of them; seeds are disjoint "
+                "from every evaluation protocol's, and the best validation model is the one selected")
       ->capture_default_str();
-  t->add_option("--eval-max-steps", o.eval_max_steps, "Steps per evaluation episode")->check(CLI::Range(1, 1000000))
+  t->add_option("--eval-repeats", o.eval_repeats, "Repeats per validation target")->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  t->add_option("--eval-max-steps", o.eval_max_steps, "Steps per validation episode")->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  t->add_flag("--test-selected", o.test_selected,
+              "After training, run the held-out protocol (6 targets x 20) once on the selected model");
   t->add_option("--seed", o.seed, "Training seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   t->add_flag("--quiet", o.quiet, "No progress line");
 }

@@ -37,11 +37,23 @@ struct TrainOptions {
   int threads = 2;                    // torch intra-op threads (0: $AVT_TORCH_THREADS or 1); 1 on a shared machine
   std::string loss = "huber";         // huber | mse
 
+  // Learner extensions (agents/dqn/README.md, "Learner extensions"); all off by default
+  // until the ablation chooses.
+  bool double_dqn = false;            // Double DQN targets
+  bool dueling = false;               // dueling ConvNet head
+  int n_step = 1;                     // steps per return
+  bool prioritized = false;           // prioritized replay
+  double per_alpha = 0.6;             // unitless, priority exponent
+  double per_beta = 0.4;              // unitless, importance exponent at episode 0, annealed to 1
+  int augment_shift_px = 0;           // px, random-shift augmentation of replayed states (0: off)
+
   // Bookkeeping.
   int checkpoint_every = 10;          // episodes between checkpoints (and curve redraws)
-  int eval_every = 25;                // episodes between held-out evaluations (0: never)
-  int eval_repeats = 1;               // repeats per held-out target in those evaluations
-  int eval_max_steps = 1000;          // steps, per evaluation episode
+  int eval_every = 25;                // episodes between validation runs (0: never)
+  std::string validate = "train";     // validation targets: train, or training-split models (never held out)
+  int eval_repeats = 1;               // repeats per validation target
+  int eval_max_steps = 1000;          // steps, per validation episode
+  bool test_selected = false;         // after training, run the held-out protocol once on the chosen model
   std::uint64_t seed = 0;             // training seed (weights, exploration, episodes)
   bool quiet = false;                 // no progress line
 };

@@ -14,7 +14,7 @@
 #include "app/eval/episode_runner.h"
 #include "app/train/epsilon_greedy_agent.h"
 #include "app/train/experience_recorder.h"
-#include "app/train/held_out_eval.h"
+#include "app/train/validation_eval.h"
 #include "app/train/training_log.h"
 #include "app/train/training_scene.h"
 #include "engine/env/environment.h"
@@ -28,6 +28,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr const char* kCheckpointFile = "checkpoint.avtdqn";
 constexpr const char* kModelFile = "model.avtdqn";
+constexpr const char* kSelectedFile = "model_selected.avtdqn";  // best validation snapshot
 constexpr std::uint64_t kTrainingSeedOffset = 100000;  // episode seeds apart from avt eval's
 constexpr std::uint64_t kWarmupSeedOffset = 600000;
 
@@ -49,6 +50,9 @@ NetworkSpec network_spec(const TrainOptions& o, const SceneSpec& scene) {
   spec.history = o.history;
   spec.resolution_px = o.resolution > 0 ? o.resolution : default_resolution_px(spec.net);
   spec.depth_far_m = scene.camera.far_m;
+  spec.dueling = o.dueling;
+  if (spec.dueling && spec.net != QNetKind::ConvNet)
+    throw InputError("command line", "--dueling", "applies to --net convnet only (got " + o.net + ")");
   return spec;
 }
 
@@ -59,6 +63,8 @@ LearnerConfig learner_config(const TrainOptions& o) {
   config.gamma = o.gamma;
   config.learning_rate = o.learning_rate;
   config.huber_loss = o.loss == "huber";
+  config.double_dqn = o.double_dqn;
+  config.augment_shift_px = o.augment_shift_px;
   return config;
 }
 
@@ -79,7 +85,13 @@ struct Counters {
   long env_steps = 0;    // warm-up included
   long updates = 0;      // Adam steps
   double wall_s = 0;     // s spent by the earlier parts of the run
+  nlohmann::json best = nullptr;  // the best validation so far: {episode, ael, aer, wall_s}
 };
+
+// Prioritized replay's importance exponent: linear from --per-beta at episode 0 to 1 at the end.
+double per_beta_at(const TrainOptions& o, int episode) {
+  return o.per_beta + (1.0 - o.per_beta) * std::min(1.0, static_cast<double>(episode) / std::max(1, o.episodes));
+}
 
 }  // namespace
 
@@ -88,6 +100,7 @@ TrainResult train_dqn(const TrainOptions& o) {
   const std::vector<SceneSpec> scenes = training_scenes(o);
   const NetworkSpec spec = network_spec(o, scenes.front());
   const LearnerConfig config = learner_config(o);
+  if (o.eval_every > 0) validation_targets(o.validate);  // a held-out target here is an error
   if (o.replay_capacity < o.batch + 2 * spec.history)
     throw InputError("command line", "--replay", "must hold at least batch + 2 x history frames");
   configure_torch_runtime(o.threads);
@@ -104,7 +117,7 @@ TrainResult train_dqn(const TrainOptions& o) {
   if (o.resume) {
     const nlohmann::json state = learner.load_checkpoint(checkpoint);
     restored = {state.at("episode").get<int>(), state.at("env_steps").get<long>(), state.at("updates").get<long>(),
-                state.at("wall_s").get<double>()};
+                state.at("wall_s").get<double>(), state.value("best_validation", nlohmann::json())};
     std::istringstream(state.at("rng").get<std::string>()) >> rng;
   }
   std::filesystem::create_directories(out / "models");
@@ -113,7 +126,8 @@ TrainResult train_dqn(const TrainOptions& o) {
   install_interrupt_handler();
 
   // Replay, acting history, the learning agent and the recorder that ties them together.
-  ReplayBuffer replay(spec, static_cast<std::size_t>(o.replay_capacity));
+  ReplayBuffer replay(spec, static_cast<std::size_t>(o.replay_capacity),
+                      ReplayOptions{o.n_step, o.gamma, o.prioritized, o.per_alpha});
   FrameHistory history(spec);
   EpsilonGreedyAgent agent(learner, history, rng);
   ExperienceRecorder recorder(learner, history, replay, rng, o.update_every, o.batch);
@@ -148,16 +162,19 @@ TrainResult train_dqn(const TrainOptions& o) {
   double agent_s = 0, env_s = 0;
   int episode = restored.episode;
   std::string last_eval = "-";
+  nlohmann::json best = restored.best;
   const auto save_checkpoint = [&] {
     learner.save_checkpoint(checkpoint, {{"episode", episode}, {"env_steps", recorder.env_steps()},
                                          {"updates", recorder.updates()}, {"wall_s", wall_s()},
-                                         {"rng", (std::ostringstream() << rng).str()}, {"command", command}});
+                                         {"rng", (std::ostringstream() << rng).str()}, {"command", command},
+                                         {"best_validation", best}});
     learner.save_model(model, {{"episodes", episode}, {"command", command}});
     write_training_curves(log.curves(title), out / "curves.png");
   };
   while (episode < o.episodes && !interrupted()) {
     const double epsilon = epsilon_at(o, episode);
     agent.set_epsilon(epsilon);
+    recorder.set_per_beta(per_beta_at(o, episode));
     const EpisodeStats stats =
         run_episode(env_for(episode), agent, training_seed(o.seed, kTrainingSeedOffset, episode), o.max_steps, observe);
     if (stats.interrupted) break;
@@ -168,21 +185,34 @@ TrainResult train_dqn(const TrainOptions& o) {
                        wall_s()});
     ++episode;
     if (episode % o.target_update_episodes == 0) learner.sync_target();
-    // Held-out evaluation of the greedy policy (its files under eval/epNNNN).
+    // Validation of the greedy policy (files under eval/epNNNN); the best one is the selected model.
     if (o.eval_every > 0 && (episode % o.eval_every == 0 || episode == o.episodes)) {
       const std::filesystem::path snapshot = out / "models" / (episode_folder(episode) + ".avtdqn");
       learner.save_model(snapshot, {{"episodes", episode}, {"command", command}});
-      const Aggregate held_out = evaluate_held_out(o, snapshot, out / "eval" / episode_folder(episode));
+      const Aggregate validation = evaluate_validation(o, snapshot, out / "eval" / episode_folder(episode));
       if (interrupted()) break;
-      log.write_eval(episode, held_out, wall_s());
+      log.write_eval(episode, validation, wall_s());
+      if (best.is_null() || better_validation(validation, Aggregate{0, best.at("ael"), best.at("aer")})) {
+        best = {{"episode", episode}, {"ael", validation.ael}, {"aer", validation.aer}, {"wall_s", wall_s()}};
+        std::filesystem::copy_file(snapshot, partial_path(out / kSelectedFile),
+                                   std::filesystem::copy_options::overwrite_existing);
+        std::filesystem::rename(partial_path(out / kSelectedFile), out / kSelectedFile);
+        write_file_atomically(out / "selection.json",
+                              nlohmann::json{{"selected", best},
+                                             {"rule", "highest validation AEL, then AER, on training targets with "
+                                                      "seeds disjoint from every evaluation protocol"},
+                                             {"validate", o.validate},
+                                             {"validation_seed_base", kValidationSeedBase + o.seed}}
+                                      .dump(2) + "\n");
+      }
       char text[64];
-      std::snprintf(text, sizeof text, "%.0f/%.0f", held_out.ael, held_out.aer);
+      std::snprintf(text, sizeof text, "%.0f/%.0f", validation.ael, validation.aer);
       last_eval = text;
     }
     if (episode % o.checkpoint_every == 0 || episode == o.episodes) save_checkpoint();
     if (!o.quiet) {
       char extra[160];
-      std::snprintf(extra, sizeof extra, "len %d ret %.0f eps %.2f Q %.1f steps %ld | held-out AEL/AER %s",
+      std::snprintf(extra, sizeof extra, "len %d ret %.0f eps %.2f Q %.1f steps %ld | validation AEL/AER %s",
                     stats.length, stats.episode_return, epsilon, agent.mean_max_q(), recorder.env_steps(),
                     last_eval.c_str());
       progress.update(episode - restored.episode, extra);
@@ -201,6 +231,13 @@ TrainResult train_dqn(const TrainOptions& o) {
   result.wall_s = wall_s();
   result.replay_bytes = replay.memory_bytes();
   result.model = model;
+  // The held-out protocol, once, on the model chosen by validation alone.
+  nlohmann::json held_out = nullptr;
+  if (o.test_selected && !result.interrupted && std::filesystem::exists(out / kSelectedFile)) {
+    const Aggregate test = evaluate_held_out_once(o, out / kSelectedFile, out / "heldout");
+    held_out = {{"model", (out / kSelectedFile).string()}, {"ael", test.ael}, {"aer", test.aer},
+                {"episodes", test.episodes}, {"report", (out / "heldout" / "report.md").string()}};
+  }
   const double run_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const nlohmann::json summary = {
       {"command", command},
@@ -211,6 +248,8 @@ TrainResult train_dqn(const TrainOptions& o) {
       {"wall_s", result.wall_s},
       {"interrupted", result.interrupted},
       {"torch_threads", torch_threads()},
+      {"selected_by_validation", best},
+      {"held_out_test", held_out},
       {"replay", {{"capacity_frames", o.replay_capacity}, {"frame_bytes", spec.frame_bytes()},
                   {"memory_bytes", result.replay_bytes}}},
       // This part's wall time split: act (forward + epsilon), env.step, and the rest (encode,

@@ -1,9 +1,12 @@
 #pragma once
 // `avt train`: DQN training (paper §IV, Table 4) over the chosen targets, cycling them one
-// episode each, with checkpoints, logs, curves and held-out evaluations in the run folder:
+// episode each, with checkpoints, logs, curves and validation runs in the run folder:
 //   command.txt, options.json   what was asked (command.txt reruns it)
 //   log.csv                     one row per training episode
-//   eval.csv, eval/epNNNN/      held-out evaluations (avt eval's files), every eval_every episodes
+//   eval.csv, eval/epNNNN/      validation runs (avt eval's files) on training targets with seeds
+//                               disjoint from every protocol's, every eval_every episodes
+//   model_selected.avtdqn       the best validation model; selection.json says which and why
+//   heldout/                    with --test-selected: the held-out protocol, once, on that model
 //   checkpoint.avtdqn           both networks, Adam and the counters: what --resume reads
 //   model.avtdqn                the online network alone: what dqn:PATH loads
 //   models/epNNNN.avtdqn        the model at each evaluation

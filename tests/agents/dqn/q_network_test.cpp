@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 namespace avt {
 namespace {
 
@@ -38,6 +40,26 @@ TEST(QNetwork, ConvNetTakesOtherResolutionsAndHistories) {
       const torch::Tensor q = make_q_network(spec)->forward(torch::rand({3, spec.input_channels(), side, side}));
       EXPECT_EQ(q.sizes().vec(), (std::vector<std::int64_t>{3, 11})) << side << " px, history " << history;
     }
+}
+
+TEST(QNetwork, DuelingHeadIsRecordedInTheSpecAndKeepsOlderFilesReadable) {
+  NetworkSpec spec;
+  spec.resolution_px = 32;
+  spec.dueling = true;
+  const nlohmann::json json = to_json(spec);
+  EXPECT_EQ(json.at("dueling"), true);
+  EXPECT_TRUE(network_spec_from_json(json, "test").dueling);
+  // A header written before the dueling head has no such key: a plain head.
+  NetworkSpec plain = spec;
+  plain.dueling = false;
+  EXPECT_FALSE(to_json(plain).contains("dueling"));
+  EXPECT_FALSE(network_spec_from_json(to_json(plain), "test").dueling);
+  // The dueling ConvNet gives 11 values per state and has the extra value layer.
+  const QNetworkPtr network = make_q_network(spec);
+  network->eval();
+  const torch::Tensor q = network->forward(torch::rand({2, spec.input_channels(), 32, 32}));
+  EXPECT_EQ(q.sizes(), (std::vector<std::int64_t>{2, 11}));
+  EXPECT_GT(network->named_parameters().size(), make_q_network(plain)->named_parameters().size());
 }
 
 TEST(QNetwork, StatesAreScaledFromStoredBytes) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 namespace avt {
@@ -108,6 +109,81 @@ TEST(ReplayBuffer, WrapAroundDropsTheOldestFramesAndTheirSteps) {
   }
   // 13..19 can be drawn (11 and 12 need overwritten frames 9, 10 in their stacks).
   EXPECT_EQ(newest, (std::set<int>{13, 14, 15, 16, 17, 18, 19}));
+}
+
+TEST(ReplayBuffer, NStepReturnsSumDiscountedRewardsUntilTheEpisodeEnds) {
+  const NetworkSpec spec = tiny_spec();
+  ReplayBuffer replay(spec, 100, ReplayOptions{3, 0.5});
+  add_episode(replay, spec, 10, 4, true);  // frames 10..14; the step from frame 10 + k earns 11 + k
+  std::mt19937_64 rng(5);
+  ReplayBatch batch;
+  std::set<int> seen;
+  for (int i = 0; i < 20; ++i) {
+    replay.sample(8, rng, batch);
+    for (int b = 0; b < batch.size; ++b) {
+      const int from = tags_of(batch.states, b, spec).back();  // the frame the transition leaves
+      const int k = std::min(3, 14 - from);                     // steps left before the termination
+      double expected = 0;
+      for (int j = 0; j < k; ++j) expected += std::pow(0.5, j) * (from + 1 + j);
+      EXPECT_NEAR(batch.rewards[b], expected, 1e-4) << from;
+      EXPECT_NEAR(batch.discounts[b], std::pow(0.5, k), 1e-6) << from;
+      EXPECT_EQ(tags_of(batch.next_states, b, spec).back(), from + k) << from;
+      EXPECT_EQ(batch.terminal[b], from + k == 14 ? 1.0f : 0.0f) << from;
+      seen.insert(from);
+    }
+  }
+  EXPECT_EQ(seen, (std::set<int>{10, 11, 12, 13}));
+}
+
+TEST(ReplayBuffer, NStepReturnsBootstrapAtATruncatedEpisodesLastFrame) {
+  const NetworkSpec spec = tiny_spec();
+  ReplayBuffer replay(spec, 100, ReplayOptions{5, 0.9});
+  add_episode(replay, spec, 30, 2, false);  // truncated after 2 steps: frames 30..32
+  add_episode(replay, spec, 50, 3, true);   // the next episode never leaks into the first one's returns
+  std::mt19937_64 rng(6);
+  ReplayBatch batch;
+  for (int i = 0; i < 20; ++i) {
+    replay.sample(8, rng, batch);
+    for (int b = 0; b < batch.size; ++b) {
+      const int from = tags_of(batch.states, b, spec).back();
+      if (from >= 50) continue;
+      EXPECT_EQ(tags_of(batch.next_states, b, spec).back(), 32) << from;
+      EXPECT_EQ(batch.terminal[b], 0.0f);
+      EXPECT_NEAR(batch.discounts[b], std::pow(0.9, 32 - from), 1e-6);
+    }
+  }
+}
+
+TEST(ReplayBuffer, PrioritizedDrawsFollowThePrioritiesWithImportanceWeights) {
+  const NetworkSpec spec = tiny_spec();
+  ReplayBuffer replay(spec, 100, ReplayOptions{1, 0.99, true, 1.0, 0.0});
+  add_episode(replay, spec, 10, 2, true);  // two transitions, leaving frames 10 and 11
+  std::mt19937_64 rng(7);
+  ReplayBatch batch;
+  // Priorities 3 : 1 (alpha 1): the first is drawn three times as often.
+  replay.sample(2, rng, batch);
+  std::vector<std::uint64_t> ids = batch.ids;
+  std::vector<float> errors;
+  for (int b = 0; b < batch.size; ++b) errors.push_back(tags_of(batch.states, b, spec).back() == 10 ? 3.0f : 1.0f);
+  replay.update_priorities(ids, errors);
+  int first = 0, draws = 0, mixed_batches = 0;
+  for (int i = 0; i < 2000; ++i) {
+    replay.sample(4, rng, batch, 1.0);
+    float weight_first = 0, weight_second = 0;
+    for (int b = 0; b < batch.size; ++b, ++draws) {
+      const bool is_first = tags_of(batch.states, b, spec).back() == 10;
+      first += is_first;
+      (is_first ? weight_first : weight_second) = batch.weights[b];
+    }
+    // beta = 1 undoes the bias: weights (N P)^-1 relative to the batch's largest, 1/3 and 1.
+    if (weight_first > 0 && weight_second > 0) {
+      ++mixed_batches;
+      EXPECT_NEAR(weight_first, 1.0f / 3.0f, 1e-4);
+      EXPECT_NEAR(weight_second, 1.0f, 1e-4);
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(first) / draws, 0.75, 0.03);
+  EXPECT_GT(mixed_batches, 100);
 }
 
 }  // namespace

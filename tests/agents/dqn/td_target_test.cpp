@@ -21,6 +21,20 @@ TEST(TdTarget, BootstrapsFromTheBestNextActionUnlessTerminal) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(y[i].item<float>(), expected[i], 1e-6) << i;
 }
 
+TEST(TdTarget, DoubleDqnValuesTheOnlineChoiceWithTheTargetNetwork) {
+  const torch::Tensor returns = torch::tensor({1.0f, 1.0f});
+  const torch::Tensor terminal = torch::tensor({0.0f, 0.0f});
+  const torch::Tensor next_q_target = torch::tensor({{0.0f, 4.0f, 2.0f}, {3.0f, 1.0f, 0.0f}});
+  const torch::Tensor next_q_online = torch::tensor({{0.0f, 1.0f, 5.0f}, {2.0f, 0.0f, 0.0f}});  // picks 2, then 0
+  const torch::Tensor discounts = torch::tensor({0.5f, 0.25f});                                   // gamma^k of each sample
+  const torch::Tensor y = td_targets(returns, terminal, next_q_target, discounts, next_q_online);
+  EXPECT_NEAR(y[0].item<float>(), 1.0f + 0.5f * 2.0f, 1e-6);   // target's value of the online choice, not its max 4
+  EXPECT_NEAR(y[1].item<float>(), 1.0f + 0.25f * 3.0f, 1e-6);
+  // Without an online network it is Eq. 12's max, with each sample's own discount.
+  const torch::Tensor plain = td_targets(returns, terminal, next_q_target, discounts, torch::Tensor());
+  EXPECT_NEAR(plain[0].item<float>(), 1.0f + 0.5f * 4.0f, 1e-6);
+}
+
 TEST(TdTarget, LearnerUpdatesMoveQOfTheTakenActionToTheTarget) {
   // gamma = 0: the target is the reward itself, so Q(s, a) must converge to it.
   NetworkSpec spec;

@@ -70,6 +70,45 @@ TEST(TrainCommand, ShortTrainingOnANearlyStillTargetBeatsRandom) {
   EXPECT_GT(learnt, random + 100) << "dqn " << learnt << " vs random " << random;
 }
 
+TEST(TrainCommand, EveryLearnerExtensionTogetherStillLearns) {
+  // Double DQN, the dueling head, 3-step returns, prioritized replay and random shifts at once.
+  const fs::path dir = fresh_dir("extensions");
+  ASSERT_EQ(run(small_training(dir / "run", 12) + " --double --dueling --n-step 3 --per --augment-shift 2",
+                dir / "train.txt"),
+            0)
+      << read(dir / "train.txt");
+  EXPECT_NE(read(dir / "run" / "command.txt").find("--double --dueling --n-step 3 --per"), std::string::npos);
+  const double learnt = mean_return("dqn:" + (dir / "run" / "model.avtdqn").string(), dir / "dqn", 4);
+  const double random = mean_return("random", dir / "random", 4);
+  EXPECT_GT(learnt, random + 100) << "dqn " << learnt << " vs random " << random;
+}
+
+TEST(TrainCommand, ValidationUsesTrainingTargetsWithTheirOwnSeedsAndSelectsAModel) {
+  const fs::path dir = fresh_dir("validation");
+  // A held-out target is refused before any work.
+  std::string bad = small_training(dir / "bad", 4) + " --validate capsule_03";
+  bad.replace(bad.find("--eval-every 0"), 14, "--eval-every 2");
+  EXPECT_EQ(run(bad, dir / "bad.txt"), 2);
+  EXPECT_NE(read(dir / "bad.txt").find("held-out"), std::string::npos) << read(dir / "bad.txt");
+  std::string command = small_training(dir / "run", 4) + " --validate asteroid_01,rocket_01 --eval-max-steps 20";
+  command.replace(command.find("--eval-every 0"), 14, "--eval-every 2");
+  ASSERT_EQ(run(command, dir / "train.txt"), 0) << read(dir / "train.txt");
+  EXPECT_TRUE(fs::exists(dir / "run" / "model_selected.avtdqn"));
+  const nlohmann::json selection = nlohmann::json::parse(read(dir / "run" / "selection.json"));
+  EXPECT_TRUE(selection["selected"]["episode"] == 2 || selection["selected"]["episode"] == 4);
+  // Validation episodes ran on the named training targets, with seeds no protocol uses.
+  std::ifstream results(dir / "run" / "eval" / "ep0002" / "results.csv");
+  std::string line;
+  std::getline(results, line);
+  int rows = 0;
+  for (; std::getline(results, line); ++rows) {
+    EXPECT_TRUE(line.rfind("asteroid_01,", 0) == 0 || line.rfind("rocket_01,", 0) == 0) << line;
+    const unsigned long long seed = std::stoull(line.substr(line.find(',', line.find(',') + 1) + 1));
+    EXPECT_GE(seed, 900001ULL * 1000003ULL) << line;
+  }
+  EXPECT_EQ(rows, 2);
+}
+
 TEST(TrainCommand, ResumeContinuesAKilledRun) {
   const fs::path dir = fresh_dir("resume");
   const fs::path out = dir / "run";
