@@ -20,7 +20,8 @@ std::string train_command_line(const TrainOptions& o) {
     << " --per-alpha " << o.per_alpha << " --per-beta " << o.per_beta << " --augment-shift " << o.augment_shift_px
     << " --checkpoint-every "
     << o.checkpoint_every << " --eval-every " << o.eval_every << " --validate " << o.validate << " --eval-repeats " << o.eval_repeats
-    << " --eval-max-steps " << o.eval_max_steps << (o.test_selected ? " --test-selected" : "") << " --seed " << o.seed
+    << " --eval-max-steps " << o.eval_max_steps << (o.test_selected ? " --test-selected" : "")
+    << (o.wall_budget_min > 0 ? " --wall-budget-min " + std::to_string(o.wall_budget_min) : "") << " --seed " << o.seed
     << " --out " << o.out;
   return c.str();
 }
@@ -92,6 +93,10 @@ void add_train_command(CLI::App& app, TrainOptions& o) {
       ->capture_default_str();
   t->add_flag("--test-selected", o.test_selected,
               "After training, run the held-out protocol (6 targets x 20) once on the selected model");
+  t->add_option("--wall-budget-min", o.wall_budget_min,
+                "Stop after this many minutes of wall time, then validate the last model (0: none); for "
+                "comparisons at an equal budget")
+      ->check(CLI::Range(0.0, 1e6));
   t->add_option("--seed", o.seed, "Training seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   t->add_flag("--quiet", o.quiet, "No progress line");
 }

@@ -54,6 +54,7 @@ struct TrainOptions {
   int eval_repeats = 1;               // repeats per validation target
   int eval_max_steps = 1000;          // steps, per validation episode
   bool test_selected = false;         // after training, run the held-out protocol once on the chosen model
+  double wall_budget_min = 0;         // min, stop training after this wall time (0: none); for ablations at equal cost
   std::uint64_t seed = 0;             // training seed (weights, exploration, episodes)
   bool quiet = false;                 // no progress line
 };

@@ -171,7 +171,10 @@ TrainResult train_dqn(const TrainOptions& o) {
     learner.save_model(model, {{"episodes", episode}, {"command", command}});
     write_training_curves(log.curves(title), out / "curves.png");
   };
-  while (episode < o.episodes && !interrupted()) {
+  // A wall-clock budget ends the run early, as a finished one: its last model is validated.
+  const auto over_budget = [&] { return o.wall_budget_min > 0 && wall_s() >= 60.0 * o.wall_budget_min; };
+  bool stopped_by_budget = false;
+  while (episode < o.episodes && !interrupted() && !stopped_by_budget) {
     const double epsilon = epsilon_at(o, episode);
     agent.set_epsilon(epsilon);
     recorder.set_per_beta(per_beta_at(o, episode));
@@ -186,7 +189,7 @@ TrainResult train_dqn(const TrainOptions& o) {
     ++episode;
     if (episode % o.target_update_episodes == 0) learner.sync_target();
     // Validation of the greedy policy (files under eval/epNNNN); the best one is the selected model.
-    if (o.eval_every > 0 && (episode % o.eval_every == 0 || episode == o.episodes)) {
+    if (o.eval_every > 0 && (episode % o.eval_every == 0 || episode == o.episodes || over_budget())) {
       const std::filesystem::path snapshot = out / "models" / (episode_folder(episode) + ".avtdqn");
       learner.save_model(snapshot, {{"episodes", episode}, {"command", command}});
       const Aggregate validation = evaluate_validation(o, snapshot, out / "eval" / episode_folder(episode));
@@ -209,7 +212,7 @@ TrainResult train_dqn(const TrainOptions& o) {
       std::snprintf(text, sizeof text, "%.0f/%.0f", validation.ael, validation.aer);
       last_eval = text;
     }
-    if (episode % o.checkpoint_every == 0 || episode == o.episodes) save_checkpoint();
+    if (episode % o.checkpoint_every == 0 || episode == o.episodes || over_budget()) save_checkpoint();
     if (!o.quiet) {
       char extra[160];
       std::snprintf(extra, sizeof extra, "len %d ret %.0f eps %.2f Q %.1f steps %ld | validation AEL/AER %s",
@@ -217,6 +220,7 @@ TrainResult train_dqn(const TrainOptions& o) {
                     last_eval.c_str());
       progress.update(episode - restored.episode, extra);
     }
+    stopped_by_budget = over_budget();
   }
   progress.finish();
 
@@ -249,6 +253,7 @@ TrainResult train_dqn(const TrainOptions& o) {
       {"interrupted", result.interrupted},
       {"torch_threads", torch_threads()},
       {"selected_by_validation", best},
+      {"stopped_by_wall_budget", stopped_by_budget},
       {"held_out_test", held_out},
       {"replay", {{"capacity_frames", o.replay_capacity}, {"frame_bytes", spec.frame_bytes()},
                   {"memory_bytes", result.replay_bytes}}},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "tests/app/avt_command.h"
@@ -120,6 +121,33 @@ TEST(ExperimentShards, MergedShardsEqualTheUnshardedExperiment) {
   const fs::path study = "02_random_position_none";
   EXPECT_EQ(read_text(dir / "sharded" / study / "motion_actions.csv"), read_text(dir / "plain" / study / "motion_actions.csv"));
   EXPECT_TRUE(fs::exists(dir / "sharded/report.md"));
+}
+
+TEST(ExperimentShards, ARequeuedShardReusesFinishedRowsAndResumesTheCutOne) {
+  const fs::path dir = fresh_dir("requeue");
+  ASSERT_EQ(run(kTiny + (dir / "plain").string(), dir / "plain.txt"), 0) << read_text(dir / "plain.txt");
+  const fs::path out = dir / "sharded";
+  for (const char* shard : {"1/2", "2/2"})
+    ASSERT_EQ(run(kTiny + out.string() + " --shard " + shard, dir / "first.txt"), 0) << read_text(dir / "first.txt");
+  // What preemption leaves in shard 1's second row: no marker, no summary, and a .part.csv
+  // whose last line was cut mid-write.
+  const fs::path cut = out / "shards/1-of-2/01_oracle_velocity_none";
+  const std::string csv = read_text(cut / "results.csv");
+  std::size_t keep = csv.find('\n');               // the header
+  for (int k = 0; k < 3; ++k) keep = csv.find('\n', keep + 1);  // its three episodes (two are traced)
+  {
+    std::ofstream part(cut / "results.part.csv");
+    part << csv.substr(0, keep + 1) << "station_03,0,12";  // a line the kill cut off
+  }
+  for (const char* file : {"results.csv", "summary.json", "shard.json"}) fs::remove(cut / file);
+  ASSERT_EQ(run(kTiny + out.string() + " --shard 1/2", dir / "requeued.txt"), 0) << read_text(dir / "requeued.txt");
+  const std::string log = read_text(dir / "requeued.txt");
+  EXPECT_NE(log.find("reusing"), std::string::npos) << log;  // row 00 and the study row
+  EXPECT_NE(log.find("kept 1 finished episode"), std::string::npos) << log;  // the first is traced: rerun
+  ASSERT_EQ(run(kTiny + out.string() + " --merge", dir / "merge.txt"), 0) << read_text(dir / "merge.txt");
+  EXPECT_EQ(untimed(read_json(out / "summary.json")), untimed(read_json(dir / "plain/summary.json")));
+  EXPECT_EQ(untimed_rows(out / "01_oracle_velocity_none/results.csv"),
+            untimed_rows(dir / "plain/01_oracle_velocity_none/results.csv"));
 }
 
 TEST(ExperimentShards, StatusShowsUnfinishedShards) {

@@ -109,6 +109,21 @@ TEST(TrainCommand, ValidationUsesTrainingTargetsWithTheirOwnSeedsAndSelectsAMode
   EXPECT_EQ(rows, 2);
 }
 
+TEST(TrainCommand, AWallClockBudgetEndsTheRunWithAValidatedModel) {
+  // A budget far below one episode's cost: the run stops after its first episode, as a finished
+  // run (not interrupted), and that episode's model is validated and selected.
+  const fs::path dir = fresh_dir("budget");
+  std::string command = small_training(dir / "run", 12) + " --validate asteroid_01 --eval-max-steps 10 --wall-budget-min 0.0001";
+  command.replace(command.find("--eval-every 0"), 14, "--eval-every 5");
+  ASSERT_EQ(run(command, dir / "train.txt"), 0) << read(dir / "train.txt");
+  const nlohmann::json summary = nlohmann::json::parse(read(dir / "run" / "summary.json"));
+  EXPECT_EQ(summary["episodes_done"], 1);
+  EXPECT_EQ(summary["stopped_by_wall_budget"], true);
+  EXPECT_EQ(summary["interrupted"], false);
+  EXPECT_EQ(summary["selected_by_validation"]["episode"], 1);
+  EXPECT_TRUE(fs::exists(dir / "run" / "model_selected.avtdqn"));
+}
+
 TEST(TrainCommand, ResumeContinuesAKilledRun) {
   const fs::path dir = fresh_dir("resume");
   const fs::path out = dir / "run";
