@@ -168,11 +168,10 @@ void add_experiment_command(CLI::App& app, ExperimentOptions& o) {
   experiment->add_flag("--merge", o.merge, "Merge OUT/shards/*-of-N into OUT's usual layout");
   experiment->add_flag("--status", o.status, "Show which shards, rows and trainings have finished");
   experiment->add_flag("--slurm", o.slurm, "Write sbatch scripts into OUT/slurm and submit them in dependency order");
-  experiment->add_option("--shards", o.shards, "With --slurm: array tasks per evaluation group")
-      ->check(CLI::Range(1, 10000))
-      ->capture_default_str();
+  experiment->add_option("--shards", o.shards, "With --slurm: array tasks per evaluation group (default 4)")
+      ->check(CLI::Range(1, 10000));
   experiment->add_option("--partition", o.partition, "With --slurm: sbatch --partition");
-  experiment->add_option("--time", o.time, "With --slurm: sbatch --time of every job")->capture_default_str();
+  experiment->add_option("--time", o.time, "With --slurm: sbatch --time of every job (default 24:00:00)");
   experiment->add_flag("--dry-run", o.dry_run, "With --slurm: print the plan and the scripts, submit nothing");
   experiment->add_flag("--wait", o.wait, "With --slurm: return when the final merge job has ended");
 }
@@ -183,8 +182,9 @@ int experiment_command(const ExperimentOptions& o) {
   if (modes == 1 && (!o.shard.empty() || !o.row_group.empty() || !o.train_job.empty()))
     throw InputError("command line", "--shard", "--shard, --row-group and --train-job run work: give them without " +
                                                     std::string(o.merge ? "--merge" : o.status ? "--status" : "--slurm"));
-  if (!o.slurm && (o.dry_run || o.wait))
-    throw InputError("command line", o.dry_run ? "--dry-run" : "--wait", "applies to --slurm only");
+  if (!o.slurm && (o.dry_run || o.wait || o.shards > 0 || !o.partition.empty() || !o.time.empty()))
+    throw InputError("command line", o.dry_run ? "--dry-run" : o.wait ? "--wait" : o.shards > 0 ? "--shards" : o.partition.empty() ? "--time" : "--partition",
+                     "applies to --slurm only (to run one shard here, give --shard K/N)");
   const std::filesystem::path out = experiment_out(o);
   const Experiment experiment = load_experiment(o, out);
   if (o.merge) return merge_experiment(o, experiment, out);

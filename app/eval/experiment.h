@@ -8,6 +8,9 @@
 
 namespace avt {
 
+inline constexpr int kDefaultSlurmShards = 4;
+inline constexpr const char* kDefaultSlurmTime = "24:00:00";
+
 struct ExperimentOptions {
   std::string name;                          // table2, table3, ... (scenes/experiments/NAME.json)
   std::string folder = "scenes/experiments"; // where experiment files live
@@ -25,9 +28,9 @@ struct ExperimentOptions {
 
   // Slurm (app/eval/slurm_plan.h).
   bool slurm = false;                        // write sbatch scripts into OUT/slurm and submit them
-  int shards = 4;                            // array tasks per evaluation group
+  int shards = 0;                            // array tasks per evaluation group (0: kDefaultSlurmShards)
   std::string partition;                     // sbatch --partition ("" : the cluster's default)
-  std::string time = "24:00:00";             // sbatch --time of every job
+  std::string time;                          // sbatch --time of every job ("" : kDefaultSlurmTime)
   bool dry_run = false;                      // print the plan and scripts, submit nothing
   bool wait = false;                         // with --slurm: return when the merge job has ended
 };

@@ -45,7 +45,7 @@ std::string script(const ExperimentOptions& o, const SlurmSite& site, const std:
   if (job.array_tasks > 0) s << "#SBATCH --array=1-" << job.array_tasks << "\n";
   s << "#SBATCH --cpus-per-task=1\n"
     << "#SBATCH --mem=" << memory_gb << "G\n"
-    << "#SBATCH --time=" << o.time << "\n";
+    << "#SBATCH --time=" << (o.time.empty() ? kDefaultSlurmTime : o.time) << "\n";
   if (!o.partition.empty()) s << "#SBATCH --partition=" << o.partition << "\n";
   // Requeued after preemption, the task reruns the same command, which resumes.
   s << "#SBATCH --requeue\n#SBATCH --open-mode=append\n"
@@ -132,7 +132,10 @@ std::vector<SlurmJob> slurm_jobs(const ExperimentOptions& o, const Experiment& e
   return jobs;
 }
 
-int run_slurm_plan(const ExperimentOptions& o, const Experiment& experiment, const std::filesystem::path& out_given) {
+int run_slurm_plan(const ExperimentOptions& requested, const Experiment& experiment,
+                   const std::filesystem::path& out_given) {
+  ExperimentOptions o = requested;
+  if (o.shards == 0) o.shards = kDefaultSlurmShards;
   const SlurmSite site{std::filesystem::read_symlink("/proc/self/exe"), std::filesystem::current_path(),
                        std::filesystem::absolute(asset_dir()).lexically_normal()};
   const std::filesystem::path out = std::filesystem::absolute(out_given).lexically_normal();

@@ -180,6 +180,9 @@ TEST(ExperimentShards, AShardDoesNotEvaluateBeforeTheTrainingItNeeds) {
   EXPECT_EQ(run(trained + (dir / "out").string() + " --train-job nope", dir / "nope.txt"), 2);
   EXPECT_EQ(run(trained + (dir / "out").string() + " --row-group nope", dir / "nope.txt"), 2);
   EXPECT_EQ(run(trained + (dir / "out").string() + " --merge --shard 1/2", dir / "both.txt"), 2);
+  // Slurm's options without --slurm.
+  EXPECT_EQ(run(trained + (dir / "out").string() + " --shards 3", dir / "shards.txt"), 2);
+  EXPECT_NE(read_text(dir / "shards.txt").find("--shard K/N"), std::string::npos) << read_text(dir / "shards.txt");
 }
 
 TEST(ExperimentSlurm, DryRunPrintsADependencyOrderedPlan) {
