@@ -6,6 +6,7 @@
 #   local_slurm.sh stop DIR    stops them by the pids they wrote
 # Exits non-zero with a message when the daemons cannot start: a test never passes silently.
 set -euo pipefail
+export PATH="$PATH:/usr/sbin:/sbin"  # the daemons live in sbin, which a CI environment may leave out
 action=${1:?start or stop}
 T=${2:?folder}
 
