@@ -29,12 +29,6 @@ ShardPart read_part(const std::filesystem::path& folder, const std::string& fing
   return part;
 }
 
-// Copies a file under a temporary name and renames it, like every other output.
-void copy_atomically(const std::filesystem::path& from, const std::filesystem::path& to) {
-  std::filesystem::copy_file(from, partial_path(to), std::filesystem::copy_options::overwrite_existing);
-  std::filesystem::rename(partial_path(to), to);
-}
-
 }  // namespace
 
 nlohmann::json merge_evaluation(const EvalOptions& requested, const std::vector<std::filesystem::path>& shard_folders,
@@ -93,7 +87,7 @@ nlohmann::json merge_evaluation(const EvalOptions& requested, const std::vector<
   summary["shards"] = shards;
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
   write_eval_plots(result, out);
-  if (!strip.empty()) copy_atomically(strip, out / "frames.png");
+  if (!strip.empty()) copy_file_atomically(strip, out / "frames.png");
   write_eval_report(result, out / "report.md");
   write_file_atomically(out / "protocol.json", nlohmann::json{{"fingerprint", evaluation_fingerprint(o)}}.dump() + "\n");
   return summary;

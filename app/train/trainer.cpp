@@ -197,9 +197,7 @@ TrainResult train_dqn(const TrainOptions& o) {
       log.write_eval(episode, validation, wall_s());
       if (best.is_null() || better_validation(validation, Aggregate{0, best.at("ael"), best.at("aer")})) {
         best = {{"episode", episode}, {"ael", validation.ael}, {"aer", validation.aer}, {"wall_s", wall_s()}};
-        std::filesystem::copy_file(snapshot, partial_path(out / kSelectedFile),
-                                   std::filesystem::copy_options::overwrite_existing);
-        std::filesystem::rename(partial_path(out / kSelectedFile), out / kSelectedFile);
+        copy_file_atomically(snapshot, out / kSelectedFile);
         write_file_atomically(out / "selection.json",
                               nlohmann::json{{"selected", best},
                                              {"rule", "highest validation AEL, then AER, on training targets with "

@@ -24,4 +24,9 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   std::filesystem::rename(temporary, path);
 }
 
+void copy_file_atomically(const std::filesystem::path& from, const std::filesystem::path& to) {
+  std::filesystem::copy_file(from, partial_path(to), std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::rename(partial_path(to), to);
+}
+
 }  // namespace avt

@@ -8,6 +8,9 @@ namespace avt {
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& contents);
 
+// Copies `from` to `to` the same way: under the temporary name, then renamed into place.
+void copy_file_atomically(const std::filesystem::path& from, const std::filesystem::path& to);
+
 // Temporary name used while a file is being written.
 std::filesystem::path partial_path(const std::filesystem::path& path);
 
