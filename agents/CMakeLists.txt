@@ -1,6 +1,8 @@
 # avt_agents: the Agent interface and the agents. Depends on avt_engine only.
 add_library(avt_agents
   agent.cpp
+  agent_loop.cpp
+  agent_fit.cpp
   registry.cpp
   idle/idle_agent.cpp
   random/random_agent.cpp
@@ -26,6 +28,7 @@ target_link_libraries(avt_agents PUBLIC avt_engine PRIVATE ${OpenCV_LIBS})
 # include LibTorch, so only they pay its compile cost.
 target_sources(avt_agents PRIVATE
   dqn/network_spec.cpp
+  dqn/model_requirements.cpp
   dqn/frame_encoder.cpp
   dqn/frame_history.cpp
   dqn/sum_tree.cpp

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,16 @@ struct AgentTelemetry {
   Eigen::Vector3d pid_d = Eigen::Vector3d::Zero();         // PID derivative term
 };
 
+// What an agent was built for (the EnvPool lesson: interfaces carry their specs). Checked
+// where the agent meets an environment (agents/agent_fit.h); an empty field accepts anything.
+struct AgentRequirements {
+  std::string declared_by;                 // who states them, for messages: "model assets/models/x.avtdqn"
+  std::optional<ActuatorMode> actuator;    // the chaser's actuator mode
+  std::optional<double> action_scale;      // N, m/s or m: that actuator's bound, the 11 actions' scale
+  std::optional<CameraSpec> camera;        // resolution (px), field of view (deg), far clip (m); near unchecked
+  std::optional<double> depth_far_m;       // m, the depth divisor, when the camera is not known in full
+};
+
 class Agent {
  public:
   virtual ~Agent() = default;
@@ -51,8 +62,18 @@ class Agent {
   virtual bool needs_ground_truth() const { return false; }
   virtual void observe_ground_truth(const StepInfo&) {}
 
+  // The scene this agent was built for; the default accepts any.
+  virtual AgentRequirements requirements() const { return {}; }
+  // --allow-mismatch: the episode loop then runs the agent in a scene it does not fit (the
+  // caller logs the differences, agents/agent_fit.h).
+  void accept_spec_mismatch() { spec_mismatch_accepted_ = true; }
+  bool spec_mismatch_accepted() const { return spec_mismatch_accepted_; }
+
  protected:
   AgentTelemetry telemetry_;
+
+ private:
+  bool spec_mismatch_accepted_ = false;
 };
 
 // Builds the context an environment's scene implies.

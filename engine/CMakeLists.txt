@@ -6,6 +6,7 @@ add_library(avt_engine
   io/target_library.cpp
   io/video_writer.cpp
   io/csv_writer.cpp
+  scene/enum_names.cpp
   scene/scene_json.cpp
   physics/mass_properties.cpp
   physics/world.cpp

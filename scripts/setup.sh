@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libeigen3-dev libbullet-dev libosmesa6-dev libglfw3-dev libimgui-dev
-  libassimp-dev libopencv-dev libopencv-contrib-dev libtorch-dev
+  libassimp-dev libopencv-dev libopencv-contrib-dev libtorch-dev libopenblas0-serial
   nlohmann-json3-dev libcli11-dev libgtest-dev libmeshoptimizer-dev
   ffmpeg gnuplot-nox xvfb xdotool
   slurm-wlm munge

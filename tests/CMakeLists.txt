@@ -44,6 +44,7 @@ endif()
 avt_test(gain_search_test agents/pbvs/gain_search_test.cpp avt_agents)
 avt_test(manual_agent_test agents/manual/manual_agent_test.cpp avt_agents)
 avt_test(registry_test agents/registry_test.cpp avt_agents)
+avt_test(agent_fit_test agents/agent_fit_test.cpp avt_agents)
 avt_test(metrics_test app/eval/metrics_test.cpp avt_cli)
 avt_test(paper_reference_test app/eval/paper_reference_test.cpp avt_cli)
 avt_test(eval_command_test app/eval/eval_command_test.cpp nlohmann_json::nlohmann_json)
@@ -82,6 +83,7 @@ add_test(NAME Studio.UiCodeReferencesNoGlSymbolDirectly
 
 # DRLAVT: tests/agents/dqn mirrors agents/dqn (the torch-level tests include LibTorch headers).
 avt_test(q_network_test agents/dqn/q_network_test.cpp avt_agents ${TORCH_LIBRARIES})
+avt_test(model_requirements_test agents/dqn/model_requirements_test.cpp avt_agents)
 avt_test(replay_buffer_test agents/dqn/replay_buffer_test.cpp avt_agents)
 avt_test(td_target_test agents/dqn/td_target_test.cpp avt_agents ${TORCH_LIBRARIES})
 avt_test(checkpoint_test agents/dqn/checkpoint_test.cpp avt_agents ${TORCH_LIBRARIES})

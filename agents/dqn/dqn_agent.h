@@ -19,6 +19,9 @@ class DqnAgent : public Agent {
   void reset(const AgentContext& context) override;
   // Greedy on Q; the 11 values go to telemetry().q_values.
   ChaserCommand act(const Observation& observation) override;
+  // The model file's "trained_for": actuator and its bound, camera, depth divisor. A scene that
+  // differs is refused where the episode starts (agents/agent_fit.h).
+  AgentRequirements requirements() const override { return model_->trained_for(); }
 
   const QModel& model() const { return *model_; }
 

@@ -109,9 +109,11 @@ UpdateStats DqnLearner::update(const ReplayBatch& batch) {
 
 void DqnLearner::sync_target() { copy_network(torch_->online, torch_->target); }
 
-void DqnLearner::save_model(const std::filesystem::path& path, const nlohmann::json& info) const {
+void DqnLearner::save_model(const std::filesystem::path& path, const nlohmann::json& info,
+                            const nlohmann::json& trained_for) const {
   CheckpointFile file;
   file.header = {{"kind", "model"}, {"network", to_json(spec_)}, {"info", info}};
+  if (trained_for.is_object()) file.header["trained_for"] = trained_for;
   file.sections["online"] = serialize_network(torch_->online);
   write_checkpoint_file(path, file);
 }

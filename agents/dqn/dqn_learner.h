@@ -44,8 +44,10 @@ class DqnLearner {
   // theta- <- theta.
   void sync_target();
 
-  // A model file (online network, for dqn:PATH) with `info` in its header.
-  void save_model(const std::filesystem::path& file, const nlohmann::json& info) const;
+  // A model file (online network, for dqn:PATH) with `info` in its header, and `trained_for`
+  // (agents/dqn/model_requirements.h) as the header's checked field when it is an object.
+  void save_model(const std::filesystem::path& file, const nlohmann::json& info,
+                  const nlohmann::json& trained_for = nullptr) const;
   // A training checkpoint: both networks, Adam's moments and `state`, written atomically.
   void save_checkpoint(const std::filesystem::path& file, const nlohmann::json& state) const;
   // Restores a training checkpoint of the same network; returns its `state`. InputError on

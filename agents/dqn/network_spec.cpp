@@ -3,31 +3,30 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/io/input_error.h"
+#include "engine/scene/enum_names.h"
 
 namespace avt {
 
-const char* to_string(QNetKind kind) {
-  switch (kind) {
-    case QNetKind::ConvNet: return "convnet";
-    case QNetKind::ResNet18: return "resnet18";
-    case QNetKind::ResNet34: return "resnet34";
-    case QNetKind::ResNet50: return "resnet50";
-  }
-  return "?";
+const NameTable<QNetKind>& net_kind_names() {
+  static const NameTable<QNetKind> names = {{"convnet", QNetKind::ConvNet},
+                                            {"resnet18", QNetKind::ResNet18},
+                                            {"resnet34", QNetKind::ResNet34},
+                                            {"resnet50", QNetKind::ResNet50}};
+  return names;
 }
 
-const char* to_string(QInput input) { return input == QInput::Rgbd ? "rgbd" : "color"; }
+const NameTable<QInput>& input_names() {
+  static const NameTable<QInput> names = {{"color", QInput::Color}, {"rgbd", QInput::Rgbd}};
+  return names;
+}
 
+const char* to_string(QNetKind kind) { return name_of(kind, net_kind_names()); }
+const char* to_string(QInput input) { return name_of(input, input_names()); }
 QNetKind parse_net_kind(const std::string& name, const std::string& field) {
-  for (QNetKind kind : {QNetKind::ConvNet, QNetKind::ResNet18, QNetKind::ResNet34, QNetKind::ResNet50})
-    if (name == to_string(kind)) return kind;
-  throw InputError("command line", field, "must be convnet, resnet18, resnet34 or resnet50 (got \"" + name + "\")");
+  return value_named(name, net_kind_names(), "command line", field);
 }
-
 QInput parse_input(const std::string& name, const std::string& field) {
-  if (name == "rgbd") return QInput::Rgbd;
-  if (name == "color") return QInput::Color;
-  throw InputError("command line", field, "must be color or rgbd (got \"" + name + "\")");
+  return value_named(name, input_names(), "command line", field);
 }
 
 int default_resolution_px(QNetKind) { return 64; }

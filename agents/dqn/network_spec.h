@@ -4,6 +4,8 @@
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
+#include "engine/scene/enum_names.h"
+
 namespace avt {
 
 enum class QNetKind { ConvNet, ResNet18, ResNet34, ResNet50 };
@@ -26,7 +28,10 @@ struct NetworkSpec {
   int state_bytes() const { return history * frame_bytes(); }
 };
 
-// Names used on the command line and in checkpoints: convnet, resnet18, ..., color, rgbd.
+// Names used on the command line and in checkpoints, written once: convnet, resnet18, ...,
+// color, rgbd.
+const NameTable<QNetKind>& net_kind_names();
+const NameTable<QInput>& input_names();
 const char* to_string(QNetKind kind);
 const char* to_string(QInput input);
 // Throws InputError naming `field` when the name is unknown.

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agents/dqn/checkpoint_file.h"
+#include "agents/dqn/model_requirements.h"
 #include "agents/dqn/q_network.h"
 #include "agents/dqn/torch_runtime.h"
 #include "engine/io/input_error.h"
@@ -11,6 +12,7 @@ namespace avt {
 
 struct QModel::Impl {
   NetworkSpec spec;
+  AgentRequirements trained_for;  // from the file's header; empty for a fresh network
   QNetworkPtr network;
 };
 
@@ -31,6 +33,7 @@ std::unique_ptr<QModel> QModel::load(const std::filesystem::path& path) {
   const CheckpointFile file = read_checkpoint_file(path);
   auto impl = std::make_unique<Impl>();
   impl->spec = network_spec_from_json(file.header.at("network"), path.string());
+  impl->trained_for = requirements_from_header(file.header, path.string());
   impl->network = make_q_network(impl->spec);
   load_network(impl->network, checkpoint_section(file, "online", path), path.string(), "online");
   impl->network->eval();
@@ -38,6 +41,8 @@ std::unique_ptr<QModel> QModel::load(const std::filesystem::path& path) {
 }
 
 const NetworkSpec& QModel::spec() const { return impl_->spec; }
+
+const AgentRequirements& QModel::trained_for() const { return impl_->trained_for; }
 
 long QModel::parameter_count() const {
   long count = 0;
@@ -54,6 +59,8 @@ std::vector<float> QModel::q_values(const std::uint8_t* states, int n) const {
 void QModel::save(const std::filesystem::path& path, const nlohmann::json& info) const {
   CheckpointFile file;
   file.header = {{"kind", "model"}, {"network", to_json(impl_->spec)}, {"info", info}};
+  const nlohmann::json trained_for = to_json(impl_->trained_for);
+  if (!trained_for.empty()) file.header["trained_for"] = trained_for;
   file.sections["online"] = serialize_network(impl_->network);
   write_checkpoint_file(path, file);
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <vector>
 
+#include "agents/agent.h"
 #include "agents/dqn/network_spec.h"
 
 namespace avt {
@@ -23,6 +24,8 @@ class QModel {
   QModel& operator=(const QModel&) = delete;
 
   const NetworkSpec& spec() const;
+  // The scene the file says it was trained in (model_requirements.h); empty for a fresh network.
+  const AgentRequirements& trained_for() const;
   // Trainable weights (for reports and the benchmark).
   long parameter_count() const;
   // Q(s, a) for n states of spec().state_bytes() bytes each -> n x 11 values (row-major).

@@ -59,7 +59,7 @@ std::pair<double, double> agent_rates(Agent& agent, const BenchOptions& o) {
   std::vector<double> decision_rates, env_rates;
   for (const LibraryEntry& entry : TargetLibrary::shipped().split("eval")) {
     Environment env(bench_scene(entry));
-    const EpisodeStats stats = run_episode(env, agent, 1, o.warmup + o.steps);
+    const EpisodeStats stats = run_headless_episode(env, agent, 1, o.warmup + o.steps);
     decision_rates.push_back(stats.decisions_per_s());
     env_rates.push_back(stats.env_steps_per_s());
   }

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "agents/agent_fit.h"
 #include "agents/registry.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/progress_line.h"
@@ -30,11 +31,15 @@ void add_run_command(CLI::App& app, RunOptions& o) {
       ->check(CLI::Range(0, 100000000));
   run->add_option("--out", o.out, "Output folder")->capture_default_str();
   run->add_flag("!--no-video", o.video, "Skip video.mp4 (faster)");
+  run->add_flag("--allow-mismatch", o.allow_mismatch,
+                "Run an agent built for another actuator or camera than the scene's (logged in summary.json)");
 }
 
 int run_command(const RunOptions& o) {
   SceneSpec scene = load_scene(o.scene);
   std::unique_ptr<Agent> agent = make_agent(o.agent);
+  // A model that does not fit the scene is refused before any output (agents/agent_fit.h).
+  const std::vector<std::string> mismatches = check_agent_fits(*agent, scene, o.allow_mismatch);
   const std::uint64_t seed = o.seed.value_or(scene.seed);
   const int max_steps = o.steps > 0 ? std::min(o.steps, scene.episode.max_steps) : scene.episode.max_steps;
   const std::filesystem::path out(o.out);
@@ -67,12 +72,12 @@ int run_command(const RunOptions& o) {
     std::snprintf(extra, sizeof extra, "return %.1f", running_return);
     progress.update(r.observation.step, extra);
   };
-  const EpisodeStats stats = run_episode(env, *agent, seed, max_steps, record);
+  const EpisodeStats stats = run_headless_episode(env, *agent, seed, max_steps, record);
   progress.finish();
   if (video) video->close();
   trajectory.close();
 
-  const nlohmann::json summary = {
+  nlohmann::json summary = {
       {"scene", o.scene},
       {"agent", o.agent},
       {"seed", seed},
@@ -86,6 +91,7 @@ int run_command(const RunOptions& o) {
       {"agent_decisions_per_s", stats.decisions_per_s()},
       {"video_frames", video ? video->frames_written() : 0},
   };
+  if (!mismatches.empty()) summary["allowed_mismatches"] = mismatches;
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
   std::printf("%s: %d steps, return %.2f, %s, %.0f env steps/s -> %s\n", scene.name.c_str(), stats.length,
               stats.episode_return, stats.terminated ? "terminated" : (stats.truncated ? "truncated" : "stopped"),

@@ -14,6 +14,7 @@ struct RunOptions {
   int steps = 0;                      // steps cap (0: the scene's max_steps)
   std::string out = "out/run";        // output folder
   bool video = true;                  // write video.mp4
+  bool allow_mismatch = false;        // run an agent built for another scene (logged)
 };
 
 void add_run_command(CLI::App& app, RunOptions& options);

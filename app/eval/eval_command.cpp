@@ -6,6 +6,7 @@
 #include "agents/registry.h"
 #include "app/eval/eval_merge.h"
 #include "engine/io/input_error.h"
+#include "engine/scene/enum_names.h"
 
 namespace avt {
 
@@ -15,7 +16,7 @@ void add_eval_command(CLI::App& app, EvalCommandOptions& command) {
       "eval", "One-shot evaluation: N targets x R repeats -> results.csv, summary.json, report.md, plots");
   eval->add_option("--agent", o.agent, "Agent spec: " + agent_specs_help())->capture_default_str();
   eval->add_option("--actuator", o.actuator, "Actuator mode")
-      ->check(CLI::IsMember({"force", "velocity", "position"}))
+      ->check(CLI::IsMember(names_of(actuator_names())))
       ->capture_default_str();
   eval->add_option("--split", o.split, "Targets: eval (6 held out), train (12) or all (18)")
       ->check(CLI::IsMember({"eval", "train", "all"}))
@@ -32,6 +33,8 @@ void add_eval_command(CLI::App& app, EvalCommandOptions& command) {
   eval->add_option("--plot-episodes", o.plot_episodes, "Episodes traced in the plots")->check(CLI::Range(1, 20))
       ->capture_default_str();
   eval->add_flag("--quick", o.quick, "2 repeats and 300-step episodes: checks the plumbing in minutes");
+  eval->add_flag("--allow-mismatch", o.allow_mismatch,
+                 "Run an agent built for another actuator or camera than the scene's (logged in summary.json)");
   eval->add_flag("--resume", o.resume, "Keep the episodes an interrupted run of the same options left in --out");
   eval->add_option("--shard", command.shard, "Run only shard K of N (\"K/N\") into OUT/shards/K-of-N");
   eval->add_flag("--merge", command.merge, "Merge OUT/shards/*-of-N (same options) into OUT instead of running");

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "agents/agent_fit.h"
 #include "agents/registry.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/progress_line.h"
@@ -22,6 +23,7 @@
 #include "engine/io/target_library.h"
 #include "engine/io/video_writer.h"
 #include "engine/scene/scene_json.h"
+#include "engine/scene/enum_names.h"
 
 namespace avt {
 
@@ -31,13 +33,6 @@ constexpr int kQuickRepeats = 2;
 constexpr int kQuickMaxSteps = 300;
 constexpr int kStripEvery = 10;   // steps between candidate strip frames
 constexpr int kStripFrames = 6;   // frames in the Fig. 12-style strip
-
-ActuatorMode parse_actuator(const std::string& name) {
-  if (name == "force") return ActuatorMode::Force;
-  if (name == "velocity") return ActuatorMode::Velocity;
-  if (name == "position") return ActuatorMode::Position;
-  throw InputError("command line", "--actuator", "must be force, velocity or position (got \"" + name + "\")");
-}
 
 // The cells of one CSV line (cells hold no commas: names, numbers, flags).
 std::vector<std::string> csv_cells(const std::string& line) {
@@ -218,13 +213,16 @@ EvalResult run_evaluation(EvalOptions o) {
   o = resolved_options(o);
   if (o.repeats < 1) throw InputError("command line", "--repeats", "must be at least 1");
   SceneSpec base = load_scene(o.scene);
-  base.chaser.actuator = parse_actuator(o.actuator);
+  base.chaser.actuator = parse_actuator(o.actuator, "command line", "--actuator");
   base.perturbations = parse_perturbations(o.perturb, base.perturbations);
   if (o.max_steps > 0) base.episode.max_steps = o.max_steps;
   const std::vector<std::string> targets = evaluation_targets(o);
   std::unique_ptr<Agent> agent = make_agent(o.agent);  // validates the spec before any work
+  // A model that does not fit the scene is refused before any work (agents/agent_fit.h).
+  const std::vector<std::string> mismatches = check_agent_fits(*agent, base, o.allow_mismatch);
 
   EvalResult result;
+  result.allowed_mismatches = mismatches;
   result.options = o;
   result.agent_name = agent->name();
   result.perturbations = describe_perturbations(base.perturbations);
@@ -296,7 +294,7 @@ EvalResult run_evaluation(EvalOptions o) {
           video->write(video_frame);
         }
       };
-      const EpisodeStats stats = run_episode(env, *agent, seed, scene.episode.max_steps, observe);
+      const EpisodeStats stats = run_headless_episode(env, *agent, seed, scene.episode.max_steps, observe);
       if (video) video->close();
       if (stats.interrupted) break;  // an unfinished episode is not a result
       EpisodeRow row{targets[t], repeat, seed, stats.length, stats.episode_return, stats.decisions_per_s(),

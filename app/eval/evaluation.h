@@ -32,6 +32,7 @@ struct EvalOptions {
   bool resume = false;                              // keep the finished episodes a killed run left in out
   ShardSpec shard;                                  // run only this shard's episodes (default 1/1: all)
   long unit_offset = 0;                             // unit number of episode (0, 0) in the shard deal
+  bool allow_mismatch = false;                      // run an agent built for another scene (logged)
 };
 
 // Per-step trace of an episode, for the tracking-error and trajectory plots.
@@ -54,6 +55,7 @@ struct EvalResult {
   int planned_episodes = 0;
   bool interrupted = false;
   double wall_s = 0;                 // s
+  std::vector<std::string> allowed_mismatches;  // agent/scene differences run under --allow-mismatch
 };
 
 // The options as run_evaluation applies them: --quick caps the repeats and the step limit.

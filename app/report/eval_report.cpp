@@ -71,6 +71,8 @@ nlohmann::json eval_summary_json(const EvalResult& r) {
   if (const auto paper = paper_reference(o.agent, r.agent_name, o.actuator, r.perturbations);
       paper && r.perturbations == "none")
     summary["paper"] = {{"row", paper->row}, {"ael", paper->ael}, {"aer", paper->aer}, {"speed_hz", paper->speed_hz}};
+  // Only when there are any, so the summaries of fitting agents read as before.
+  if (!r.allowed_mismatches.empty()) summary["allowed_mismatches"] = r.allowed_mismatches;
   return summary;
 }
 

@@ -13,6 +13,7 @@
 #include "engine/io/atomic_file.h"
 #include "engine/io/csv_writer.h"
 #include "engine/scene/scene_json.h"
+#include "engine/scene/enum_names.h"
 
 namespace avt {
 
@@ -127,7 +128,7 @@ nlohmann::json motion_summary_json(const MotionStudyResult& r, const MotionStudy
 MotionStudyResult run_motion_study(MotionStudyOptions o) {
   if (o.quick) o.steps = std::min(o.steps, kQuickSteps);
   SceneSpec base = load_scene(o.scene);
-  base.chaser.actuator = actuator_from_name(o.actuator);
+  base.chaser.actuator = parse_actuator(o.actuator, "command line", "--actuator");
   std::vector<std::string> targets = target_models(o.targets);
   if (o.quick && targets.size() > kQuickTargets) targets.resize(kQuickTargets);
   std::unique_ptr<Agent> agent = make_agent(o.agent);
@@ -145,7 +146,7 @@ MotionStudyResult run_motion_study(MotionStudyOptions o) {
       Environment env(pattern_scene(base, target, pattern, o.speed_mps));
       // e at each decision: the state after reset, then after every step.
       std::vector<double> error_m;
-      run_episode(env, held, o.seed, o.steps,
+      run_headless_episode(env, held, o.seed, o.steps,
                   [&](const StepResult& r, const ChaserCommand*) { error_m.push_back(r.info.error_m); });
       MotionCell cell{target, pattern, {}, static_cast<int>(held.chosen().size()), 0, 0};
       double agree = 0, chance = 0;

@@ -43,7 +43,7 @@ void study_episode(const SceneSpec& scene, Agent& agent, const QmapStudyOptions&
   Environment env(scene);
   CsvWriter csv(out / ("qmap_episode_" + target + ".csv"), with_q_columns({"step", "action", "error_m"}));
   std::ostringstream grid, chosen;
-  run_episode(env, agent, o.seed, o.steps, [&](const StepResult& r, const ChaserCommand* command) {
+  run_headless_episode(env, agent, o.seed, o.steps, [&](const StepResult& r, const ChaserCommand* command) {
     if (!command) return;
     const std::vector<double>& q = decision_q(agent, o.agent);
     const int step = r.observation.step - 1;  // the decision was made on the previous frame
@@ -109,8 +109,7 @@ void study_spatial(const SceneSpec& base, Agent& agent, const QmapStudyOptions& 
         const Eigen::Vector3d goal(-w + ix * step, -w + iy * step, z);
         const StepResult& r = walk_to(env, goal, unit);
         agent.reset(make_agent_context(env.scene(), env.intrinsics(), o.seed));  // history = this frame only
-        if (agent.needs_ground_truth()) agent.observe_ground_truth(r.info);
-        agent.act(r.observation);
+        decide(agent, r);
         const std::vector<double>& q = decision_q(agent, o.agent);
         std::vector<float> qf(q.begin(), q.end());
         const int greedy = greedy_action(qf.data(), kActionCount);

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "agents/registry.h"
+#include "engine/scene/enum_names.h"
 
 namespace avt {
 
@@ -27,7 +28,7 @@ void add_study_command(CLI::App& app, StudyOptions& o) {
   motion->add_option("--agent", o.motion.agent, "Agent spec: " + agent_specs_help())->capture_default_str();
   motion->add_option("--targets", o.motion.targets, "eval, train, all, single:NAME or NAME,NAME")->capture_default_str();
   motion->add_option("--actuator", o.motion.actuator, "Actuator the agent commands")
-      ->check(CLI::IsMember({"force", "velocity", "position"}))->capture_default_str();
+      ->check(CLI::IsMember(names_of(actuator_names())))->capture_default_str();
   motion->add_option("--scene", o.motion.scene, "Base scene")->capture_default_str();
   motion->add_option("--out", o.motion.out, "Output folder")->capture_default_str();
   motion->add_option("--steps", o.motion.steps, "Steps per pattern")->check(CLI::Range(1, 100000))->capture_default_str();

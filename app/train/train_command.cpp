@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "agents/dqn/network_spec.h"
 #include "app/train/trainer.h"
+#include "engine/scene/enum_names.h"
 
 namespace avt {
 
@@ -29,14 +31,14 @@ std::string train_command_line(const TrainOptions& o) {
 void add_train_command(CLI::App& app, TrainOptions& o) {
   CLI::App* t = app.add_subcommand("train", "Train a DQN agent (paper Table 4 defaults) -> model.avtdqn, logs, curves");
   // What to train, on what.
-  t->add_option("--net", o.net, "Q-network")->check(CLI::IsMember({"convnet", "resnet18", "resnet34", "resnet50"}))
+  t->add_option("--net", o.net, "Q-network")->check(CLI::IsMember(names_of(net_kind_names())))
       ->capture_default_str();
-  t->add_option("--input", o.input, "Network input")->check(CLI::IsMember({"color", "rgbd"}))->capture_default_str();
+  t->add_option("--input", o.input, "Network input")->check(CLI::IsMember(names_of(input_names())))->capture_default_str();
   t->add_option("--targets", o.targets, "train (12), eval, all, single:NAME, NAME,NAME or scene (the scene's own)")
       ->capture_default_str();
   t->add_option("--reward", o.reward, "Reward: original (Eq. 13-15), no-visible (no visibility term), pm1 (+1/-1)")
       ->check(CLI::IsMember({"original", "no-visible", "pm1"}))->capture_default_str();
-  t->add_option("--actuator", o.actuator, "Actuator mode")->check(CLI::IsMember({"force", "velocity", "position"}))
+  t->add_option("--actuator", o.actuator, "Actuator mode")->check(CLI::IsMember(names_of(actuator_names())))
       ->capture_default_str();
   t->add_option("--scene", o.scene, "Base scene (chaser, camera, episode rules)")->capture_default_str();
   t->add_option("--out", o.out, "Run folder")->capture_default_str();

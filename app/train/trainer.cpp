@@ -7,6 +7,7 @@
 
 #include "agents/dqn/dqn_learner.h"
 #include "agents/dqn/frame_history.h"
+#include "agents/dqn/model_requirements.h"
 #include "agents/dqn/replay_buffer.h"
 #include "agents/dqn/torch_runtime.h"
 #include "app/cli/interrupt.h"
@@ -99,6 +100,8 @@ TrainResult train_dqn(const TrainOptions& o) {
   // Everything that can be a user's mistake is checked before any work.
   const std::vector<SceneSpec> scenes = training_scenes(o);
   const NetworkSpec spec = network_spec(o, scenes.front());
+  // Every model file says which scene it fits (the training scenes share chaser and camera).
+  const nlohmann::json trained_for = to_json(requirements_of(scenes.front()));
   const LearnerConfig config = learner_config(o);
   if (o.eval_every > 0) validation_targets(o.validate);  // a held-out target here is an error
   if (o.replay_capacity < o.batch + 2 * spec.history)
@@ -153,7 +156,7 @@ TrainResult train_dqn(const TrainOptions& o) {
   // at its restored epsilon, since the replay itself is not saved).
   agent.set_epsilon(o.resume ? epsilon_at(o, restored.episode) : 1.0);
   for (long w = 0; static_cast<int>(replay.size()) < o.initial_experiences && !interrupted(); ++w)
-    run_episode(env_for(w), agent, training_seed(o.seed, kWarmupSeedOffset, w + restored.episode * 1000L),
+    run_headless_episode(env_for(w), agent, training_seed(o.seed, kWarmupSeedOffset, w + restored.episode * 1000L),
                 o.max_steps, observe);
   recorder.set_learning(true);
 
@@ -168,7 +171,7 @@ TrainResult train_dqn(const TrainOptions& o) {
                                          {"updates", recorder.updates()}, {"wall_s", wall_s()},
                                          {"rng", (std::ostringstream() << rng).str()}, {"command", command},
                                          {"best_validation", best}});
-    learner.save_model(model, {{"episodes", episode}, {"command", command}});
+    learner.save_model(model, {{"episodes", episode}, {"command", command}}, trained_for);
     write_training_curves(log.curves(title), out / "curves.png");
   };
   // A wall-clock budget ends the run early, as a finished one: its last model is validated.
@@ -179,7 +182,7 @@ TrainResult train_dqn(const TrainOptions& o) {
     agent.set_epsilon(epsilon);
     recorder.set_per_beta(per_beta_at(o, episode));
     const EpisodeStats stats =
-        run_episode(env_for(episode), agent, training_seed(o.seed, kTrainingSeedOffset, episode), o.max_steps, observe);
+        run_headless_episode(env_for(episode), agent, training_seed(o.seed, kTrainingSeedOffset, episode), o.max_steps, observe);
     if (stats.interrupted) break;
     agent_s += stats.agent_seconds;
     env_s += stats.env_seconds;
@@ -191,7 +194,7 @@ TrainResult train_dqn(const TrainOptions& o) {
     // Validation of the greedy policy (files under eval/epNNNN); the best one is the selected model.
     if (o.eval_every > 0 && (episode % o.eval_every == 0 || episode == o.episodes || over_budget())) {
       const std::filesystem::path snapshot = out / "models" / (episode_folder(episode) + ".avtdqn");
-      learner.save_model(snapshot, {{"episodes", episode}, {"command", command}});
+      learner.save_model(snapshot, {{"episodes", episode}, {"command", command}}, trained_for);
       const Aggregate validation = evaluate_validation(o, snapshot, out / "eval" / episode_folder(episode));
       if (interrupted()) break;
       log.write_eval(episode, validation, wall_s());

@@ -6,6 +6,7 @@
 #include "engine/io/input_error.h"
 #include "engine/io/target_library.h"
 #include "engine/scene/scene_json.h"
+#include "engine/scene/enum_names.h"
 
 namespace avt {
 
@@ -29,12 +30,6 @@ std::vector<std::string> target_models(const std::string& choice) {
   return names;
 }
 
-ActuatorMode actuator_from_name(const std::string& name) {
-  for (ActuatorMode mode : {ActuatorMode::Force, ActuatorMode::Velocity, ActuatorMode::Position})
-    if (name == to_string(mode)) return mode;
-  throw InputError("command line", "--actuator", "must be force, velocity or position (got \"" + name + "\")");
-}
-
 SceneSpec scene_with_model(const SceneSpec& base, const std::string& model) {
   SceneSpec scene = base;
   scene.name = base.name + "_" + model;
@@ -46,7 +41,7 @@ SceneSpec scene_with_model(const SceneSpec& base, const std::string& model) {
 
 std::vector<SceneSpec> training_scenes(const TrainOptions& o) {
   SceneSpec base = load_scene(o.scene);
-  base.chaser.actuator = actuator_from_name(o.actuator);
+  base.chaser.actuator = parse_actuator(o.actuator, "command line", "--actuator");
   apply_reward_variant(o.reward, base.episode);
   base.episode.max_steps = o.max_steps;
   if (o.targets == "scene") return {base};

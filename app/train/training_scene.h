@@ -18,7 +18,4 @@ std::vector<std::string> target_models(const std::string& choice);
 // The base scene with library model `model` as its only target.
 SceneSpec scene_with_model(const SceneSpec& base, const std::string& model);
 
-// Throws InputError naming --actuator unless `name` is force, velocity or position.
-ActuatorMode actuator_from_name(const std::string& name);
-
 }  // namespace avt

@@ -6,6 +6,7 @@
 #include "engine/io/atomic_file.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
+#include "engine/scene/enum_names.h"
 
 namespace avt {
 
@@ -16,27 +17,9 @@ constexpr double kMaxCoordinateM = 1000.0;
 constexpr double kMaxSpeedMps = 100.0;
 constexpr double kMaxSpinDegps = 360.0;
 
-const std::vector<std::pair<const char*, ActuatorMode>> kActuatorNames = {
-    {"force", ActuatorMode::Force}, {"velocity", ActuatorMode::Velocity},
-    {"position", ActuatorMode::Position}};
-
-const std::vector<std::pair<const char*, MotionPreset>> kMotionNames = {
-    {"none", MotionPreset::None},       {"left", MotionPreset::Left},
-    {"right", MotionPreset::Right},     {"up", MotionPreset::Up},
-    {"down", MotionPreset::Down},       {"forward", MotionPreset::Forward},
-    {"backward", MotionPreset::Backward}, {"drift", MotionPreset::Drift},
-    {"tumble", MotionPreset::Tumble}};
-
-template <typename Enum>
-const char* name_of(Enum value, const std::vector<std::pair<const char*, Enum>>& names) {
-  for (const auto& [name, option] : names)
-    if (option == value) return name;
-  return "?";
-}
-
 void read_chaser(JsonReader in, ChaserSpec& c) {
   in.number("mass_kg", c.mass_kg, 1.0, 1e5);
-  in.choice("actuator", c.actuator, kActuatorNames);
+  in.choice("actuator", c.actuator, actuator_names());
   in.number("max_force_n", c.max_force_n, 0.0, 1e4);
   in.number("max_speed_mps", c.max_speed_mps, 0.0, kMaxSpeedMps);
   in.number("position_step_m", c.position_step_m, 0.0, 10.0);
@@ -79,7 +62,7 @@ TargetSpec read_target(JsonReader in) {
   in.number("scale", t.scale, 1e-3, 1e3);
   in.number("mass_kg", t.mass_kg, 1e-3, 1e9);
   in.boolean("tumble", t.tumble);
-  in.choice("motion", t.motion, kMotionNames);
+  in.choice("motion", t.motion, motion_names());
   in.number("motion_speed_mps", t.motion_speed_mps, 0.0, kMaxSpeedMps);
   if (auto initial = in.object("initial")) read_initial(*initial, t.initial);
   in.reject_unknown_keys();
@@ -134,7 +117,7 @@ nlohmann::json scene_to_json(const SceneSpec& s) {
     const InitialStateSpec& i = t.initial;
     nlohmann::json target = {
         {"scale", t.scale}, {"mass_kg", t.mass_kg}, {"tumble", t.tumble},
-        {"motion", name_of(t.motion, kMotionNames)}, {"motion_speed_mps", t.motion_speed_mps},
+        {"motion", to_string(t.motion)}, {"motion_speed_mps", t.motion_speed_mps},
         {"initial",
          {{"random", i.random}, {"p_C_T_m", vec_json(i.p_C_T_m)},
           {"v_C_T_mps", vec_json(i.v_C_T_mps)}, {"attitude_deg", vec_json(i.attitude_deg)},
@@ -153,7 +136,7 @@ nlohmann::json scene_to_json(const SceneSpec& s) {
       {"name", s.name},
       {"seed", s.seed},
       {"chaser",
-       {{"mass_kg", c.mass_kg}, {"actuator", name_of(c.actuator, kActuatorNames)},
+       {{"mass_kg", c.mass_kg}, {"actuator", to_string(c.actuator)},
         {"max_force_n", c.max_force_n}, {"max_speed_mps", c.max_speed_mps},
         {"position_step_m", c.position_step_m}, {"size_m", vec_json(c.size_m)}}},
       {"camera",
@@ -183,7 +166,5 @@ void save_scene(const SceneSpec& scene, const std::filesystem::path& path) {
   write_file_atomically(path, scene_to_json(scene).dump(2) + "\n");
 }
 
-const char* to_string(ActuatorMode mode) { return name_of(mode, kActuatorNames); }
-const char* to_string(MotionPreset preset) { return name_of(preset, kMotionNames); }
 
 }  // namespace avt

@@ -1,10 +1,9 @@
 #pragma once
-// Drives an agent in a real Environment the way run/eval do: ground truth goes only to an
-// agent that asks for it (Agent::needs_ground_truth), right before act().
+// The agents' one loop (agents/agent_loop.h) with a per-step visitor that can stop it, so
+// tests drive agents exactly as run/eval do, ground-truth gate included.
 #include <cstdint>
 
-#include "agents/agent.h"
-#include "engine/env/environment.h"
+#include "agents/agent_loop.h"
 
 namespace avt::testing {
 
@@ -12,16 +11,13 @@ namespace avt::testing {
 // return false to stop; so does the episode's end. Returns the steps taken.
 template <class Visit>
 int run_agent(Environment& env, Agent& agent, std::uint64_t seed, int steps, Visit visit) {
-  const StepResult* result = &env.reset(seed);
-  agent.reset(make_agent_context(env.scene(), env.intrinsics(), seed));
-  int taken = 0;
-  while (taken < steps) {
-    if (agent.needs_ground_truth()) agent.observe_ground_truth(result->info);
-    result = &env.step(agent.act(result->observation));
-    ++taken;
-    if (!visit(*result) || result->terminated || result->truncated) break;
-  }
-  return taken;
+  bool stop = false;
+  const EpisodeStats stats = run_episode(
+      env, agent, seed, steps, [&](const StepResult& result, const ChaserCommand* command) {
+        if (command && !visit(result)) stop = true;
+      },
+      [&] { return stop; });
+  return stats.length;
 }
 
 }  // namespace avt::testing

@@ -10,6 +10,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "agents/agent_fit.h"
+#include "agents/agent_loop.h"
 #include "agents/registry.h"
 #include "app/studio/sim/depth_colormap.h"
 #include "engine/io/input_error.h"
@@ -55,6 +57,8 @@ void SimSession::on(const sim::Step&) {
 }
 
 void SimSession::on(const sim::Reset& c) {
+  // An edited scene the agent does not fit is refused before the world changes.
+  if (c.scene) require_agent_fits(*agent_, *c.scene);
   if (c.scene) rebuild(*c.scene);
   reset_seed_ = c.seed;
   episodes_since_reset_ = 0;
@@ -71,6 +75,7 @@ void SimSession::on(const sim::Speed& c) {
 void SimSession::on(const sim::SwitchAgent& c) {
   // The new agent joins the running episode as if it had just started.
   std::unique_ptr<Agent> agent = make_agent(c.spec);
+  require_agent_fits(*agent, env_->scene());  // refused: the old agent flies on
   agent->reset(make_agent_context(env_->scene(), env_->intrinsics(), seed_));
   agent_ = std::move(agent);
   agent_spec_ = c.spec;
@@ -130,8 +135,7 @@ void SimSession::start_episode(std::uint64_t seed) {
   ended_ = false;
   episode_return_ = 0;
   last_action_ = -1;
-  const StepResult& result = env_->reset(seed);
-  agent_->reset(make_agent_context(env_->scene(), env_->intrinsics(), seed));
+  const StepResult& result = begin_episode(*env_, *agent_, seed);
   history_.clear();
   record(result, -1);
 }
@@ -143,9 +147,7 @@ void SimSession::step() {
     start_episode(reset_seed_ + static_cast<std::uint64_t>(episodes_since_reset_));
     return;
   }
-  // Only an agent that declares itself an oracle is shown the ground truth (agents/agent.h).
-  if (agent_->needs_ground_truth()) agent_->observe_ground_truth(env_->last().info);
-  const ChaserCommand command = agent_->act(env_->last().observation);
+  const ChaserCommand command = decide(*agent_, env_->last());
   const StepResult& result = env_->step(command);
   last_action_ = command.action;
   episode_return_ += result.reward;

@@ -49,8 +49,10 @@ TEST(OracleAgent, ForceModeStepResponseSettlesOnRStarWithoutOvershoot) {
   const StepResponse r = step_response(ActuatorMode::Force, 300);
   std::cout << "force: settled at step " << r.settled_step << ", final e " << r.final_error_m << " m, overshoot "
             << r.overshoot_m << " m\n";
+  // Settles within 15 s (measured: step 106; the bang-bang bound for 2.3 m at 50 N / 113.9 kg
+  // is 4.6 s), so it then holds for the last half of the run.
   ASSERT_GE(r.settled_step, 0);
-  EXPECT_LE(r.settled_step, 300);
+  EXPECT_LE(r.settled_step, 150);
   EXPECT_LT(r.final_error_m, 0.1);
   EXPECT_LT(r.overshoot_m, 0.1);
 }
@@ -61,8 +63,9 @@ TEST(OracleAgent, VelocityModeStepResponseSettlesOnRStarWithSmallOvershoot) {
   const StepResponse r = step_response(ActuatorMode::Velocity, 300);
   std::cout << "velocity: settled at step " << r.settled_step << ", final e " << r.final_error_m << " m, overshoot "
             << r.overshoot_m << " m\n";
+  // Settles within 15 s (measured: step 97), then holds for the last half of the run.
   ASSERT_GE(r.settled_step, 0);
-  EXPECT_LE(r.settled_step, 300);
+  EXPECT_LE(r.settled_step, 150);
   EXPECT_LT(r.final_error_m, 0.1);
   EXPECT_LT(r.overshoot_m, 0.2);
 }

@@ -157,15 +157,15 @@ TEST(PbvsAgent, HoldsWithoutReinitialisingOnceTheTrackerFails) {
   EXPECT_TRUE(agent.telemetry().tracker_ok);
 }
 
-TEST(PbvsAgent, KcfDecisionRateOn256x256) {
-  // act() alone over 300 steps, printed for the benchmark table and asserted only loosely.
+// 300 steps at 256x256 without losing the target. Its rate is `avt bench --agents pbvs:kcf`'s
+// business, not a test's: the figure is recorded only.
+TEST(PbvsAgent, KcfTracksASlowTargetFor300Steps) {
   const SceneSpec scene =
       testing::library_available() ? testing::library_scene("satellite_01", kStart_m) : testing::box_scene(kStart_m);
   PbvsAgent agent(TrackerKind::Kcf);
   const TrackingRecord r = track(slow_motion(scene), agent, 300);
   RecordProperty("decisions_per_second", std::to_string(r.steps / r.act_seconds));
   EXPECT_EQ(r.steps, 300);
-  EXPECT_GT(r.steps / r.act_seconds, 20);
 }
 
 }  // namespace

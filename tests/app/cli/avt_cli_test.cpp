@@ -514,6 +514,24 @@ TEST_F(AvtCli, UnknownAgentExitsTwoNamingTheFlag) {
                    {"--agent", "dqn_9000", "idle, random, script:FILE"});
 }
 
+// A model trained in position mode meets a force scene: refused, naming both sides, unless
+// --allow-mismatch, which runs it and records the difference.
+TEST_F(AvtCli, AModelForAnotherActuatorExitsTwoNamingSceneAndModel) {
+  const std::string model = "dqn:assets/models/convnet_rgbd.avtdqn";
+  expect_bad_input({"run", "tests/testdata/box_scene.json", "--agent", model, "--out", (tmp_ / "o").string()},
+                   {"box_scene.json", "chaser.actuator", "\"force\"", "convnet_rgbd.avtdqn needs \"position\"",
+                    "--allow-mismatch"});
+  const fs::path out = tmp_ / "allowed";
+  const Result r = avt({"run", "tests/testdata/box_scene.json", "--agent", model, "--allow-mismatch", "--steps", "3",
+                        "--no-video", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: --allow-mismatch"), std::string::npos) << r.err;
+  const nlohmann::json summary = read_json(out / "summary.json");
+  ASSERT_TRUE(summary.contains("allowed_mismatches")) << summary.dump();
+  EXPECT_NE(summary["allowed_mismatches"][0].get<std::string>().find("chaser.actuator"), std::string::npos);
+  EXPECT_EQ(summary["steps"], 3);
+}
+
 TEST_F(AvtCli, MalformedScriptExitsTwoNamingTheScript) {
   expect_bad_input({"run", "tests/testdata/box_scene.json", "--agent", "script:" + kData + "script_malformed.json",
                     "--out", (tmp_ / "o").string()},

@@ -134,7 +134,8 @@ TEST(TrainCommand, ResumeContinuesAKilledRun) {
   const auto t0 = std::chrono::steady_clock::now();
   while (!fs::exists(out / "checkpoint.avtdqn") && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Killed as soon as a checkpoint exists, wherever the run is: checkpoints are renamed into
+  // place whole, so any moment must do.
   kill(std::stoi(read(dir / "pid")), SIGKILL);
   ASSERT_TRUE(fs::exists(out / "checkpoint.avtdqn")) << read(dir / "first.txt");
   // The checkpoint is whole, and --resume carries on from its episode to the new total.

@@ -1,0 +1,107 @@
+#include "agents/agent_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "engine/env/action_set.h"
+#include "engine/io/input_error.h"
+
+namespace avt {
+
+namespace {
+
+std::string number_text(double value, const char* unit) {
+  std::ostringstream text;
+  text << value << ' ' << unit;
+  return text.str();
+}
+
+const char* action_scale_field(ActuatorMode mode) {
+  switch (mode) {
+    case ActuatorMode::Force: return "chaser.max_force_n";
+    case ActuatorMode::Velocity: return "chaser.max_speed_mps";
+    case ActuatorMode::Position: return "chaser.position_step_m";
+  }
+  return "chaser";
+}
+
+const char* action_scale_unit(ActuatorMode mode) {
+  return mode == ActuatorMode::Force ? "N" : mode == ActuatorMode::Velocity ? "m/s" : "m";
+}
+
+// Exact for integers and for values read from the same decimal text; a tolerance would let
+// 19.99 m pass for 20 m, which is still a different normalisation.
+bool same(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
+
+std::string scene_name(const SceneSpec& scene) {
+  return scene.source_file.empty() ? "scene \"" + scene.name + "\"" : scene.source_file.string();
+}
+
+}  // namespace
+
+std::vector<SpecMismatch> spec_mismatches(const AgentRequirements& r, const SceneSpec& scene) {
+  std::vector<SpecMismatch> found;
+  if (r.actuator && *r.actuator != scene.chaser.actuator)
+    found.push_back({"chaser.actuator", std::string("\"") + to_string(scene.chaser.actuator) + "\"",
+                     std::string("\"") + to_string(*r.actuator) + "\""});
+  // The bound is compared in the actuator the agent was built for, when both agree on it.
+  const ActuatorMode mode = r.actuator.value_or(scene.chaser.actuator);
+  if (r.action_scale && mode == scene.chaser.actuator && !same(action_unit(scene.chaser), *r.action_scale))
+    found.push_back({action_scale_field(mode), number_text(action_unit(scene.chaser), action_scale_unit(mode)),
+                     number_text(*r.action_scale, action_scale_unit(mode))});
+  if (r.camera) {
+    const CameraSpec& have = scene.camera;
+    const CameraSpec& need = *r.camera;
+    if (have.width_px != need.width_px || have.height_px != need.height_px)
+      found.push_back({"camera.width_px/height_px",
+                       std::to_string(have.width_px) + "x" + std::to_string(have.height_px) + " px",
+                       std::to_string(need.width_px) + "x" + std::to_string(need.height_px) + " px"});
+    if (!same(have.fov_x_deg, need.fov_x_deg)) found.push_back({"camera.fov_x_deg", number_text(have.fov_x_deg, "deg"), number_text(need.fov_x_deg, "deg")});
+    if (!same(have.fov_y_deg, need.fov_y_deg)) found.push_back({"camera.fov_y_deg", number_text(have.fov_y_deg, "deg"), number_text(need.fov_y_deg, "deg")});
+  }
+  const std::optional<double> far_m = r.camera ? std::optional<double>(r.camera->far_m) : r.depth_far_m;
+  if (far_m && !same(scene.camera.far_m, *far_m))
+    found.push_back({"camera.far_m", number_text(scene.camera.far_m, "m"), number_text(*far_m, "m")});
+  return found;
+}
+
+std::string describe(const SpecMismatch& m, const AgentRequirements& r, const SceneSpec& scene) {
+  return scene_name(scene) + " " + m.field + " is " + m.scene + ", " +
+         (r.declared_by.empty() ? std::string("the agent") : r.declared_by) + " needs " + m.required;
+}
+
+void require_agent_fits(const Agent& agent, const SceneSpec& scene) {
+  if (agent.spec_mismatch_accepted()) return;
+  const AgentRequirements required = agent.requirements();
+  const std::vector<SpecMismatch> found = spec_mismatches(required, scene);
+  if (found.empty()) return;
+  std::string message = "is " + found.front().scene + ", but " +
+                        (required.declared_by.empty() ? std::string("the agent") : required.declared_by) +
+                        " needs " + found.front().required;
+  for (std::size_t i = 1; i < found.size(); ++i)
+    message += "; " + found[i].field + " is " + found[i].scene + ", needs " + found[i].required;
+  message += " (--allow-mismatch runs it anyway)";
+  throw InputError(scene.source_file.empty() ? "scene " + scene.name : scene.source_file.string(), found.front().field,
+                   message);
+}
+
+std::vector<std::string> accept_and_log_mismatches(Agent& agent, const SceneSpec& scene) {
+  agent.accept_spec_mismatch();
+  const AgentRequirements required = agent.requirements();
+  std::vector<std::string> lines;
+  for (const SpecMismatch& m : spec_mismatches(required, scene)) {
+    lines.push_back(describe(m, required, scene));
+    std::fprintf(stderr, "warning: --allow-mismatch: %s\n", lines.back().c_str());
+  }
+  return lines;
+}
+
+std::vector<std::string> check_agent_fits(Agent& agent, const SceneSpec& scene, bool allow_mismatch) {
+  if (allow_mismatch) return accept_and_log_mismatches(agent, scene);
+  require_agent_fits(agent, scene);
+  return {};
+}
+
+}  // namespace avt
