@@ -2,7 +2,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# avt_test(NAME SOURCE [LIBS...]): one gtest executable, each TEST registered with ctest.
+# avt_test(NAME SOURCE [LIBS...]): one gtest executable, each TEST registered with ctest,
+# labelled with its module (the source's top folder: engine, agents or app; studio for
+# app/studio) so `ctest -L engine` runs one layer, and with a timeout so a hang fails.
+set(AVT_TEST_TIMEOUT_S 900)  # s, per test; the slowest ordinary test takes about 80 s
 function(avt_test name source)
   add_executable(${name} ${source})
   target_compile_options(${name} PRIVATE ${AVT_WARNINGS})
@@ -10,7 +13,12 @@ function(avt_test name source)
   target_compile_definitions(${name} PRIVATE
     AVT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AVT_BINARY_DIR="${CMAKE_BINARY_DIR}")
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  string(REGEX MATCH "^[a-z]+" module "${source}")
+  if(source MATCHES "^app/studio/")
+    set(module studio)
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${module} TIMEOUT ${AVT_TEST_TIMEOUT_S})
 endfunction()
 
 avt_test(scene_json_test engine/scene/scene_json_test.cpp avt_engine)
@@ -40,6 +48,7 @@ if(TARGET avt_asset_generator)
   add_test(NAME AssetGenerator.ReproducesTheCommittedLibraryByteForByte
     COMMAND ${CMAKE_COMMAND} -E env bash -c
       "out=$(mktemp -d) && $<TARGET_FILE:avt_asset_generator> $out >/dev/null && diff -r $out/targets ${CMAKE_SOURCE_DIR}/assets/targets && diff -r $out/chaser ${CMAKE_SOURCE_DIR}/assets/chaser && rm -rf $out")
+  set_tests_properties(AssetGenerator.ReproducesTheCommittedLibraryByteForByte PROPERTIES LABELS engine TIMEOUT 900)
 endif()
 avt_test(gain_search_test agents/pbvs/gain_search_test.cpp avt_agents)
 avt_test(manual_agent_test agents/manual/manual_agent_test.cpp avt_agents)
@@ -80,6 +89,7 @@ add_dependencies(studio_window_test avt)
 add_test(NAME Studio.UiCodeReferencesNoGlSymbolDirectly
   COMMAND ${CMAKE_COMMAND} -E env bash -c
     "! nm -A -u $<TARGET_FILE:avt_studio> | grep -v 'thumbnail_worker\\.cpp\\.o' | grep -E ' U gl[A-Z]'")
+set_tests_properties(Studio.UiCodeReferencesNoGlSymbolDirectly PROPERTIES LABELS studio TIMEOUT 60)
 
 # DRLAVT: tests/agents/dqn mirrors agents/dqn (the torch-level tests include LibTorch headers).
 avt_test(q_network_test agents/dqn/q_network_test.cpp avt_agents ${TORCH_LIBRARIES})
