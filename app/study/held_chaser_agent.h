@@ -17,6 +17,8 @@ class HeldChaserAgent : public Agent {
   const AgentTelemetry& telemetry() const override { return inner_.telemetry(); }
   bool needs_ground_truth() const override { return inner_.needs_ground_truth(); }
   void observe_ground_truth(const StepInfo& info) override { inner_.observe_ground_truth(info); }
+  // The inner agent's, so a model held still is still checked against the scene it meets.
+  AgentRequirements requirements() const override { return inner_.requirements(); }
 
   // The discrete action the inner agent chose at each step of the episode.
   const std::vector<int>& chosen() const { return chosen_; }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "agents/agent_fit.h"
 #include "agents/registry.h"
 #include "app/eval/episode_runner.h"
 #include "app/report/gnuplot.h"
@@ -132,7 +133,9 @@ MotionStudyResult run_motion_study(MotionStudyOptions o) {
   std::vector<std::string> targets = target_models(o.targets);
   if (o.quick && targets.size() > kQuickTargets) targets.resize(kQuickTargets);
   std::unique_ptr<Agent> agent = make_agent(o.agent);
+  check_agent_fits(*agent, base, o.allow_mismatch);  // before any work (agents/agent_fit.h)
   HeldChaserAgent held(*agent);
+  if (agent->spec_mismatch_accepted()) held.accept_spec_mismatch();  // the wrapper meets the scene too
   o.steps = std::min(o.steps, base.episode.max_steps);
 
   // One episode per (target, pattern); every decision is counted.

@@ -30,6 +30,7 @@ struct MotionStudyOptions {
   double speed_mps = 0.3;                              // m/s, speed of the motion patterns
   std::uint64_t seed = 0;                              // episode seed (agent randomness)
   bool quick = false;                                  // 2 targets, 20 steps: a plumbing check
+  bool allow_mismatch = false;                         // run an agent built for another scene (warned)
 };
 
 // Counts for one (target, pattern) episode.

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "agents/dqn/q_model.h"
+#include "agents/agent_fit.h"
 #include "agents/registry.h"
 #include "app/eval/episode_runner.h"
 #include "app/report/gnuplot.h"
@@ -155,6 +156,7 @@ void run_qmap_study(QmapStudyOptions o) {
   std::unique_ptr<Agent> agent = make_agent(o.agent);
   SceneSpec base = load_scene(o.scene);
   base.chaser.actuator = ActuatorMode::Position;
+  check_agent_fits(*agent, base, o.allow_mismatch);  // before any work (agents/agent_fit.h)
   const std::filesystem::path out(o.out);
   std::filesystem::create_directories(out);
   for (const std::string& target : targets) {

@@ -24,6 +24,7 @@ struct QmapStudyOptions {
   std::vector<double> depths_m = {3, 4, 5, 6, 7};      // m, z of the target in C for each map
   std::uint64_t seed = 0;                              // recorded episodes' seed
   bool quick = false;                                  // 1 target, 60 steps, 1 m grid, z 3/5/7
+  bool allow_mismatch = false;                         // run an agent built for another scene (warned)
 };
 
 // Throws InputError on a bad agent (or one without Q-values), targets or grid.

@@ -23,6 +23,7 @@ void add_study_command(CLI::App& app, StudyOptions& o) {
   qmap->add_option("--depths", o.qmap.depths_m, "Target z for each map (m)")->check(CLI::Range(0.5, 19.0));
   qmap->add_option("--seed", o.qmap.seed, "Episode seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   qmap->add_flag("--quick", o.qmap.quick, "One target, 60 steps, a 1 m grid at z 3, 5, 7");
+  qmap->add_flag("--allow-mismatch", o.qmap.allow_mismatch, "Run an agent built for another actuator or camera than the scene's (warned on stderr)");
 
   CLI::App* motion = study->add_subcommand("motion", "Paper Fig. 16: actions chosen with the chaser held still");
   motion->add_option("--agent", o.motion.agent, "Agent spec: " + agent_specs_help())->capture_default_str();
@@ -35,6 +36,7 @@ void add_study_command(CLI::App& app, StudyOptions& o) {
   motion->add_option("--speed", o.motion.speed_mps, "Target speed (m/s)")->check(CLI::Range(0.0, 10.0))->capture_default_str();
   motion->add_option("--seed", o.motion.seed, "Episode seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   motion->add_flag("--quick", o.motion.quick, "Two targets, 20 steps");
+  motion->add_flag("--allow-mismatch", o.motion.allow_mismatch, "Run an agent built for another actuator or camera than the scene's (warned on stderr)");
 }
 
 int study_command(const CLI::App& app, const StudyOptions& o) {

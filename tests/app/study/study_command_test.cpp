@@ -115,5 +115,22 @@ TEST(QmapStudy, AnAgentWithoutQValuesExitsTwoNamingTheFlag) {
   EXPECT_NE(read(dir / "log.txt").find("--agent"), std::string::npos) << read(dir / "log.txt");
 }
 
+// The chaser is held still, but the agent inside still meets the scene: a position model in a
+// force study is refused before any output, and --allow-mismatch runs it with a warning.
+TEST(MotionStudy, AModelForAnotherActuatorExitsTwoUnlessAllowed) {
+  const fs::path dir = fresh_dir("motion_mismatch");
+  const std::string study =
+      "study motion --agent dqn:assets/models/convnet_rgbd.avtdqn --actuator force --quick --targets asteroid_05 --out ";
+  EXPECT_EQ(run(study + (dir / "refused").string(), dir / "refused.txt"), 2);
+  const std::string message = read(dir / "refused.txt");
+  EXPECT_NE(message.find("chaser.actuator"), std::string::npos) << message;
+  EXPECT_NE(message.find("convnet_rgbd.avtdqn needs \"position\""), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(dir / "refused" / "summary.json"));
+  EXPECT_EQ(run(study + (dir / "allowed").string() + " --allow-mismatch", dir / "allowed.txt"), 0)
+      << read(dir / "allowed.txt");
+  EXPECT_NE(read(dir / "allowed.txt").find("warning: --allow-mismatch"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "allowed" / "summary.json"));
+}
+
 }  // namespace
 }  // namespace avt
