@@ -35,8 +35,16 @@ const char* action_scale_unit(ActuatorMode mode) {
 // 19.99 m pass for 20 m, which is still a different normalisation.
 bool same(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
 
+// The scene's side of a message: its file, or its name for a scene built in memory.
 std::string scene_name(const SceneSpec& scene) {
   return scene.source_file.empty() ? "scene \"" + scene.name + "\"" : scene.source_file.string();
+}
+
+// The agent's side of a message.
+std::string agent_name(const AgentRequirements& r) { return r.declared_by.empty() ? "the agent" : r.declared_by; }
+
+void add_if_differs(std::vector<SpecMismatch>& found, const char* field, double have, double need, const char* unit) {
+  if (!same(have, need)) found.push_back({field, number_text(have, unit), number_text(need, unit)});
 }
 
 }  // namespace
@@ -48,9 +56,9 @@ std::vector<SpecMismatch> spec_mismatches(const AgentRequirements& r, const Scen
                      std::string("\"") + to_string(*r.actuator) + "\""});
   // The bound is compared in the actuator the agent was built for, when both agree on it.
   const ActuatorMode mode = r.actuator.value_or(scene.chaser.actuator);
-  if (r.action_scale && mode == scene.chaser.actuator && !same(action_unit(scene.chaser), *r.action_scale))
-    found.push_back({action_scale_field(mode), number_text(action_unit(scene.chaser), action_scale_unit(mode)),
-                     number_text(*r.action_scale, action_scale_unit(mode))});
+  if (r.action_scale && mode == scene.chaser.actuator)
+    add_if_differs(found, action_scale_field(mode), action_unit(scene.chaser), *r.action_scale,
+                   action_scale_unit(mode));
   if (r.camera) {
     const CameraSpec& have = scene.camera;
     const CameraSpec& need = *r.camera;
@@ -58,18 +66,16 @@ std::vector<SpecMismatch> spec_mismatches(const AgentRequirements& r, const Scen
       found.push_back({"camera.width_px/height_px",
                        std::to_string(have.width_px) + "x" + std::to_string(have.height_px) + " px",
                        std::to_string(need.width_px) + "x" + std::to_string(need.height_px) + " px"});
-    if (!same(have.fov_x_deg, need.fov_x_deg)) found.push_back({"camera.fov_x_deg", number_text(have.fov_x_deg, "deg"), number_text(need.fov_x_deg, "deg")});
-    if (!same(have.fov_y_deg, need.fov_y_deg)) found.push_back({"camera.fov_y_deg", number_text(have.fov_y_deg, "deg"), number_text(need.fov_y_deg, "deg")});
+    add_if_differs(found, "camera.fov_x_deg", have.fov_x_deg, need.fov_x_deg, "deg");
+    add_if_differs(found, "camera.fov_y_deg", have.fov_y_deg, need.fov_y_deg, "deg");
   }
   const std::optional<double> far_m = r.camera ? std::optional<double>(r.camera->far_m) : r.depth_far_m;
-  if (far_m && !same(scene.camera.far_m, *far_m))
-    found.push_back({"camera.far_m", number_text(scene.camera.far_m, "m"), number_text(*far_m, "m")});
+  if (far_m) add_if_differs(found, "camera.far_m", scene.camera.far_m, *far_m, "m");
   return found;
 }
 
 std::string describe(const SpecMismatch& m, const AgentRequirements& r, const SceneSpec& scene) {
-  return scene_name(scene) + " " + m.field + " is " + m.scene + ", " +
-         (r.declared_by.empty() ? std::string("the agent") : r.declared_by) + " needs " + m.required;
+  return scene_name(scene) + " " + m.field + " is " + m.scene + ", " + agent_name(r) + " needs " + m.required;
 }
 
 void require_agent_fits(const Agent& agent, const SceneSpec& scene) {
@@ -77,14 +83,12 @@ void require_agent_fits(const Agent& agent, const SceneSpec& scene) {
   const AgentRequirements required = agent.requirements();
   const std::vector<SpecMismatch> found = spec_mismatches(required, scene);
   if (found.empty()) return;
-  std::string message = "is " + found.front().scene + ", but " +
-                        (required.declared_by.empty() ? std::string("the agent") : required.declared_by) +
-                        " needs " + found.front().required;
+  std::string message = "is " + found.front().scene + ", but " + agent_name(required) + " needs " +
+                        found.front().required;
   for (std::size_t i = 1; i < found.size(); ++i)
     message += "; " + found[i].field + " is " + found[i].scene + ", needs " + found[i].required;
   message += " (--allow-mismatch runs it anyway)";
-  throw InputError(scene.source_file.empty() ? "scene " + scene.name : scene.source_file.string(), found.front().field,
-                   message);
+  throw InputError(scene_name(scene), found.front().field, message);
 }
 
 std::vector<std::string> accept_and_log_mismatches(Agent& agent, const SceneSpec& scene) {

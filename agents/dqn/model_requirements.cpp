@@ -34,7 +34,9 @@ AgentRequirements requirements_from_header(const nlohmann::json& header, const s
     r.depth_far_m = header["network"]["depth_far_m"].get<double>();
   if (!header.contains("trained_for")) {
     // Older files: the training command is the only record of the actuator.
-    const nlohmann::json* info = header.contains("info") ? &header["info"] : header.contains("state") ? &header["state"] : nullptr;
+    const nlohmann::json* info = header.contains("info")    ? &header["info"]
+                                 : header.contains("state") ? &header["state"]
+                                                            : nullptr;
     std::smatch match;
     const std::string command = info && info->contains("command") ? (*info)["command"].get<std::string>() : "";
     static const std::regex actuator_flag("--actuator (\\w+)");
@@ -44,7 +46,8 @@ AgentRequirements requirements_from_header(const nlohmann::json& header, const s
   }
   const nlohmann::json& t = header["trained_for"];
   try {
-    if (t.contains("actuator")) r.actuator = parse_actuator(t.at("actuator").get<std::string>(), file, "trained_for.actuator");
+    if (t.contains("actuator"))
+      r.actuator = parse_actuator(t.at("actuator").get<std::string>(), file, "trained_for.actuator");
     if (t.contains("action_scale")) r.action_scale = t.at("action_scale").get<double>();
     if (t.contains("camera")) {
       const nlohmann::json& c = t.at("camera");
