@@ -12,10 +12,18 @@ foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
   string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
 endforeach()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# The static libraries also go into shared modules (the LibTorch module, agents/dqn/torch_module.h).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
-# First-party code builds clean with warnings on.
+# First-party code builds clean with warnings on; CI makes them errors (AVT_WERROR, set by
+# the Makefile's test target). Third-party headers come in as SYSTEM and stay quiet.
 # -Wno-restrict: GCC 12 reports false positives inside std::string's operator+ (GCC bug 105329).
-set(AVT_WARNINGS -Wall -Wextra -Wno-restrict)
+option(AVT_WERROR "Treat warnings in first-party code as errors" OFF)
+set(AVT_WARNINGS -Wall -Wextra -Wshadow -Wno-restrict)
+if(AVT_WERROR)
+  list(APPEND AVT_WARNINGS -Werror)
+endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Bullet REQUIRED)
@@ -29,6 +37,14 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # headers are included only from agents/dqn/*.cpp and the tests of those files.
 find_package(Torch REQUIRED)
 
+# The Python package (python/) and its tests: Debian's interpreter is preferred over any other
+# python3 on PATH, since its numpy, pybind11 and pytest are the ones scripts/setup.sh installs.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+
 # Paths the binaries need at run time: the asset library and the scenes folder.
 set(AVT_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
@@ -40,6 +56,7 @@ endif()
 add_subdirectory(engine)
 add_subdirectory(agents)
 add_subdirectory(app)
+add_subdirectory(python)
 
 enable_testing()
 add_subdirectory(tests)

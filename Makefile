@@ -1,22 +1,34 @@
 # The two newcomer commands are `make demo` and `make test`; both install what they need.
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
-CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+# Warnings are errors in first-party code (CMakeLists.txt, AVT_WERROR): CI runs `make test`.
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DAVT_WERROR=ON
 
-.PHONY: setup configure build demo test bench clean
+.PHONY: setup setup-demo configure configure-demo build build-demo demo test bench clean
 
 setup:
 	bash scripts/setup.sh
 
+# The demo needs neither the test tools (Xvfb, xdotool) nor Slurm.
+setup-demo:
+	bash scripts/setup.sh --demo
+
 configure: setup
+	cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS)
+
+configure-demo: setup-demo
 	cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS)
 
 build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
+# Only the avt binary and the LibTorch module it opens for the DQN; no tests.
+build-demo: configure-demo
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target avt avt_torch
+
 # The main job: the shipped DQN keeps the default scene's held-out satellite at r* (the
 # default scene with position actuation, which the model was trained for).
-demo: build
+demo: build-demo
 	$(BUILD_DIR)/bin/avt run scenes/examples/demo_dqn.json --agent dqn:assets/models/convnet_rgbd.avtdqn --seed 1 --out out/demo
 
 test: build

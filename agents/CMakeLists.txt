@@ -22,25 +22,43 @@ target_include_directories(avt_agents PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(avt_agents PRIVATE ${AVT_WARNINGS})
 # The PBVS trackers use OpenCV's tracking module (KCF, CSRT, legacy MOSSE; it brings the video
 # module, home of MIL), which is in ${OpenCV_LIBS}; named here because the agents call it directly.
-target_link_libraries(avt_agents PUBLIC avt_engine PRIVATE ${OpenCV_LIBS})
+target_link_libraries(avt_agents PUBLIC avt_engine PRIVATE opencv_tracking opencv_video)
 
-# DRLAVT (agents/dqn): Q-networks, replay, learner and the dqn:PATH agent. Only these sources
-# include LibTorch, so only they pay its compile cost.
+# DRLAVT (agents/dqn): the network spec, replay, file formats and the dqn:PATH agent, with
+# no LibTorch. Everything that runs a network is in the LibTorch module below.
+add_library(avt_dqn_spec dqn/network_spec.cpp)
+target_include_directories(avt_dqn_spec PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_options(avt_dqn_spec PRIVATE ${AVT_WARNINGS})
+target_link_libraries(avt_dqn_spec PUBLIC avt_engine)
+
 target_sources(avt_agents PRIVATE
-  dqn/network_spec.cpp
   dqn/model_requirements.cpp
   dqn/frame_encoder.cpp
   dqn/frame_history.cpp
   dqn/sum_tree.cpp
   dqn/replay_buffer.cpp
+  dqn/checkpoint_file.cpp
+  dqn/torch_module.cpp
+  dqn/q_model.cpp
+  dqn/dqn_learner.cpp
+  dqn/dqn_agent.cpp
+)
+target_link_libraries(avt_agents PUBLIC avt_dqn_spec)
+
+# libavt_torch.so: the only code that includes LibTorch (agents/dqn/torch_module.h), opened
+# on first use so that commands without a network never load LibTorch. Its own library, with
+# LibTorch's header precompiled once for its translation units.
+add_library(avt_torch SHARED
   dqn/torch_runtime.cpp
   dqn/q_network.cpp
   dqn/convnet.cpp
   dqn/resnet.cpp
-  dqn/checkpoint_file.cpp
-  dqn/q_model.cpp
   dqn/td_target.cpp
-  dqn/dqn_learner.cpp
-  dqn/dqn_agent.cpp
+  dqn/torch_module_impl.cpp
 )
-target_link_libraries(avt_agents PRIVATE ${TORCH_LIBRARIES})
+target_compile_options(avt_torch PRIVATE ${AVT_WARNINGS})
+target_precompile_headers(avt_torch PRIVATE <torch/torch.h>)
+target_link_libraries(avt_torch PUBLIC avt_dqn_spec ${TORCH_LIBRARIES})
+# Where the build puts it: the loader's last resort when it is not beside the executable.
+target_compile_definitions(avt_agents PRIVATE AVT_TORCH_MODULE_BUILD_PATH="$<TARGET_FILE:avt_torch>")
+add_dependencies(avt_agents avt_torch)

@@ -1,60 +1,94 @@
-# The `avt` command line. Its pieces live in a library so tests can drive them.
-add_library(avt_cli
-  cli/progress_line.cpp
-  cli/interrupt.cpp
-  cli/video_frame.cpp
-  cli/trajectory_log.cpp
-  cli/run_command.cpp
-  cli/bench_command.cpp
-  cli/scene_command.cpp
-  eval/episode_runner.cpp
-  eval/metrics.cpp
-  eval/perturbation_list.cpp
-  eval/paper_reference.cpp
-  eval/shard.cpp
-  eval/evaluation.cpp
-  eval/eval_merge.cpp
-  eval/eval_command.cpp
-  eval/experiment_plan.cpp
-  eval/experiment_report.cpp
-  eval/experiment_merge.cpp
-  eval/experiment_status.cpp
-  eval/slurm_plan.cpp
-  eval/experiment.cpp
-  report/gnuplot.cpp
-  report/eval_plots.cpp
-  report/eval_report.cpp
-)
-target_include_directories(avt_cli PUBLIC ${CMAKE_SOURCE_DIR})
-target_compile_options(avt_cli PRIVATE ${AVT_WARNINGS})
-target_link_libraries(avt_cli PUBLIC avt_agents CLI11::CLI11)
-# `avt train` (app/train): DQN training over the environment; no LibTorch include here.
-target_sources(avt_cli PRIVATE
-  train/reward_variant.cpp
-  train/training_scene.cpp
-  train/epsilon_greedy_agent.cpp
-  train/experience_recorder.cpp
-  train/resumable_csv.cpp
-  train/training_log.cpp
-  train/validation_eval.cpp
-  train/training_plots.cpp
-  train/trainer.cpp
-  train/train_command.cpp
-  train/network_bench.cpp
-  train/training_jobs.cpp
-)
-# `avt study qmap|motion` (app/study): what an agent learnt (paper §V-B).
-target_sources(avt_cli PRIVATE
-  study/held_chaser_agent.cpp
-  study/motion_study.cpp
-  study/qmap_study.cpp
-  study/study_command.cpp
-)
+# One library per app folder. Dependencies point one way only (checked by the
+# AppLayers.IncludeGraphHasNoCycle test, scripts/app_layers.sh):
+#   common <- report <- eval <- train <- study <- experiment <- cli; common <- studio <- cli
+# Only avt_studio links GLFW and ImGui; the headless libraries below never do.
+
+# avt_app_library(NAME SOURCES ... LIBS ...): one folder's library, seen from the source root.
+function(avt_app_library name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS")
+  add_library(${name} ${arg_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${AVT_WARNINGS})
+  target_link_libraries(${name} PUBLIC ${arg_LIBS})
+endfunction()
+
+# app/common: what every command shares: the interrupt flag, progress lines, the trajectory
+# log, video frames and the headless episode runner.
+avt_app_library(avt_app_common
+  SOURCES
+    common/interrupt.cpp
+    common/progress_line.cpp
+    common/video_frame.cpp
+    common/trajectory_log.cpp
+    common/episode_runner.cpp
+  LIBS avt_agents)
+
+# app/report: plots through gnuplot, knowing nothing of what they plot.
+avt_app_library(avt_report SOURCES report/gnuplot.cpp LIBS avt_engine)
+
+# app/eval: `avt eval`, its metrics, shards, merges, reports and plots.
+avt_app_library(avt_eval
+  SOURCES
+    eval/metrics.cpp
+    eval/perturbation_list.cpp
+    eval/paper_reference.cpp
+    eval/shard.cpp
+    eval/evaluation.cpp
+    eval/eval_plots.cpp
+    eval/eval_report.cpp
+    eval/eval_merge.cpp
+    eval/eval_command.cpp
+  LIBS avt_app_common avt_report CLI11::CLI11)
+
+# app/train: `avt train`, DQN training over the environment; no LibTorch include here.
+avt_app_library(avt_train
+  SOURCES
+    train/reward_variant.cpp
+    train/training_scene.cpp
+    train/epsilon_greedy_agent.cpp
+    train/experience_recorder.cpp
+    train/resumable_csv.cpp
+    train/training_log.cpp
+    train/validation_eval.cpp
+    train/training_plots.cpp
+    train/trainer.cpp
+    train/train_command.cpp
+    train/network_bench.cpp
+    train/training_jobs.cpp
+  LIBS avt_eval)
+
+# app/study: `avt study qmap|motion`, what an agent learnt (paper §V-B).
+avt_app_library(avt_study
+  SOURCES
+    study/held_chaser_agent.cpp
+    study/motion_study.cpp
+    study/qmap_study.cpp
+    study/study_command.cpp
+  LIBS avt_train)
+
+# app/experiment: `avt experiment`, the paper's tables over eval, train and study, and Slurm.
+avt_app_library(avt_experiment
+  SOURCES
+    experiment/experiment_plan.cpp
+    experiment/experiment_report.cpp
+    experiment/experiment_merge.cpp
+    experiment/experiment_status.cpp
+    experiment/slurm_plan.cpp
+    experiment/experiment.cpp
+  LIBS avt_study)
+
+# app/cli: the `avt` commands of its own (run, bench, scene) and main, which wires them all.
+avt_app_library(avt_cli
+  SOURCES
+    cli/run_command.cpp
+    cli/bench_command.cpp
+    cli/vector_bench.cpp
+    cli/scene_command.cpp
+  LIBS avt_train CLI11::CLI11)
+
+# `avt studio` (app/studio has its own list): the only library that links GLFW and ImGui.
+add_subdirectory(studio)
 
 add_executable(avt cli/main.cpp)
 target_compile_options(avt PRIVATE ${AVT_WARNINGS})
-target_link_libraries(avt PRIVATE avt_cli)
-
-# `avt studio` (app/studio has its own list): the only target that links GLFW and ImGui.
-add_subdirectory(studio)
-target_link_libraries(avt PRIVATE avt_studio)
+target_link_libraries(avt PRIVATE avt_cli avt_experiment avt_studio)

@@ -1,6 +1,8 @@
 # avt_engine: scene, physics, render, env and io. Knows nothing of agents or app.
 add_library(avt_engine
   io/atomic_file.cpp
+  io/lazy_module.cpp
+  io/image_file.cpp
   io/json_reader.cpp
   io/mesh_loader.cpp
   io/target_library.cpp
@@ -19,12 +21,16 @@ add_library(avt_engine
   env/reward.cpp
   env/perturbation.cpp
   env/initial_state.cpp
+  env/compiled_world.cpp
   env/environment.cpp
+  env/vector_env.cpp
 )
 target_include_directories(avt_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(avt_engine PRIVATE ${AVT_WARNINGS})
 target_compile_definitions(avt_engine PRIVATE AVT_DEFAULT_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
 target_include_directories(avt_engine SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
+# OpenCV's core and imgproc only: image files go through stb (engine/io/image_file.h).
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(avt_engine
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}
-  PRIVATE ${BULLET_LIBRARIES} assimp::assimp PkgConfig::OSMESA)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc
+  PRIVATE ${BULLET_LIBRARIES} assimp::assimp PkgConfig::OSMESA PkgConfig::STB ${CMAKE_DL_LIBS})

@@ -1,14 +1,20 @@
 #!/usr/bin/env bash
 # Installs every Debian package AVT Studio needs; skips the work when all are present.
+#   scripts/setup.sh          everything: build, tests, studio tests, Slurm tests
+#   scripts/setup.sh --demo   what building and running `avt` needs (make demo)
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libeigen3-dev libbullet-dev libosmesa6-dev libglfw3-dev libimgui-dev
   libassimp-dev libopencv-dev libopencv-contrib-dev libtorch-dev libopenblas0-serial
-  nlohmann-json3-dev libcli11-dev libgtest-dev libmeshoptimizer-dev
-  ffmpeg gnuplot-nox xvfb xdotool
-  slurm-wlm munge
+  nlohmann-json3-dev libcli11-dev libgtest-dev libmeshoptimizer-dev libstb-dev
+  ffmpeg gnuplot-nox
+  python3-dev python3-numpy python3-pybind11 pybind11-dev
 )
+# The tests also drive the studio's window (Xvfb, xdotool) and a real single-node Slurm.
+if [ "${1:-}" != "--demo" ]; then
+  packages+=(xvfb xdotool slurm-wlm munge python3-pytest)
+fi
 # Only call apt when something is missing, so repeated runs are instant.
 missing=()
 for p in "${packages[@]}"; do

@@ -1,47 +1,63 @@
 # Tests mirror the source tree: tests/engine/physics/world_test.cpp tests engine/physics/world.cpp.
+# One gtest executable per module (engine, agents, app, studio; the Slurm test is `slow`), each
+# TEST registered with ctest, labelled with its module so `ctest -L engine` runs one layer, and
+# with a timeout so a hang fails.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# avt_test(NAME SOURCE [LIBS...]): one gtest executable, each TEST registered with ctest,
-# labelled with its module (the source's top folder: engine, agents or app; studio for
-# app/studio) so `ctest -L engine` runs one layer, and with a timeout so a hang fails.
 set(AVT_TEST_TIMEOUT_S 900)  # s, per test; the slowest ordinary test takes about 80 s
-function(avt_test name source)
-  add_executable(${name} ${source})
+
+# avt_test_module(NAME LABEL SOURCES ... LIBS ... [TIMEOUT s]): one executable for one module's tests.
+function(avt_test_module name label)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "TIMEOUT" "SOURCES;LIBS")
+  if(NOT arg_TIMEOUT)
+    set(arg_TIMEOUT ${AVT_TEST_TIMEOUT_S})
+  endif()
+  add_executable(${name} ${arg_SOURCES})
   target_compile_options(${name} PRIVATE ${AVT_WARNINGS})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     AVT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AVT_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
-  string(REGEX MATCH "^[a-z]+" module "${source}")
-  if(source MATCHES "^app/studio/")
-    set(module studio)
-  endif()
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ${module} TIMEOUT ${AVT_TEST_TIMEOUT_S})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${arg_LIBS})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 120
+    PROPERTIES LABELS ${label} TIMEOUT ${arg_TIMEOUT})
 endfunction()
 
-avt_test(scene_json_test engine/scene/scene_json_test.cpp avt_engine)
-avt_test(mass_properties_test engine/physics/mass_properties_test.cpp avt_engine)
-avt_test(world_test engine/physics/world_test.cpp avt_engine)
-avt_test(intrinsics_test engine/render/intrinsics_test.cpp avt_engine)
-avt_test(camera_render_test engine/render/camera_render_test.cpp avt_engine)
-avt_test(reward_test engine/env/reward_test.cpp avt_engine)
-avt_test(perturbation_test engine/env/perturbation_test.cpp avt_engine)
-avt_test(environment_test engine/env/environment_test.cpp avt_engine)
-avt_test(target_library_test engine/io/target_library_test.cpp avt_engine)
+# The public engine headers: every header but the GL internals, which only engine/*.cpp and
+# the studio's own GL code include. Generated, so a new header is checked without a listing.
+set(AVT_ENGINE_INTERNAL_HEADERS engine/render/gl.h engine/render/gl_object.h engine/render/gpu_mesh.h
+    engine/env/gpu_world.h)
+file(GLOB_RECURSE avt_engine_headers RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/*.h)
+list(REMOVE_ITEM avt_engine_headers ${AVT_ENGINE_INTERNAL_HEADERS})
+list(SORT avt_engine_headers)
+set(avt_public_includes "")
+foreach(header ${avt_engine_headers})
+  string(APPEND avt_public_includes "#include \"${header}\"\n")
+endforeach()
+string(REPLACE ";" " " avt_public_list "${avt_engine_headers}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/public_headers.h
+     CONTENT "#pragma once\n${avt_public_includes}#define AVT_PUBLIC_ENGINE_HEADERS \"${avt_public_list}\"\n")
 
-# End-to-end tests of the avt command line (runs build/bin/avt as a child process).
-avt_test(avt_cli_test app/cli/avt_cli_test.cpp avt_engine)
-add_dependencies(avt_cli_test avt)
-
-# Agents: tests/agents mirrors agents/.
-avt_test(frustum_average_test agents/pbvs/frustum_average_test.cpp avt_agents)
-avt_test(initial_box_test agents/pbvs/initial_box_test.cpp avt_agents)
-avt_test(pid_controller_test agents/pbvs/pid_controller_test.cpp avt_agents)
-avt_test(oracle_agent_test agents/oracle/oracle_agent_test.cpp avt_agents)
-avt_test(discrete_oracle_agent_test agents/oracle/discrete_oracle_agent_test.cpp avt_agents)
-avt_test(pbvs_agent_test agents/pbvs/pbvs_agent_test.cpp avt_agents)
+# Engine: tests/engine mirrors engine/.
+avt_test_module(engine_tests engine
+  SOURCES
+    engine/scene/scene_json_test.cpp
+    engine/physics/mass_properties_test.cpp
+    engine/physics/world_test.cpp
+    engine/render/intrinsics_test.cpp
+    engine/render/camera_render_test.cpp
+    engine/env/reward_test.cpp
+    engine/env/perturbation_test.cpp
+    engine/env/environment_test.cpp
+    engine/env/episode_state_test.cpp
+    engine/env/vector_env_test.cpp
+    engine/io/target_library_test.cpp
+    engine/io/mesh_loader_test.cpp
+    engine/io/csv_writer_test.cpp
+    engine/io/video_writer_test.cpp
+    engine/public_headers_test.cpp
+  LIBS avt_engine assimp::assimp opencv_videoio)
+target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # The committed library is exactly what the deterministic generator writes.
 if(TARGET avt_asset_generator)
@@ -50,39 +66,67 @@ if(TARGET avt_asset_generator)
       "out=$(mktemp -d) && $<TARGET_FILE:avt_asset_generator> $out >/dev/null && diff -r $out/targets ${CMAKE_SOURCE_DIR}/assets/targets && diff -r $out/chaser ${CMAKE_SOURCE_DIR}/assets/chaser && rm -rf $out")
   set_tests_properties(AssetGenerator.ReproducesTheCommittedLibraryByteForByte PROPERTIES LABELS engine TIMEOUT 900)
 endif()
-avt_test(gain_search_test agents/pbvs/gain_search_test.cpp avt_agents)
-avt_test(manual_agent_test agents/manual/manual_agent_test.cpp avt_agents)
-avt_test(registry_test agents/registry_test.cpp avt_agents)
-avt_test(agent_fit_test agents/agent_fit_test.cpp avt_agents)
-avt_test(metrics_test app/eval/metrics_test.cpp avt_cli)
-avt_test(paper_reference_test app/eval/paper_reference_test.cpp avt_cli)
-avt_test(eval_command_test app/eval/eval_command_test.cpp nlohmann_json::nlohmann_json)
-add_dependencies(eval_command_test avt)
-avt_test(shard_merge_test app/eval/shard_merge_test.cpp nlohmann_json::nlohmann_json)
-add_dependencies(shard_merge_test avt)
+
+# Agents: tests/agents mirrors agents/ (the torch-level DQN tests include LibTorch headers).
+avt_test_module(agents_tests agents
+  SOURCES
+    agents/pbvs/frustum_average_test.cpp
+    agents/pbvs/initial_box_test.cpp
+    agents/pbvs/pid_controller_test.cpp
+    agents/pbvs/pbvs_agent_test.cpp
+    agents/pbvs/gain_search_test.cpp
+    agents/oracle/oracle_agent_test.cpp
+    agents/oracle/discrete_oracle_agent_test.cpp
+    agents/manual/manual_agent_test.cpp
+    agents/registry_test.cpp
+    agents/agent_fit_test.cpp
+    agents/dqn/q_network_test.cpp
+    agents/dqn/model_requirements_test.cpp
+    agents/dqn/replay_buffer_test.cpp
+    agents/dqn/td_target_test.cpp
+    agents/dqn/checkpoint_test.cpp
+    agents/dqn/frame_encoder_test.cpp
+    agents/dqn/shipped_model_test.cpp
+  LIBS avt_agents avt_torch)
+
+# App: the library pieces, and `avt` end to end as a child process.
+avt_test_module(app_tests app
+  SOURCES
+    app/cli/avt_cli_test.cpp
+    app/report/gnuplot_test.cpp
+    app/eval/metrics_test.cpp
+    app/eval/paper_reference_test.cpp
+    app/eval/eval_report_test.cpp
+    app/eval/eval_command_test.cpp
+    app/eval/shard_merge_test.cpp
+    app/train/train_command_test.cpp
+    app/train/training_pieces_test.cpp
+    app/study/study_command_test.cpp
+  LIBS avt_train nlohmann_json::nlohmann_json opencv_imgcodecs)
+add_dependencies(app_tests avt)
+add_test(NAME AppLayers.IncludeGraphHasNoCycle COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/app_layers.sh)
+set_tests_properties(AppLayers.IncludeGraphHasNoCycle PROPERTIES LABELS app TIMEOUT 60)
+
 # A real single-node Slurm (slurm-wlm, munge) started by the test itself.
-add_executable(slurm_experiment_test app/eval/slurm_experiment_test.cpp)
-target_compile_options(slurm_experiment_test PRIVATE ${AVT_WARNINGS})
-target_include_directories(slurm_experiment_test PRIVATE ${CMAKE_SOURCE_DIR})
-target_compile_definitions(slurm_experiment_test PRIVATE
-  AVT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AVT_BINARY_DIR="${CMAKE_BINARY_DIR}")
-target_link_libraries(slurm_experiment_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
-gtest_discover_tests(slurm_experiment_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS slow TIMEOUT 1800)
-add_dependencies(slurm_experiment_test avt)
-avt_test(mesh_loader_test engine/io/mesh_loader_test.cpp avt_engine assimp::assimp)
+avt_test_module(slow_tests slow
+  SOURCES app/experiment/slurm_experiment_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  TIMEOUT 1800)
+add_dependencies(slow_tests avt)
 
 # The studio: tests/app/studio mirrors app/studio.
-avt_test(studio_ui_model_test app/studio/model/ui_model_test.cpp avt_studio)
-avt_test(studio_orbit_camera_test app/studio/model/orbit_camera_test.cpp avt_studio)
-avt_test(studio_agent_choices_test app/studio/model/agent_choices_test.cpp avt_studio)
-avt_test(studio_sim_session_test app/studio/sim/sim_session_test.cpp avt_studio)
-avt_test(studio_sim_thread_test app/studio/sim/sim_thread_test.cpp avt_studio)
-avt_test(studio_ui_script_test app/studio/script/ui_script_test.cpp avt_studio)
-avt_test(studio_offscreen_test app/studio/studio_offscreen_test.cpp avt_studio)
-add_dependencies(studio_offscreen_test avt)
-avt_test(studio_window_test app/studio/studio_window_test.cpp avt_studio)
-add_dependencies(studio_window_test avt)
+avt_test_module(studio_tests studio
+  SOURCES
+    app/studio/model/ui_model_test.cpp
+    app/studio/model/orbit_camera_test.cpp
+    app/studio/model/agent_choices_test.cpp
+    app/studio/sim/sim_session_test.cpp
+    app/studio/sim/sim_thread_test.cpp
+    app/studio/script/ui_script_test.cpp
+    app/studio/studio_offscreen_test.cpp
+    app/studio/studio_window_test.cpp
+  LIBS avt_studio opencv_imgcodecs)
+add_dependencies(studio_tests avt)
 # The UI draws only through looked-up GL entry points (app/studio/gl/ui_gl.h): no studio object
 # may reference a gl* symbol, except the thumbnail worker, which drives the engine's renderer on
 # its own OSMesa thread.
@@ -91,15 +135,8 @@ add_test(NAME Studio.UiCodeReferencesNoGlSymbolDirectly
     "! nm -A -u $<TARGET_FILE:avt_studio> | grep -v 'thumbnail_worker\\.cpp\\.o' | grep -E ' U gl[A-Z]'")
 set_tests_properties(Studio.UiCodeReferencesNoGlSymbolDirectly PROPERTIES LABELS studio TIMEOUT 60)
 
-# DRLAVT: tests/agents/dqn mirrors agents/dqn (the torch-level tests include LibTorch headers).
-avt_test(q_network_test agents/dqn/q_network_test.cpp avt_agents ${TORCH_LIBRARIES})
-avt_test(model_requirements_test agents/dqn/model_requirements_test.cpp avt_agents)
-avt_test(replay_buffer_test agents/dqn/replay_buffer_test.cpp avt_agents)
-avt_test(td_target_test agents/dqn/td_target_test.cpp avt_agents ${TORCH_LIBRARIES})
-avt_test(checkpoint_test agents/dqn/checkpoint_test.cpp avt_agents ${TORCH_LIBRARIES})
-avt_test(frame_encoder_test agents/dqn/frame_encoder_test.cpp avt_agents)
-# `avt train` and `avt study` end to end (run build/bin/avt as a child process).
-avt_test(train_command_test app/train/train_command_test.cpp avt_agents nlohmann_json::nlohmann_json)
-add_dependencies(train_command_test avt)
-avt_test(study_command_test app/study/study_command_test.cpp avt_agents nlohmann_json::nlohmann_json)
-add_dependencies(study_command_test avt)
+# The Python package (tests/python mirrors python/), with pytest on Debian's interpreter.
+add_test(NAME Python.AvtPackage
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+set_tests_properties(Python.AvtPackage PROPERTIES LABELS app TIMEOUT 600
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")

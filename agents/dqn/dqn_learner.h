@@ -9,24 +9,9 @@
 
 #include "agents/dqn/network_spec.h"
 #include "agents/dqn/replay_buffer.h"
+#include "agents/dqn/torch_module.h"
 
 namespace avt {
-
-struct LearnerConfig {
-  double gamma = 0.99;          // unitless, reward discount (paper Table 4)
-  double learning_rate = 1e-4;  // Adam step size (SNCOAT)
-  bool huber_loss = true;       // Huber (Nature DQN's error clipping) instead of the squared error of Eq. 12
-  double max_grad_norm = 10.0;  // gradient norm clip (0: off)
-  bool double_dqn = false;      // the online network picks a', the target network values it (van Hasselt 2016)
-  int augment_shift_px = 0;     // px, random shift of every replayed state, pad and crop (DrQ, Kostrikov 2021); 0: off
-};
-
-// What one update measured.
-struct UpdateStats {
-  double loss = 0;                // mean (importance-weighted) TD loss of the minibatch
-  double mean_q = 0;              // mean Q(s, a) of the replayed actions
-  std::vector<float> td_errors;   // y - Q(s, a) per transition, for prioritized replay
-};
 
 class DqnLearner {
  public:
@@ -55,10 +40,9 @@ class DqnLearner {
   nlohmann::json load_checkpoint(const std::filesystem::path& file);
 
  private:
-  struct Torch;  // networks and optimizer
   NetworkSpec spec_;
   LearnerConfig config_;
-  std::unique_ptr<Torch> torch_;
+  std::unique_ptr<LearnerBackend> torch_;  // networks and optimizer, in the LibTorch module
 };
 
 }  // namespace avt

@@ -4,8 +4,7 @@
 
 #include "agents/dqn/checkpoint_file.h"
 #include "agents/dqn/model_requirements.h"
-#include "agents/dqn/q_network.h"
-#include "agents/dqn/torch_runtime.h"
+#include "agents/dqn/torch_module.h"
 #include "engine/io/input_error.h"
 
 namespace avt {
@@ -13,30 +12,25 @@ namespace avt {
 struct QModel::Impl {
   NetworkSpec spec;
   AgentRequirements trained_for;  // from the file's header; empty for a fresh network
-  QNetworkPtr network;
+  std::unique_ptr<NetworkBackend> network;  // in the LibTorch module
 };
 
 QModel::QModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 QModel::QModel(const NetworkSpec& spec, std::uint64_t seed) : impl_(std::make_unique<Impl>()) {
-  ensure_torch_runtime();
-  torch::manual_seed(seed);
   impl_->spec = spec;
-  impl_->network = make_q_network(spec);
-  impl_->network->eval();
+  impl_->network = torch_module().make_network(spec, seed);
 }
 
 QModel::~QModel() = default;
 
 std::unique_ptr<QModel> QModel::load(const std::filesystem::path& path) {
-  ensure_torch_runtime();
   const CheckpointFile file = read_checkpoint_file(path);
   auto impl = std::make_unique<Impl>();
   impl->spec = network_spec_from_json(file.header.at("network"), path.string());
   impl->trained_for = requirements_from_header(file.header, path.string());
-  impl->network = make_q_network(impl->spec);
-  load_network(impl->network, checkpoint_section(file, "online", path), path.string(), "online");
-  impl->network->eval();
+  impl->network = torch_module().make_network(impl->spec, std::nullopt);
+  impl->network->load(checkpoint_section(file, "online", path), path.string(), "online");
   return std::unique_ptr<QModel>(new QModel(std::move(impl)));
 }
 
@@ -44,16 +38,10 @@ const NetworkSpec& QModel::spec() const { return impl_->spec; }
 
 const AgentRequirements& QModel::trained_for() const { return impl_->trained_for; }
 
-long QModel::parameter_count() const {
-  long count = 0;
-  for (const torch::Tensor& p : impl_->network->parameters()) count += p.numel();
-  return count;
-}
+long QModel::parameter_count() const { return impl_->network->parameter_count(); }
 
 std::vector<float> QModel::q_values(const std::uint8_t* states, int n) const {
-  torch::InferenceMode inference;
-  const torch::Tensor q = impl_->network->forward(states_to_tensor(states, n, impl_->spec)).contiguous();
-  return std::vector<float>(q.data_ptr<float>(), q.data_ptr<float>() + q.numel());
+  return impl_->network->q_values(states, n);
 }
 
 void QModel::save(const std::filesystem::path& path, const nlohmann::json& info) const {
@@ -61,7 +49,7 @@ void QModel::save(const std::filesystem::path& path, const nlohmann::json& info)
   file.header = {{"kind", "model"}, {"network", to_json(impl_->spec)}, {"info", info}};
   const nlohmann::json trained_for = to_json(impl_->trained_for);
   if (!trained_for.empty()) file.header["trained_for"] = trained_for;
-  file.sections["online"] = serialize_network(impl_->network);
+  file.sections["online"] = impl_->network->serialize();
   write_checkpoint_file(path, file);
 }
 

@@ -18,7 +18,15 @@ ScriptAgent::ScriptAgent(const std::filesystem::path& file) {
     JsonReader entry_reader(*element, label, path);
     ScriptEntry entry;
     entry_reader.integer("from_step", entry.from_step, 0, 100000000);
-    entry_reader.integer("action", entry.action, 0, kActionCount - 1);
+    // Either a discrete action or a continuous one, "u".
+    if (element->contains("u")) {
+      Eigen::Vector3d u;
+      entry_reader.vec3("u", u, -1.0, 1.0);
+      entry.u = u;
+      if (element->contains("action")) throw InputError(label, path + ".action", "cannot be given with \"u\"");
+    } else {
+      entry_reader.integer("action", entry.action, 0, kActionCount - 1);
+    }
     entry_reader.reject_unknown_keys();
     entries_.push_back(entry);
   }
@@ -30,10 +38,11 @@ ScriptAgent::ScriptAgent(const std::filesystem::path& file) {
 
 ChaserCommand ScriptAgent::act(const Observation& observation) {
   // The last entry whose from_step has been reached; action 0 before the first one.
-  int action = 0;
+  const ScriptEntry* current = nullptr;
   for (const ScriptEntry& entry : entries_)
-    if (entry.from_step <= observation.step) action = entry.action;
-  return command_from_action(action, chaser_);
+    if (entry.from_step <= observation.step) current = &entry;
+  if (current && current->u) return command_from_continuous(*current->u, chaser_);
+  return command_from_action(current ? current->action : 0, chaser_);
 }
 
 }  // namespace avt

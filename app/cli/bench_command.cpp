@@ -7,7 +7,8 @@
 #include <sstream>
 
 #include "agents/registry.h"
-#include "app/eval/episode_runner.h"
+#include "app/common/episode_runner.h"
+#include "app/cli/vector_bench.h"
 #include "app/train/network_bench.h"
 
 #include "engine/env/action_set.h"
@@ -18,21 +19,6 @@ namespace avt {
 
 namespace {
 
-// The paper's default scene with one library target held at r*, slowly spinning, so every
-// measured frame renders the whole model.
-SceneSpec bench_scene(const LibraryEntry& entry) {
-  SceneSpec scene;
-  scene.name = "bench_" + entry.name;
-  TargetSpec target;
-  target.model = entry.name;
-  target.initial.random = false;
-  target.initial.p_C_T_m = scene.episode.r_star_m;
-  target.initial.w_T_degps = {4, 7, 3};
-  scene.targets.push_back(target);
-  scene.episode.max_steps = 1000000;
-  return scene;
-}
-
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
@@ -41,6 +27,19 @@ double median(std::vector<double> values) {
 
 }  // namespace
 
+SceneSpec bench_scene(const std::string& model) {
+  SceneSpec scene;
+  scene.name = "bench_" + model;
+  TargetSpec target;
+  target.model = model;
+  target.initial.random = false;
+  target.initial.p_C_T_m = scene.episode.r_star_m;
+  target.initial.w_T_degps = {4, 7, 3};
+  scene.targets.push_back(target);
+  scene.episode.max_steps = 1000000;
+  return scene;
+}
+
 void add_bench_command(CLI::App& app, BenchOptions& o) {
   CLI::App* bench = app.add_subcommand("bench", "Measure environment steps/s (RGB-D 256x256) for all 18 targets");
   bench->add_option("--steps", o.steps, "Measured steps per target")->check(CLI::Range(1, 1000000))->capture_default_str();
@@ -48,6 +47,9 @@ void add_bench_command(CLI::App& app, BenchOptions& o) {
   bench->add_flag("--json", o.json, "Print {\"targets\": {name: steps_per_s}, \"median_steps_per_s\": x}");
   bench->add_option("--agents", o.agents,
                     "Instead, measure these agents' decisions/s (Agent::act only), e.g. pbvs:kcf,pbvs:csrt");
+  bench->add_flag("--vector", o.vector,
+                  "Instead, measure VectorEnv's aggregate steps/s for N = 1, 2, 4, 8, 16 (batched and per-env "
+                  "render) against one Environment");
   bench->add_flag("--dqn", o.dqn,
                   "Instead, measure each Q-network at its default resolution: forward and update ms, decisions/s");
 }
@@ -58,7 +60,7 @@ namespace {
 std::pair<double, double> agent_rates(Agent& agent, const BenchOptions& o) {
   std::vector<double> decision_rates, env_rates;
   for (const LibraryEntry& entry : TargetLibrary::shipped().split("eval")) {
-    Environment env(bench_scene(entry));
+    Environment env(bench_scene(entry.name));
     const EpisodeStats stats = run_headless_episode(env, agent, 1, o.warmup + o.steps);
     decision_rates.push_back(stats.decisions_per_s());
     env_rates.push_back(stats.env_steps_per_s());
@@ -109,12 +111,13 @@ int bench_dqn(const BenchOptions& o) {
 
 int bench_command(const BenchOptions& o) {
   if (o.dqn) return bench_dqn(o);
+  if (o.vector) return bench_vector(o);
   if (!o.agents.empty()) return bench_agents(o);
   nlohmann::json per_target = nlohmann::json::object();
   std::vector<double> rates;
   if (!o.json) std::printf("%-14s %9s %12s\n", "target", "triangles", "steps/s");
   for (const LibraryEntry& entry : TargetLibrary::shipped().entries()) {
-    const SceneSpec scene = bench_scene(entry);
+    const SceneSpec scene = bench_scene(entry.name);
     Environment env(scene);
     env.reset(1);
     const ChaserCommand idle = command_from_action(0, scene.chaser);

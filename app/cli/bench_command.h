@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "engine/scene/scene_spec.h"
+
 namespace avt {
 
 struct BenchOptions {
@@ -12,7 +14,12 @@ struct BenchOptions {
   bool json = false;   // print JSON instead of a table
   std::string agents;  // comma list of agent specs: measure their decisions/s instead
   bool dqn = false;    // measure each Q-network's cost and decisions/s instead
+  bool vector = false; // measure VectorEnv's aggregate steps/s for N = 1..16 instead
 };
+
+// The paper's default scene with library model `model` held at r*, slowly spinning, so every
+// measured frame renders the whole model.
+SceneSpec bench_scene(const std::string& model);
 
 void add_bench_command(CLI::App& app, BenchOptions& options);
 int bench_command(const BenchOptions& options);

@@ -6,7 +6,7 @@
 #include "app/cli/run_command.h"
 #include "app/cli/scene_command.h"
 #include "app/eval/eval_command.h"
-#include "app/eval/experiment.h"
+#include "app/experiment/experiment.h"
 #include "app/study/study_command.h"
 #include "app/train/train_command.h"
 #include "app/studio/studio_command.h"

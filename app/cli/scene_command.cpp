@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "engine/env/environment.h"
+#include "engine/env/compiled_world.h"
 #include "engine/scene/scene_json.h"
 
 namespace avt {
@@ -16,8 +16,8 @@ void add_scene_command(CLI::App& app, SceneOptions& o) {
 
 int scene_validate_command(const SceneOptions& o) {
   const SceneSpec scene = load_scene(o.file);
-  // Compiling the world also checks that every model and mesh loads.
-  Environment env(scene);
+  // Every model, mesh and texture loads, without a GL context (engine/env/compiled_world.h).
+  CompiledWorld::validate(scene);
   std::printf("%s: ok (%zu target%s, %s actuator)\n", o.file.c_str(), scene.targets.size(),
               scene.targets.size() == 1 ? "" : "s", to_string(scene.chaser.actuator));
   return 0;

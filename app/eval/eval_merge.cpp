@@ -4,8 +4,8 @@
 #include <fstream>
 #include <map>
 
-#include "app/report/eval_plots.h"
-#include "app/report/eval_report.h"
+#include "app/eval/eval_plots.h"
+#include "app/eval/eval_report.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/input_error.h"
 

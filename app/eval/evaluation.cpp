@@ -10,13 +10,13 @@
 
 #include "agents/agent_fit.h"
 #include "agents/registry.h"
-#include "app/cli/interrupt.h"
-#include "app/cli/progress_line.h"
-#include "app/cli/video_frame.h"
-#include "app/eval/episode_runner.h"
+#include "app/common/interrupt.h"
+#include "app/common/progress_line.h"
+#include "app/common/video_frame.h"
+#include "app/common/episode_runner.h"
 #include "app/eval/perturbation_list.h"
-#include "app/report/eval_plots.h"
-#include "app/report/eval_report.h"
+#include "app/eval/eval_plots.h"
+#include "app/eval/eval_report.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/csv_writer.h"
 #include "engine/io/input_error.h"
@@ -210,6 +210,11 @@ void write_results_csv(const std::vector<EpisodeRow>& rows, const std::filesyste
 }
 
 EvalResult run_evaluation(EvalOptions o) {
+  std::unique_ptr<Agent> agent = make_agent(o.agent);  // validates the spec before any work
+  return run_evaluation(o, *agent);
+}
+
+EvalResult run_evaluation(EvalOptions o, Agent& agent_ref) {
   o = resolved_options(o);
   if (o.repeats < 1) throw InputError("command line", "--repeats", "must be at least 1");
   SceneSpec base = load_scene(o.scene);
@@ -217,7 +222,7 @@ EvalResult run_evaluation(EvalOptions o) {
   base.perturbations = parse_perturbations(o.perturb, base.perturbations);
   if (o.max_steps > 0) base.episode.max_steps = o.max_steps;
   const std::vector<std::string> targets = evaluation_targets(o);
-  std::unique_ptr<Agent> agent = make_agent(o.agent);  // validates the spec before any work
+  Agent* const agent = &agent_ref;
   // A model that does not fit the scene is refused before any work (agents/agent_fit.h).
   const std::vector<std::string> mismatches = check_agent_fits(*agent, base, o.allow_mismatch);
 
@@ -238,8 +243,9 @@ EvalResult run_evaluation(EvalOptions o) {
   const std::string fingerprint = evaluation_fingerprint(o);
   const std::filesystem::path protocol = out / "protocol.json";
   std::map<std::pair<std::string, int>, EpisodeRow> kept;
-  const nlohmann::json earlier = nlohmann::json::parse(file_bytes(protocol), nullptr, false);
-  if (o.resume && earlier.is_object() && earlier.value("fingerprint", "") == fingerprint) kept = earlier_rows(out);
+  const nlohmann::json earlier_protocol = nlohmann::json::parse(file_bytes(protocol), nullptr, false);
+  if (o.resume && earlier_protocol.is_object() && earlier_protocol.value("fingerprint", "") == fingerprint)
+    kept = earlier_rows(out);
   write_file_atomically(protocol, nlohmann::json{{"fingerprint", fingerprint}}.dump() + "\n");
   int reused = 0;  // episodes taken from the earlier run
   CsvWriter results(out / "results.csv", results_header());

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/agent.h"
 #include "app/eval/metrics.h"
 #include "app/eval/shard.h"
 #include "engine/scene/scene_spec.h"
@@ -90,5 +91,8 @@ std::vector<EpisodeTrace> read_traces_csv(const std::filesystem::path& path);
 // episodes an earlier run of the same options finished there are kept, not rerun. Throws
 // InputError on bad options.
 EvalResult run_evaluation(EvalOptions options);
+// The same protocol with an agent built by the caller (e.g. a Python policy); options.agent
+// is then only its label in the files.
+EvalResult run_evaluation(EvalOptions options, Agent& agent);
 
 }  // namespace avt

@@ -62,5 +62,5 @@ target_compile_options(avt_studio PRIVATE ${AVT_WARNINGS})
 # for thumbnails; GLFW: the window. Neither libGL nor libOpenGL is linked: a window's GL comes
 # from glfwGetProcAddress at run time.
 target_link_libraries(avt_studio
-  PUBLIC avt_cli PkgConfig::IMGUI
+  PUBLIC avt_app_common PkgConfig::IMGUI
   PRIVATE glfw PkgConfig::OSMESA Threads::Threads)

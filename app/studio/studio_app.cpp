@@ -11,7 +11,7 @@
 #include <filesystem>
 
 #include "agents/registry.h"
-#include "app/cli/interrupt.h"
+#include "app/common/interrupt.h"
 #include "app/studio/frame_limiter.h"
 #include "app/studio/gl/frame_readback.h"
 #include "app/studio/gl/imgui_renderer.h"

@@ -5,7 +5,7 @@
 
 #include "agents/agent_fit.h"
 #include "agents/registry.h"
-#include "app/eval/episode_runner.h"
+#include "app/common/episode_runner.h"
 #include "app/report/gnuplot.h"
 #include "app/study/held_chaser_agent.h"
 #include "app/train/training_scene.h"

@@ -7,7 +7,7 @@
 #include "agents/dqn/q_model.h"
 #include "agents/agent_fit.h"
 #include "agents/registry.h"
-#include "app/eval/episode_runner.h"
+#include "app/common/episode_runner.h"
 #include "app/report/gnuplot.h"
 #include "app/study/held_chaser_agent.h"
 #include "app/train/training_scene.h"
@@ -23,7 +23,7 @@ namespace {
 
 constexpr int kQuickSteps = 60;
 constexpr double kQuickGridStepM = 1.0;
-constexpr int kNeverLost = 1000000000;  // steps: the grid walk leaves the view on purpose
+constexpr int kNeverLost = 1000000000;  // steps: grid cells may lie outside the view on purpose
 
 std::vector<std::string> with_q_columns(std::vector<std::string> header) {
   for (int a = 0; a < kActionCount; ++a) header.push_back("q" + std::to_string(a));
@@ -68,16 +68,6 @@ void study_episode(const SceneSpec& scene, Agent& agent, const QmapStudyOptions&
                      out / ("qmap_episode_" + target + ".png"), 1100, 450);
 }
 
-// Moves the chaser in exact position steps until the still target sits at p_C_T_goal.
-const StepResult& walk_to(Environment& env, const Eigen::Vector3d& p_C_T_goal, double step_m) {
-  const StepResult* r = &env.last();
-  // Moving the chaser by +d shifts the target by -d in C; actions 1/3/5 are +x/+y/+z.
-  for (int axis = 0; axis < 3; ++axis)
-    for (long n = std::lround((r->info.p_C_T[axis] - p_C_T_goal[axis]) / step_m); n != 0; n += n > 0 ? -1 : 1)
-      r = &env.step(command_from_action(1 + 2 * axis + (n > 0 ? 0 : 1), env.scene().chaser));
-  return *r;
-}
-
 // 2. The spatial map of one target: Q and the greedy action over x, y for each depth.
 void study_spatial(const SceneSpec& base, Agent& agent, const QmapStudyOptions& o, const std::filesystem::path& out) {
   SceneSpec scene = base;
@@ -92,23 +82,19 @@ void study_spatial(const SceneSpec& base, Agent& agent, const QmapStudyOptions& 
   scene.episode.patience_steps = kNeverLost;
   scene.episode.max_steps = kNeverLost;
   scene.episode.lost_distance_m = 1e6;
-  const double unit = scene.chaser.position_step_m;
-  if (std::fabs(step / unit - std::round(step / unit)) > 1e-9 || step <= 0)
-    throw InputError("command line", "--grid-step", "must be a positive multiple of the chaser's position step (" +
-                                                       csv_number(unit) + " m)");
+  if (step <= 0) throw InputError("command line", "--grid-step", "must be positive");
   Environment env(scene);
-  env.reset(o.seed);
+  // The target is set on each cell directly (Environment::place_target), at its start attitude.
+  const Eigen::Quaterniond q_C_T = env.reset(o.seed).info.q_C_T;
   const int n = static_cast<int>(std::lround(2 * w / step)) + 1;
   CsvWriter csv(out / ("qmap_spatial_" + t.model + ".csv"), with_q_columns({"x_m", "y_m", "z_m", "greedy"}));
   for (double z : o.depths_m) {
     std::ostringstream rows;
     double q_min = 1e300, q_max = -1e300;
-    // Serpentine over the grid so every move is one short walk.
     for (int iy = 0; iy < n; ++iy)
-      for (int k = 0; k < n; ++k) {
-        const int ix = iy % 2 == 0 ? k : n - 1 - k;
+      for (int ix = 0; ix < n; ++ix) {
         const Eigen::Vector3d goal(-w + ix * step, -w + iy * step, z);
-        const StepResult& r = walk_to(env, goal, unit);
+        const StepResult& r = env.place_target(0, goal, q_C_T);
         agent.reset(make_agent_context(env.scene(), env.intrinsics(), o.seed));  // history = this frame only
         decide(agent, r);
         const std::vector<double>& q = decision_q(agent, o.agent);

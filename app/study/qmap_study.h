@@ -20,7 +20,7 @@ struct QmapStudyOptions {
   std::string out = "out/study/qmap";                  // output folder
   int steps = 300;                                     // steps per recorded episode (one per target)
   double half_width_m = 2.0;                           // m, x and y offsets span +-half_width
-  double grid_step_m = 0.5;                            // m, a multiple of the chaser's 0.5 m position step
+  double grid_step_m = 0.5;                            // m, between grid cells (the target is set on each one)
   std::vector<double> depths_m = {3, 4, 5, 6, 7};      // m, z of the target in C for each map
   std::uint64_t seed = 0;                              // recorded episodes' seed
   bool quick = false;                                  // 1 target, 60 steps, 1 m grid, z 3/5/7

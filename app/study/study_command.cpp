@@ -19,7 +19,7 @@ void add_study_command(CLI::App& app, StudyOptions& o) {
   qmap->add_option("--steps", o.qmap.steps, "Steps per recorded episode")->check(CLI::Range(1, 100000))->capture_default_str();
   qmap->add_option("--half-width", o.qmap.half_width_m, "Offsets span +-this in x and y (m)")->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
-  qmap->add_option("--grid-step", o.qmap.grid_step_m, "Grid spacing (m), a multiple of 0.5")->capture_default_str();
+  qmap->add_option("--grid-step", o.qmap.grid_step_m, "Grid spacing (m)")->capture_default_str();
   qmap->add_option("--depths", o.qmap.depths_m, "Target z for each map (m)")->check(CLI::Range(0.5, 19.0));
   qmap->add_option("--seed", o.qmap.seed, "Episode seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   qmap->add_flag("--quick", o.qmap.quick, "One target, 60 steps, a 1 m grid at z 3, 5, 7");

@@ -9,10 +9,10 @@
 #include "agents/dqn/frame_history.h"
 #include "agents/dqn/model_requirements.h"
 #include "agents/dqn/replay_buffer.h"
-#include "agents/dqn/torch_runtime.h"
-#include "app/cli/interrupt.h"
-#include "app/cli/progress_line.h"
-#include "app/eval/episode_runner.h"
+#include "agents/dqn/torch_module.h"
+#include "app/common/interrupt.h"
+#include "app/common/progress_line.h"
+#include "app/common/episode_runner.h"
 #include "app/train/epsilon_greedy_agent.h"
 #include "app/train/experience_recorder.h"
 #include "app/train/validation_eval.h"
@@ -106,7 +106,7 @@ TrainResult train_dqn(const TrainOptions& o) {
   if (o.eval_every > 0) validation_targets(o.validate);  // a held-out target here is an error
   if (o.replay_capacity < o.batch + 2 * spec.history)
     throw InputError("command line", "--replay", "must hold at least batch + 2 x history frames");
-  configure_torch_runtime(o.threads);
+  torch_module().configure_threads(o.threads);
   const std::filesystem::path out(o.out);
   const std::filesystem::path checkpoint = out / kCheckpointFile;
   const std::filesystem::path model = out / kModelFile;
@@ -149,7 +149,7 @@ TrainResult train_dqn(const TrainOptions& o) {
   if (!o.quiet)
     std::fprintf(stderr, "train %s %s: %zu targets, replay %d frames = %.0f MB, input %dx%dx%d, %d threads%s\n",
                  o.net.c_str(), o.input.c_str(), scenes.size(), o.replay_capacity, replay.memory_bytes() / 1e6,
-                 spec.input_channels(), spec.resolution_px, spec.resolution_px, torch_threads(),
+                 spec.input_channels(), spec.resolution_px, spec.resolution_px, torch_module().threads(),
                  o.resume ? (", resuming at episode " + std::to_string(restored.episode)).c_str() : "");
 
   // Warm-up: fill the replay before learning (uniform actions; on resume the restored policy
@@ -252,7 +252,7 @@ TrainResult train_dqn(const TrainOptions& o) {
       {"updates", result.updates},
       {"wall_s", result.wall_s},
       {"interrupted", result.interrupted},
-      {"torch_threads", torch_threads()},
+      {"torch_threads", torch_module().threads()},
       {"selected_by_validation", best},
       {"stopped_by_wall_budget", stopped_by_budget},
       {"held_out_test", held_out},

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "app/cli/interrupt.h"
+#include "app/common/interrupt.h"
 #include "app/train/trainer.h"
 #include "engine/io/input_error.h"
 

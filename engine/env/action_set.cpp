@@ -25,4 +25,10 @@ ChaserCommand command_from_action(int action, const ChaserSpec& chaser) {
   return {action_directions()[action] * action_unit(chaser), action};
 }
 
+ChaserCommand command_from_continuous(const Eigen::Vector3d& a, const ChaserSpec& chaser) {
+  ChaserCommand command;
+  command.u_B = a.cwiseMax(-1.0).cwiseMin(1.0) * action_unit(chaser);
+  return command;
+}
+
 }  // namespace avt

@@ -19,4 +19,8 @@ double action_unit(const ChaserSpec& chaser);
 // The command that discrete action `action` (0..10) stands for.
 ChaserCommand command_from_action(int action, const ChaserSpec& chaser);
 
+// The command a continuous action a in [-1, 1]^3 stands for: a times the actuator's bound per
+// axis of B (action_unit). Components outside [-1, 1] are clipped; action stays -1.
+ChaserCommand command_from_continuous(const Eigen::Vector3d& a, const ChaserSpec& chaser);
+
 }  // namespace avt

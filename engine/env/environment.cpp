@@ -4,11 +4,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/env/action_set.h"
+#include "engine/env/gpu_world.h"
+#include "engine/physics/world.h"
+#include "engine/render/renderer.h"
 #include "engine/env/initial_state.h"
-#include "engine/io/input_error.h"
-#include "engine/io/mesh_loader.h"
-#include "engine/io/target_library.h"
-#include "engine/physics/mass_properties.h"
 
 namespace avt {
 
@@ -18,44 +17,6 @@ constexpr std::uint8_t kTrackedTargetId = 1;
 constexpr std::uint8_t kChaserId = 200;
 // The sun's travel direction in I: from behind the chaser's left shoulder.
 const Eigen::Vector3d kSunDirection_I = Eigen::Vector3d(0.45, 0.35, 1.0).normalized();
-
-CameraSpec observer_camera() {
-  CameraSpec c;
-  c.width_px = 384;
-  c.height_px = 384;
-  c.fov_x_deg = c.fov_y_deg = 55;
-  c.near_m = 0.1;
-  c.far_m = 200;
-  return c;
-}
-
-// Finds the mesh a target asks for: a library model or a path relative to the scene file.
-MeshData find_target_mesh(const SceneSpec& scene, std::size_t i, const std::string& field) {
-  const TargetSpec& t = scene.targets[i];
-  if (!t.model.empty()) {
-    const TargetLibrary& library = TargetLibrary::shipped();
-    const LibraryEntry* entry = library.find(t.model);
-    if (!entry)
-      throw InputError(scene.source_file.string(), field + ".model",
-                       "unknown model \"" + t.model + "\" (library: " + library.names() + ")");
-    return load_mesh(entry->file, t.scale, field + ".model");
-  }
-  std::filesystem::path path = t.mesh_path;
-  if (path.is_relative()) path = scene.source_file.parent_path() / path;
-  return load_mesh(path, t.scale, field + ".mesh_path");
-}
-
-// Any failure to find or read the mesh is reported against the scene field that asked for it.
-MeshData load_target_mesh(const SceneSpec& scene, std::size_t i) {
-  const std::string field = "$.targets[" + std::to_string(i) + "]";
-  try {
-    return find_target_mesh(scene, i, field);
-  } catch (const InputError& e) {
-    if (e.file() == scene.source_file.string()) throw;
-    throw InputError(scene.source_file.string(), field + (scene.targets[i].model.empty() ? ".mesh_path" : ".model"),
-                     e.what());
-  }
-}
 
 // Look-at pose of an OpenCV-convention camera (y down) at `eye` facing `focus`.
 Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& focus) {
@@ -80,69 +41,47 @@ Eigen::Isometry3d pose(const BodyState& s) {
 
 }  // namespace
 
-// Everything built once from the scene: GPU meshes, framebuffers and frame offsets.
-struct Environment::Compiled {
-  Renderer renderer;
-  std::vector<const GpuMesh*> target_meshes;
-  std::vector<Eigen::Isometry3d> T_T_M;  // mesh frame M in the target frame T (COM offset)
-  const GpuMesh* chaser_mesh = nullptr;
-  Eigen::Vector3d p_B_C;                 // m, camera position in the chaser body frame
+// What one environment owns beside its state: the Bullet dynamics (rebuilt from the state on
+// reset and restore) and its framebuffers in the compiled world's GL context.
+struct Environment::Scratch {
+  World world;
   RenderTarget camera_target;
   RenderTarget observer_target;
-  std::vector<DrawItem> draw_items;      // reused every frame: no per-frame allocation
+  std::vector<DrawItem> draw_items;  // reused every frame: no per-frame allocation
 
-  Compiled(const Intrinsics& camera, const Intrinsics& observer)
-      : camera_target((renderer.context().make_current(), camera.width_px), camera.height_px),
-        observer_target(observer.width_px, observer.height_px) {}
+  explicit Scratch(const CompiledWorld& w)
+      : world(w.scene().chaser, w.target_models()),
+        camera_target((w.gpu().renderer.context().make_current(), w.intrinsics().width_px), w.intrinsics().height_px),
+        observer_target(w.observer_intrinsics().width_px, w.observer_intrinsics().height_px) {}
 };
 
-Environment::Environment(const SceneSpec& scene)
-    : scene_(scene),
-      intrinsics_(Intrinsics::from_camera(scene.camera)),
-      observer_intrinsics_(Intrinsics::from_camera(observer_camera())),
-      ending_(scene.episode),
-      rgb_blur_(scene.perturbations.blur_level),
-      depth_blur_(scene.perturbations.blur_level) {
-  if (scene_.targets.empty()) throw InputError(scene.source_file.string(), "$.targets", "needs at least one target");
-  compiled_ = std::make_unique<Compiled>(intrinsics_, observer_intrinsics_);
-  std::vector<TargetModel> models;
-  for (std::size_t i = 0; i < scene_.targets.size(); ++i) {
-    const TargetSpec& t = scene_.targets[i];
-    const MeshData mesh = load_target_mesh(scene_, i);
-    TargetModel model;
-    model.mass = compute_mass_properties(mesh, t.mass_kg);
-    model.tumble = t.tumble || t.motion == MotionPreset::Tumble;
-    for (const Eigen::Vector3f& p_M : mesh.positions)
-      model.hull_points_T.push_back(p_M - model.mass.com_M.cast<float>());
-    Eigen::Isometry3d T_T_M = Eigen::Isometry3d::Identity();
-    T_T_M.translation() = -model.mass.com_M;
-    compiled_->T_T_M.push_back(T_T_M);
-    compiled_->target_meshes.push_back(&compiled_->renderer.upload(mesh));
-    models.push_back(std::move(model));
-  }
-  const std::filesystem::path chaser_file = asset_dir() / "chaser" / "chaser.obj";
-  if (std::filesystem::exists(chaser_file))
-    compiled_->chaser_mesh = &compiled_->renderer.upload(load_mesh(chaser_file, 1.0));
-  compiled_->p_B_C = Eigen::Vector3d(0, 0, scene_.chaser.size_m.z() / 2);
-  world_ = std::make_unique<World>(scene_.chaser, std::move(models));
+Environment::Environment(const SceneSpec& scene) : Environment(CompiledWorld::compile(scene)) {}
+
+Environment::Environment(std::shared_ptr<const CompiledWorld> world)
+    : world_(std::move(world)), scratch_(std::make_unique<Scratch>(*world_)) {
+  const SceneSpec& scene = world_->scene();
+  state_.ending = DelayedEnding(scene.episode);
+  state_.rgb_blur = FrameBlur(scene.perturbations.blur_level);
+  state_.depth_blur = FrameBlur(scene.perturbations.blur_level);
 }
 
 Environment::~Environment() = default;
 
 Eigen::Isometry3d Environment::T_I_C() const {
-  Eigen::Isometry3d T = pose(world_->chaser_state());
-  T.translation() += T.linear() * compiled_->p_B_C;
+  Eigen::Isometry3d T = pose(scratch_->world.chaser_state());
+  T.translation() += T.linear() * world_->p_B_C();
   return T;
 }
 
-const StepResult& Environment::reset(std::uint64_t seed) {
-  rng_.seed(seed);
+void Environment::reset_physics(std::uint64_t seed) {
+  const SceneSpec& scene = world_->scene();
+  state_.rng.seed(seed);
   // The chaser starts at rest at the origin, B aligned with I.
   BodyState chaser;
-  const Eigen::Isometry3d T_I_C0 = Eigen::Translation3d(compiled_->p_B_C) * Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d T_I_C0 = Eigen::Translation3d(world_->p_B_C()) * Eigen::Isometry3d::Identity();
   std::vector<BodyState> targets;
-  for (const TargetSpec& t : scene_.targets) {
-    const TargetStart start = draw_target_start(t, scene_.episode, intrinsics_, rng_);
+  for (const TargetSpec& t : scene.targets) {
+    const TargetStart start = draw_target_start(t, scene.episode, world_->intrinsics(), state_.rng);
     BodyState s;
     s.p_I_m = T_I_C0 * start.p_C_T_m;
     s.v_I_mps = T_I_C0.linear() * start.v_C_T_mps;
@@ -150,92 +89,183 @@ const StepResult& Environment::reset(std::uint64_t seed) {
     s.w_I_radps = s.q_I_B * start.w_T_radps;
     targets.push_back(s);
   }
-  world_->reset(chaser, targets);
-  ending_.reset();
-  last_noise_factor_ = 1;
-  last_delay_s_ = 0;
-  last_collision_ = false;
-  result_ = StepResult{};
-  observe(true);
+  scratch_->world.reset(chaser, targets);
+  state_.ending.reset();
+  state_.step = 0;
+  state_.time_s = 0;
+  state_.last_command = ChaserCommand{};
+  state_.noise_factor = 1;
+  state_.delay_s = 0;
+  state_.collision = false;
+}
+
+const StepResult& Environment::reset(std::uint64_t seed) {
+  reset_physics(seed);
+  render_camera();
+  return finish_reset();
+}
+
+const StepResult& Environment::finish_reset() {
+  blur_observation(true);
+  fill_info();
+  fill_outcome();
   return result_;
 }
 
-const StepResult& Environment::step(const ChaserCommand& command) {
-  const ChaserSpec& c = scene_.chaser;
-  const EpisodeSpec& e = scene_.episode;
-  const PerturbationDraw draw = draw_perturbation(scene_.perturbations, rng_);
+void Environment::step_physics(const ChaserCommand& command) {
+  const SceneSpec& scene = world_->scene();
+  const ChaserSpec& c = scene.chaser;
+  const EpisodeSpec& e = scene.episode;
+  const PerturbationDraw draw = draw_perturbation(scene.perturbations, state_.rng);
   // Saturate to the actuator's |u|inf bound, then apply the actuator's disturbance.
   const double bound = action_unit(c);
   const Eigen::Vector3d u_B = command.u_B.cwiseMax(-bound).cwiseMin(bound) * draw.noise_factor;
+  World& world = scratch_->world;
   Actuation actuation;
   actuation.mode = c.actuator;
-  actuation.value_I = world_->chaser_state().q_I_B * u_B;
+  actuation.value_I = world.chaser_state().q_I_B * u_B;
   if (c.actuator == ActuatorMode::Position) {
     actuation.value_I /= e.control_period_s;  // the servo covers the step in one nominal period
     actuation.active_s = e.control_period_s;
   }
   // A delayed step runs longer under the same (stale) command.
   const double duration = e.control_period_s + draw.delay_s;
-  last_collision_ = world_->advance(actuation, duration, e.control_period_s / e.substeps);
-  last_noise_factor_ = draw.noise_factor;
-  last_delay_s_ = draw.delay_s;
-  const int step = result_.observation.step + 1;
-  const double time = result_.observation.time_s + duration;
-  observe(false);
-  result_.observation.step = step;
-  result_.observation.time_s = time;
-  result_.reward = step_reward(e, result_.info.in_view, result_.info.error_m);
-  result_.terminated = ending_.update(result_.info.in_view, result_.info.error_m);
-  result_.truncated = !result_.terminated && step >= e.max_steps;
-  result_.info.lost_steps = ending_.lost_steps();
+  state_.collision = world.advance(actuation, duration, e.control_period_s / e.substeps);
+  state_.noise_factor = draw.noise_factor;
+  state_.delay_s = draw.delay_s;
+  state_.last_command = command;
+  state_.step += 1;
+  state_.time_s += duration;
+}
+
+const StepResult& Environment::step(const ChaserCommand& command) {
+  step_physics(command);
+  render_camera();
+  return finish_step();
+}
+
+const StepResult& Environment::finish_step() {
+  blur_observation(false);
+  fill_info();
+  state_.ending.update(result_.info.in_view, result_.info.error_m);
+  fill_outcome();
   return result_;
 }
 
-void Environment::observe(bool first_frame) {
-  Compiled& k = *compiled_;
+// The batch renderer's images are tiles of a larger read-back: copied into this
+// environment's own continuous buffers, so the observation does not alias the batch.
+const StepResult& Environment::finish_step(const CameraImages& camera) {
+  camera.rgb.copyTo(camera_images_.rgb);
+  camera.depth_m.copyTo(camera_images_.depth_m);
+  camera.mask.copyTo(camera_images_.mask);
+  return finish_step();
+}
+
+const StepResult& Environment::finish_reset(const CameraImages& camera) {
+  camera.rgb.copyTo(camera_images_.rgb);
+  camera.depth_m.copyTo(camera_images_.depth_m);
+  camera.mask.copyTo(camera_images_.mask);
+  return finish_reset();
+}
+
+EpisodeState Environment::snapshot() const {
+  EpisodeState copy = state_;
+  copy.physics = scratch_->world.state();
+  return copy;
+}
+
+const StepResult& Environment::restore(const EpisodeState& state) {
+  state_ = state;
+  scratch_->world.restore(state.physics);
+  render_camera();
+  // The observation is the blur history's mean as it stood, not a new push.
+  if (world_->scene().perturbations.blur_level > 0) {
+    state_.rgb_blur.mean(CV_8UC3, blurred_rgb_);
+    state_.depth_blur.mean(CV_32FC1, blurred_depth_m_);
+  }
+  blur_observation_views();
+  fill_info();
+  fill_outcome();
+  return result_;
+}
+
+const StepResult& Environment::place_target(std::size_t i, const Eigen::Vector3d& p_C_T_m,
+                                            const Eigen::Quaterniond& q_C_T) {
+  World& world = scratch_->world;
+  const Eigen::Isometry3d T_I_C_now = T_I_C();
+  BodyState target = world.target_state(i);
+  target.p_I_m = T_I_C_now * p_C_T_m;
+  target.q_I_B = Eigen::Quaterniond(T_I_C_now.linear()) * q_C_T;
+  world.set_target(i, target);
+  render_camera();
+  blur_observation(true);
+  fill_info();
+  fill_outcome();
+  return result_;
+}
+
+void Environment::camera_view(std::vector<DrawItem>& items, Lighting& lighting) const {
+  const GpuWorld& gpu = world_->gpu();
+  const World& world = scratch_->world;
+  const Eigen::Isometry3d T_C_I = T_I_C().inverse();
+  items.clear();
+  for (std::size_t i = 0; i < world.target_count(); ++i) {
+    const Eigen::Isometry3d T_C_T = T_C_I * pose(world.target_state(i));
+    items.push_back({gpu.target_meshes[i], T_C_T * gpu.T_T_M[i], static_cast<std::uint8_t>(kTrackedTargetId + i)});
+  }
+  lighting = Lighting{};
+  lighting.sun_direction_C = T_C_I.linear() * kSunDirection_I;
+}
+
+void Environment::render_camera() {
+  Scratch& k = *scratch_;
+  Lighting lighting;
+  camera_view(k.draw_items, lighting);
+  world_->gpu().renderer.draw(k.camera_target, world_->intrinsics(), k.draw_items, lighting);
+  k.camera_target.read_back(world_->intrinsics(), camera_images_);
+}
+
+void Environment::blur_observation(bool first_frame) {
+  if (world_->scene().perturbations.blur_level > 0) {
+    if (first_frame) {
+      state_.rgb_blur.reset(camera_images_.rgb);
+      state_.depth_blur.reset(camera_images_.depth_m);
+    }
+    state_.rgb_blur.push(camera_images_.rgb, blurred_rgb_);
+    state_.depth_blur.push(camera_images_.depth_m, blurred_depth_m_);
+  }
+  blur_observation_views();
+}
+
+void Environment::blur_observation_views() {
+  // At level 0 the observation aliases the render.
+  Observation& obs = result_.observation;
+  const bool blurred = world_->scene().perturbations.blur_level > 0;
+  obs.rgb = blurred ? blurred_rgb_ : camera_images_.rgb;
+  obs.depth_m = blurred ? blurred_depth_m_ : camera_images_.depth_m;
+}
+
+void Environment::fill_info() {
+  const SceneSpec& scene = world_->scene();
+  const World& world = scratch_->world;
   const Eigen::Isometry3d T_C_I = T_I_C().inverse();
   StepInfo& info = result_.info;
-  info.chaser = world_->chaser_state();
-  info.targets.resize(world_->target_count());
-  k.draw_items.clear();
-  for (std::size_t i = 0; i < world_->target_count(); ++i) {
-    info.targets[i] = world_->target_state(i);
-    const Eigen::Isometry3d T_C_T = T_C_I * pose(info.targets[i]);
-    k.draw_items.push_back({k.target_meshes[i], T_C_T * k.T_T_M[i], static_cast<std::uint8_t>(kTrackedTargetId + i)});
-  }
-  Lighting lighting;
-  lighting.sun_direction_C = T_C_I.linear() * kSunDirection_I;
-  k.renderer.draw(k.camera_target, intrinsics_, k.draw_items, lighting);
-  k.camera_target.read_back(intrinsics_, camera_images_);
-
-  // Blur is the mean of the last frames; at level 0 the observation aliases the render.
-  Observation& obs = result_.observation;
-  if (scene_.perturbations.blur_level == 0) {
-    obs.rgb = camera_images_.rgb;
-    obs.depth_m = camera_images_.depth_m;
-  } else {
-    if (first_frame) {
-      rgb_blur_.reset(camera_images_.rgb);
-      depth_blur_.reset(camera_images_.depth_m);
-    }
-    rgb_blur_.push(camera_images_.rgb, blurred_rgb_);
-    depth_blur_.push(camera_images_.depth_m, blurred_depth_m_);
-    obs.rgb = blurred_rgb_;
-    obs.depth_m = blurred_depth_m_;
-  }
+  info.chaser = world.chaser_state();
+  info.targets.resize(world.target_count());
+  for (std::size_t i = 0; i < world.target_count(); ++i) info.targets[i] = world.target_state(i);
 
   // Ground truth of the tracked (first) target.
   const Eigen::Isometry3d T_C_T = T_C_I * pose(info.targets[0]);
   info.p_C_T = T_C_T.translation();
   info.q_C_T = Eigen::Quaterniond(T_C_T.linear());
-  info.in_view = intrinsics_.in_view(info.p_C_T);
-  info.error_m = (info.p_C_T - scene_.episode.r_star_m).norm();
-  info.collision = last_collision_;
-  info.noise_factor = last_noise_factor_;
-  info.delay_s = last_delay_s_;
+  info.in_view = world_->intrinsics().in_view(info.p_C_T);
+  info.error_m = (info.p_C_T - scene.episode.r_star_m).norm();
+  info.collision = state_.collision;
+  info.noise_factor = state_.noise_factor;
+  info.delay_s = state_.delay_s;
   info.mask = camera_images_.mask;
-  info.lost_steps = ending_.lost_steps();
-  if (world_->target_count() == 1) {
+  info.lost_steps = state_.ending.lost_steps();
+  if (world.target_count() == 1) {
     info.bbox = cv::boundingRect(camera_images_.mask);
   } else {
     cv::Mat tracked = camera_images_.mask == kTrackedTargetId;
@@ -243,8 +273,21 @@ void Environment::observe(bool first_frame) {
   }
 }
 
+void Environment::fill_outcome() {
+  const SceneSpec& scene = world_->scene();
+  const StepInfo& info = result_.info;
+  result_.info.lost_steps = state_.ending.lost_steps();
+  // The outcome of the step that led here; a fresh episode has none.
+  result_.observation.step = state_.step;
+  result_.observation.time_s = state_.time_s;
+  const bool stepped = state_.step > 0;
+  result_.reward = stepped ? step_reward(scene.episode, info.in_view, info.error_m) : 0;
+  result_.terminated = stepped && state_.ending.terminated();
+  result_.truncated = stepped && !result_.terminated && state_.step >= scene.episode.max_steps;
+}
+
 const CameraImages& Environment::render_observer() {
-  const BodyState chaser = world_->chaser_state();
+  const BodyState chaser = scratch_->world.chaser_state();
   const BodyState& target = result_.info.targets.at(0);
   // Over the chaser's shoulder, far enough back to frame both bodies.
   const Eigen::Vector3d focus = (chaser.p_I_m + target.p_I_m) / 2;
@@ -254,18 +297,19 @@ const CameraImages& Environment::render_observer() {
 }
 
 const CameraImages& Environment::render_observer(const Eigen::Isometry3d& T_I_O) {
-  Compiled& k = *compiled_;
-  const BodyState chaser = world_->chaser_state();
+  Scratch& k = *scratch_;
+  GpuWorld& gpu = world_->gpu();
+  const BodyState chaser = k.world.chaser_state();
   const Eigen::Isometry3d T_O_I = T_I_O.inverse();
   k.draw_items.clear();
-  if (k.chaser_mesh) k.draw_items.push_back({k.chaser_mesh, T_O_I * pose(chaser), kChaserId});
-  for (std::size_t i = 0; i < world_->target_count(); ++i)
-    k.draw_items.push_back({k.target_meshes[i], T_O_I * pose(result_.info.targets[i]) * k.T_T_M[i],
+  if (gpu.chaser_mesh) k.draw_items.push_back({gpu.chaser_mesh, T_O_I * pose(chaser), kChaserId});
+  for (std::size_t i = 0; i < k.world.target_count(); ++i)
+    k.draw_items.push_back({gpu.target_meshes[i], T_O_I * pose(result_.info.targets[i]) * gpu.T_T_M[i],
                             static_cast<std::uint8_t>(kTrackedTargetId + i)});
   Lighting lighting;
   lighting.sun_direction_C = T_O_I.linear() * kSunDirection_I;
-  k.renderer.draw(k.observer_target, observer_intrinsics_, k.draw_items, lighting);
-  k.observer_target.read_back(observer_intrinsics_, observer_images_);
+  gpu.renderer.draw(k.observer_target, world_->observer_intrinsics(), k.draw_items, lighting);
+  k.observer_target.read_back(world_->observer_intrinsics(), observer_images_);
   return observer_images_;
 }
 

@@ -1,15 +1,16 @@
 #pragma once
 // The environment contract of paper §II: reset(seed), step(command) -> observation, reward,
-// terminated, truncated, info. Built once from a SceneSpec (tier 2), it rebuilds the episode
-// state (tier 3) on reset. Rendering follows physics; physics never renders.
+// terminated, truncated, info. Three tiers, as in MuJoCo's spec -> model -> data:
+//   SceneSpec (the file) -> CompiledWorld (built once, shareable) -> EpisodeState (a value).
+// An Environment steps one EpisodeState on one CompiledWorld. Rendering follows physics;
+// physics never renders. This header pulls in no GL or Bullet header.
 #include <memory>
-#include <random>
 
 #include "engine/env/chaser_command.h"
+#include "engine/env/compiled_world.h"
+#include "engine/env/episode_state.h"
 #include "engine/env/observation.h"
-#include "engine/env/perturbation.h"
-#include "engine/env/reward.h"
-#include "engine/physics/world.h"
+#include "engine/render/camera_images.h"
 #include "engine/render/renderer.h"
 #include "engine/scene/scene_spec.h"
 
@@ -17,12 +18,37 @@ namespace avt {
 
 class Environment {
  public:
-  // Loads meshes, computes inertia, uploads to the GPU. Throws InputError on bad targets.
+  // Compiles a world of its own. Throws InputError on bad targets.
   explicit Environment(const SceneSpec& scene);
+  // Shares a compiled world with other environments (all on one thread: one GL context).
+  explicit Environment(std::shared_ptr<const CompiledWorld> world);
   ~Environment();
 
   const StepResult& reset(std::uint64_t seed);
   const StepResult& step(const ChaserCommand& command);
+
+  // A copy of everything that changes (a snapshot). Cheap: a few hundred bytes plus the
+  // blur history when blur is on.
+  EpisodeState snapshot() const;
+  // Continues from a snapshot of an environment on the same compiled world: the next steps
+  // give the same bits as they did after the snapshot, while no contact was in progress when
+  // it was taken (engine/physics/world.h). Returns the observation and info of that moment.
+  const StepResult& restore(const EpisodeState& state);
+  // Sets target i directly: at p_C_T (m) with attitude q_C_T in the current camera frame,
+  // keeping its velocities in I. The blur history restarts from the new frame; the step
+  // count, ending count and generator go on. For studies that place targets on a grid.
+  const StepResult& place_target(std::size_t i, const Eigen::Vector3d& p_C_T_m, const Eigen::Quaterniond& q_C_T);
+
+  // The same step split in three for batch renderers (engine/env/vector_env.h), which draw
+  // the cameras of many environments into one target with one read-back: step_physics (or
+  // reset_physics), then camera_view() drawn by the caller, then finish_step (finish_reset)
+  // with the images. step() and reset() are exactly that with this environment's own target.
+  void step_physics(const ChaserCommand& command);
+  void reset_physics(std::uint64_t seed);
+  // What the camera sees now: the draw list (meshes of the compiled world) and its lighting.
+  void camera_view(std::vector<DrawItem>& items, Lighting& lighting) const;
+  const StepResult& finish_step(const CameraImages& camera);
+  const StepResult& finish_reset(const CameraImages& camera);
 
   // Third-person view of chaser and targets for videos and the studio.
   const CameraImages& render_observer();
@@ -30,9 +56,10 @@ class Environment {
   // z forward), e.g. the studio's orbit camera. Uses observer_intrinsics().
   const CameraImages& render_observer(const Eigen::Isometry3d& T_I_O);
 
-  const SceneSpec& scene() const { return scene_; }
-  const Intrinsics& intrinsics() const { return intrinsics_; }
-  const Intrinsics& observer_intrinsics() const { return observer_intrinsics_; }
+  const SceneSpec& scene() const { return world_->scene(); }
+  const Intrinsics& intrinsics() const { return world_->intrinsics(); }
+  const Intrinsics& observer_intrinsics() const { return world_->observer_intrinsics(); }
+  const std::shared_ptr<const CompiledWorld>& compiled_world() const { return world_; }
   const StepResult& last() const { return result_; }
   // The camera images before blur, for tests of the blur rule.
   const CameraImages& raw_camera() const { return camera_images_; }
@@ -41,27 +68,26 @@ class Environment {
   Eigen::Isometry3d T_I_C() const;
 
  private:
-  struct Compiled;  // meshes, GPU handles, render targets
-  // Renders, blurs and fills ground truth; the first frame of an episode seeds the blur.
-  void observe(bool first_frame);
+  struct Scratch;  // this environment's Bullet dynamics and render targets, rebuilt from state
+  void render_camera();
+  const StepResult& finish_step();   // after a step's render, into camera_images_
+  const StepResult& finish_reset();  // after a reset's render
+  // Blur is the mean of the last frames; the first frame of an episode seeds the history.
+  void blur_observation(bool first_frame);
+  void blur_observation_views();  // points the observation at the blurred or raw images
+  // Ground truth of the current moment, from the physics and the render.
+  void fill_info();
+  // Reward, terminated and truncated of the step that led here, from the state.
+  void fill_outcome();
 
-  SceneSpec scene_;
-  Intrinsics intrinsics_;
-  Intrinsics observer_intrinsics_;
-  std::unique_ptr<Compiled> compiled_;
-  std::unique_ptr<World> world_;
-  std::mt19937_64 rng_;
-  DelayedEnding ending_;
-  FrameBlur rgb_blur_;
-  FrameBlur depth_blur_;
+  std::shared_ptr<const CompiledWorld> world_;
+  std::unique_ptr<Scratch> scratch_;
+  EpisodeState state_;            // all but the physics, which lives in scratch_ until a snapshot
   CameraImages camera_images_;
   CameraImages observer_images_;
-  cv::Mat blurred_rgb_;       // CV_8UC3, observation buffer when blur is on
-  cv::Mat blurred_depth_m_;   // CV_32FC1, m, observation buffer when blur is on
+  cv::Mat blurred_rgb_;           // CV_8UC3, observation buffer when blur is on
+  cv::Mat blurred_depth_m_;       // CV_32FC1, m, observation buffer when blur is on
   StepResult result_;
-  double last_noise_factor_ = 1;
-  double last_delay_s_ = 0;
-  bool last_collision_ = false;
 };
 
 }  // namespace avt

@@ -9,6 +9,16 @@ PerturbationDraw draw_perturbation(const PerturbationSpec& spec, std::mt19937_64
   return draw;
 }
 
+FrameBlur::FrameBlur(const FrameBlur& other)
+    : frame_count_(other.frame_count_), next_(other.next_), sum_(other.sum_.clone()) {
+  for (const cv::Mat& frame : other.history_) history_.push_back(frame.clone());
+}
+
+FrameBlur& FrameBlur::operator=(const FrameBlur& other) {
+  if (this != &other) *this = FrameBlur(other);
+  return *this;
+}
+
 void FrameBlur::reset(const cv::Mat& first) {
   history_.resize(frame_count_);
   for (cv::Mat& frame : history_) first.copyTo(frame);
@@ -26,7 +36,15 @@ void FrameBlur::push(const cv::Mat& frame, cv::Mat& out) {
   cv::add(sum_, frame, sum_, cv::noArray(), sum_.type());
   frame.copyTo(history_[next_]);
   next_ = (next_ + 1) % history_.size();
-  sum_.convertTo(out, frame.type(), 1.0 / frame_count_);
+  mean(frame.type(), out);
+}
+
+void FrameBlur::mean(int type, cv::Mat& out) const {
+  if (frame_count_ == 1) {
+    history_.empty() ? void(out.release()) : history_.front().copyTo(out);
+    return;
+  }
+  sum_.convertTo(out, type, 1.0 / frame_count_);
 }
 
 }  // namespace avt

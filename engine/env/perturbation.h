@@ -18,13 +18,20 @@ struct PerturbationDraw {
 PerturbationDraw draw_perturbation(const PerturbationSpec& spec, std::mt19937_64& rng);
 
 // Mean of the last N = level + 1 frames (level 0 passes frames through unchanged).
+// Copies are deep, so a copied episode state owns its own history.
 class FrameBlur {
  public:
-  explicit FrameBlur(int level) : frame_count_(level + 1) {}
+  explicit FrameBlur(int level = 0) : frame_count_(level + 1) {}
+  FrameBlur(const FrameBlur& other);
+  FrameBlur& operator=(const FrameBlur& other);
+  FrameBlur(FrameBlur&&) = default;
+  FrameBlur& operator=(FrameBlur&&) = default;
   // Starts a new episode: the history is filled with `first`.
   void reset(const cv::Mat& first);
   // Pushes a frame and writes the average of the history to `out` (same type as frames).
   void push(const cv::Mat& frame, cv::Mat& out);
+  // Writes the average of the history as it stands (what the last push wrote).
+  void mean(int type, cv::Mat& out) const;
 
  private:
   int frame_count_;

@@ -12,11 +12,12 @@ double step_reward(const EpisodeSpec& episode, bool in_view, double error_m);
 // Counts consecutive lost steps (out of view, or e above lost_distance_m).
 class DelayedEnding {
  public:
-  explicit DelayedEnding(const EpisodeSpec& episode) : episode_(episode) {}
+  explicit DelayedEnding(const EpisodeSpec& episode = {}) : episode_(episode) {}
   void reset() { lost_steps_ = 0; }
   // Feeds one step; returns true when the episode is terminated (count exceeds W).
   bool update(bool in_view, double error_m);
   int lost_steps() const { return lost_steps_; }
+  bool terminated() const { return lost_steps_ > episode_.patience_steps; }
 
  private:
   EpisodeSpec episode_;

@@ -4,9 +4,9 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "engine/io/image_file.h"
 #include "engine/io/input_error.h"
 
 namespace avt {
@@ -19,7 +19,7 @@ cv::Mat load_diffuse_texture(const aiScene& scene, const std::filesystem::path& 
     aiString name;
     if (scene.mMaterials[m]->GetTexture(aiTextureType_DIFFUSE, 0, &name) != AI_SUCCESS) continue;
     const std::filesystem::path texture_path = mesh_path.parent_path() / name.C_Str();
-    cv::Mat bgr = cv::imread(texture_path.string(), cv::IMREAD_COLOR);
+    cv::Mat bgr = read_image_bgr(texture_path);
     if (bgr.empty())
       throw InputError(mesh_path.string(), "map_Kd", "cannot read texture " + texture_path.string());
     cv::Mat rgb;

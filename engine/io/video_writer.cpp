@@ -1,33 +1,87 @@
 #include "engine/io/video_writer.h"
 
-#include <cstdlib>
-#include <opencv2/videoio.hpp>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/io/atomic_file.h"
 
+extern char** environ;
+
 namespace avt {
 
-VideoWriter::VideoWriter(const std::filesystem::path& path, cv::Size frame_size, double fps)
-    : path_(path), writer_(std::make_unique<cv::VideoWriter>()) {
-  // Fragmented MP4: every keyframe closes a fragment, so a killed run leaves a playable file.
-  setenv("OPENCV_FFMPEG_WRITER_OPTIONS", "movflags;frag_keyframe+empty_moov+default_base_moof", 0);
-  const std::filesystem::path temporary = partial_path(path_);
-  const bool opened = writer_->open(temporary.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
-                                    fps, frame_size, true);
-  if (!opened) throw std::runtime_error("cannot open an H.264 writer for " + temporary.string());
+namespace {
+
+// ffmpeg reading raw BGR frames on stdin: x264, a keyframe every second and one fragment per
+// keyframe, each flushed to disk as it closes.
+std::vector<std::string> ffmpeg_arguments(const std::filesystem::path& out, cv::Size size, double fps) {
+  const std::string rate = std::to_string(fps);
+  const std::string gop = std::to_string(std::max(1, static_cast<int>(fps + 0.5)));
+  return {"ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "bgr24", "-s",
+          std::to_string(size.width) + "x" + std::to_string(size.height), "-r", rate, "-i", "pipe:0",
+          "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", "-g", gop,
+          "-movflags", "frag_keyframe+empty_moov+default_base_moof", "-flush_packets", "1", "-f", "mp4",
+          out.string()};
 }
 
-VideoWriter::~VideoWriter() { close(); }
+}  // namespace
+
+VideoWriter::VideoWriter(const std::filesystem::path& path, cv::Size frame_size, double fps)
+    : path_(path), size_(frame_size) {
+  // A dead ffmpeg must surface as a write error here, not kill us with SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("cannot create a pipe for ffmpeg");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  const std::vector<std::string> arguments = ffmpeg_arguments(partial_path(path_), frame_size, fps);
+  std::vector<char*> argv;
+  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const int spawned = posix_spawnp(&ffmpeg_, "ffmpeg", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[0]);
+  if (spawned != 0) {
+    ::close(fds[1]);
+    throw std::runtime_error("cannot start ffmpeg for " + path_.string() + " (is Debian's ffmpeg installed?)");
+  }
+  pipe_ = fdopen(fds[1], "wb");
+}
+
+VideoWriter::~VideoWriter() {
+  try {
+    close();
+  } catch (const std::exception&) {
+    // a destructor must not throw; close() reports failures to callers that call it
+  }
+}
 
 void VideoWriter::write(const cv::Mat& bgr_frame) {
-  writer_->write(bgr_frame);
+  if (!pipe_) throw std::runtime_error("write after close: " + path_.string());
+  if (bgr_frame.size() != size_ || bgr_frame.type() != CV_8UC3)
+    throw std::invalid_argument("video frame must be CV_8UC3 of the writer's size");
+  const cv::Mat frame = bgr_frame.isContinuous() ? bgr_frame : bgr_frame.clone();
+  if (std::fwrite(frame.data, 1, frame.total() * 3, pipe_) != frame.total() * 3)
+    throw std::runtime_error("ffmpeg stopped taking frames for " + path_.string());
   ++frames_;
 }
 
 void VideoWriter::close() {
-  if (!writer_->isOpened()) return;
-  writer_->release();
+  if (!pipe_) return;
+  // End of input: ffmpeg writes the last fragment and exits.
+  std::fclose(pipe_);
+  pipe_ = nullptr;
+  int status = 0;
+  waitpid(ffmpeg_, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("ffmpeg failed to write " + partial_path(path_).string());
   std::filesystem::rename(partial_path(path_), path_);
 }
 

@@ -1,31 +1,33 @@
 #pragma once
-// H.264 MP4 through OpenCV's FFmpeg backend, written as fragmented MP4 so the file stays
-// playable even if the process dies mid-run; renamed into place when closed.
+// H.264 MP4 written by an ffmpeg child process (Debian's ffmpeg) fed raw BGR frames through
+// a pipe. The MP4 is fragmented with a keyframe every second, so what is on disk always
+// plays; if this process dies, ffmpeg sees the pipe close and finishes the file itself.
+// Written under NAME.part.mp4 and renamed into place when closed.
+//
+// Failure policy: a missing ffmpeg, or one that exits with an error, is a std::runtime_error.
+#include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <opencv2/core.hpp>
-
-namespace cv {
-class VideoWriter;
-}
+#include <sys/types.h>
 
 namespace avt {
 
 class VideoWriter {
  public:
-  // Throws std::runtime_error when no H.264 encoder is available.
   VideoWriter(const std::filesystem::path& path, cv::Size frame_size, double fps);
   ~VideoWriter();  // closes (finalises) the file
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  void write(const cv::Mat& bgr_frame);
+  void write(const cv::Mat& bgr_frame);  // CV_8UC3 of the constructor's size
   void close();
   int frames_written() const { return frames_; }
 
  private:
   std::filesystem::path path_;
-  std::unique_ptr<cv::VideoWriter> writer_;
+  cv::Size size_;
+  FILE* pipe_ = nullptr;  // ffmpeg's stdin
+  pid_t ffmpeg_ = -1;
   int frames_ = 0;
 };
 

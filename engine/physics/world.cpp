@@ -76,8 +76,73 @@ World::World(const ChaserSpec& chaser, std::vector<TargetModel> targets)
 
 World::~World() = default;
 
+namespace {
+
+// A body's transform and velocities with exactly Bullet's bits.
+ExactBodyState exact_state(const btRigidBody& body) {
+  ExactBodyState s;
+  const btMatrix3x3& R = body.getCenterOfMassTransform().getBasis();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) s.R_I_P(r, c) = R[r][c];
+  s.p_I_m = eigen(body.getCenterOfMassPosition());
+  s.v_I_mps = eigen(body.getLinearVelocity());
+  s.w_I_radps = eigen(body.getAngularVelocity());
+  return s;
+}
+
+btTransform bt_transform(const ExactBodyState& s) {
+  const Eigen::Matrix3d& R = s.R_I_P;
+  const btMatrix3x3 basis(static_cast<btScalar>(R(0, 0)), static_cast<btScalar>(R(0, 1)), static_cast<btScalar>(R(0, 2)),
+                          static_cast<btScalar>(R(1, 0)), static_cast<btScalar>(R(1, 1)), static_cast<btScalar>(R(1, 2)),
+                          static_cast<btScalar>(R(2, 0)), static_cast<btScalar>(R(2, 1)), static_cast<btScalar>(R(2, 2)));
+  return btTransform(basis, bt(s.p_I_m));
+}
+
+// The exact state Bullet would hold for a body placed with this quaternion pose: the basis
+// comes from the single-precision quaternion, as btTransform(q, p) builds it.
+ExactBodyState exact_from_pose(const Eigen::Quaterniond& q_I_P, const BodyState& s) {
+  const btTransform transform(bt(q_I_P), bt(s.p_I_m));
+  ExactBodyState e;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) e.R_I_P(r, c) = transform.getBasis()[r][c];
+  e.p_I_m = eigen(transform.getOrigin());
+  e.v_I_mps = eigen(bt(s.v_I_mps));
+  e.w_I_radps = eigen(bt(s.w_I_radps));
+  return e;
+}
+
+}  // namespace
+
 void World::reset(const BodyState& chaser, const std::vector<BodyState>& targets) {
   assert(targets.size() == targets_.size());
+  PhysicsState state;
+  state.chaser = exact_from_pose(chaser.q_I_B, chaser);
+  state.chaser.w_I_radps.setZero();  // the chaser does not rotate
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    state.targets.push_back(exact_from_pose(targets[i].q_I_B * bullet_->q_T_P[i], targets[i]));
+  rebuild(state);
+}
+
+void World::restore(const PhysicsState& state) {
+  assert(state.targets.size() == targets_.size());
+  rebuild(state);
+}
+
+PhysicsState World::state() const {
+  assert(bullet_->chaser && "reset() must run before state()");
+  PhysicsState s;
+  s.chaser = exact_state(*bullet_->chaser);
+  for (const auto& body : bullet_->targets) s.targets.push_back(exact_state(*body));
+  return s;
+}
+
+void World::set_target(std::size_t i, const BodyState& target) {
+  PhysicsState s = state();
+  s.targets.at(i) = exact_from_pose(target.q_I_B * bullet_->q_T_P[i], target);
+  rebuild(s);
+}
+
+void World::rebuild(const PhysicsState& state) {
   Bullet& b = *bullet_;
   b.remove_bodies();
   // A fresh broadphase, solver and world: no cached pairs or solver seeds leak across episodes.
@@ -91,20 +156,17 @@ void World::reset(const BodyState& chaser, const std::vector<BodyState>& targets
   // Chaser: a box that translates only (attitude control is out of scope, paper §II-A).
   btVector3 chaser_inertia;
   b.chaser_shape->calculateLocalInertia(chaser_spec_.mass_kg, chaser_inertia);
-  b.chaser_motion = std::make_unique<btDefaultMotionState>(
-      btTransform(bt(chaser.q_I_B), bt(chaser.p_I_m)));
+  b.chaser_motion = std::make_unique<btDefaultMotionState>(bt_transform(state.chaser));
   b.chaser = std::make_unique<btRigidBody>(btRigidBody::btRigidBodyConstructionInfo(
       chaser_spec_.mass_kg, b.chaser_motion.get(), b.chaser_shape.get(), chaser_inertia));
   configure_free_floating(*b.chaser);
   b.chaser->setAngularFactor(0);
-  b.chaser->setLinearVelocity(bt(chaser.v_I_mps));
+  b.chaser->setLinearVelocity(bt(state.chaser.v_I_mps));
   b.world->addRigidBody(b.chaser.get());
 
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     const TargetModel& model = targets_[i];
-    const Eigen::Quaterniond q_I_P = targets[i].q_I_B * b.q_T_P[i];
-    b.target_motions.push_back(std::make_unique<btDefaultMotionState>(
-        btTransform(bt(q_I_P), bt(targets[i].p_I_m))));
+    b.target_motions.push_back(std::make_unique<btDefaultMotionState>(bt_transform(state.targets[i])));
     btRigidBody::btRigidBodyConstructionInfo info(model.mass.mass_kg, b.target_motions.back().get(),
                                                   b.target_shapes[i].get(),
                                                   bt(model.mass.principal_kgm2));
@@ -113,8 +175,8 @@ void World::reset(const BodyState& chaser, const std::vector<BodyState>& targets
     // Without gyroscopic terms Bullet keeps w constant (paper Eq. 2); with them the body
     // precesses torque-free with its true inertia.
     body->setFlags(model.tumble ? BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY : 0);
-    body->setLinearVelocity(bt(targets[i].v_I_mps));
-    body->setAngularVelocity(bt(targets[i].w_I_radps));
+    body->setLinearVelocity(bt(state.targets[i].v_I_mps));
+    body->setAngularVelocity(bt(state.targets[i].w_I_radps));
     b.world->addRigidBody(body.get());
     b.targets.push_back(std::move(body));
   }

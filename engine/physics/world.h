@@ -30,6 +30,22 @@ struct TargetModel {
   bool tumble = false;                         // gyroscopic terms on (torque-free precession)
 };
 
+// A body's state exactly as Bullet holds it (rotation matrix of the principal frame P, not a
+// quaternion), so that restoring it continues bit-identically. Values are Bullet's btScalar
+// widened to double, which loses nothing.
+struct ExactBodyState {
+  Eigen::Matrix3d R_I_P = Eigen::Matrix3d::Identity();  // principal (Bullet body) frame P in I
+  Eigen::Vector3d p_I_m = Eigen::Vector3d::Zero();      // m, centre of mass in I
+  Eigen::Vector3d v_I_mps = Eigen::Vector3d::Zero();    // m/s, linear velocity in I
+  Eigen::Vector3d w_I_radps = Eigen::Vector3d::Zero();  // rad/s, angular velocity in I
+};
+
+// Every body of the world: the physics part of an episode's state.
+struct PhysicsState {
+  ExactBodyState chaser;
+  std::vector<ExactBodyState> targets;
+};
+
 class World {
  public:
   World(const ChaserSpec& chaser, std::vector<TargetModel> targets);
@@ -40,6 +56,13 @@ class World {
   // Rebuilds the dynamics world with these states, so every episode starts bit-identical.
   // Target states use T as the body frame (q_I_B means q_I_T).
   void reset(const BodyState& chaser, const std::vector<BodyState>& targets);
+  // Rebuilds the dynamics world from an exact state: stepping on from it gives the same bits
+  // as stepping on from where it was taken, while no contact is in progress (Bullet's contact
+  // manifolds and their warm-start impulses are not part of the state).
+  void restore(const PhysicsState& state);
+  PhysicsState state() const;
+  // Sets target i's state (body frame T), leaving every other body's bits as they are.
+  void set_target(std::size_t i, const BodyState& target);
   // Advances `duration_s` in substeps of `substep_s` (the last one may be shorter).
   // Returns true when the chaser touched any target during the interval.
   bool advance(const Actuation& actuation, double duration_s, double substep_s);
@@ -54,6 +77,7 @@ class World {
   struct Bullet;  // the Bullet objects, owned with RAII in world.cpp
   bool chaser_touches_target() const;
   void apply_actuation(const Actuation& actuation, double elapsed_s);
+  void rebuild(const PhysicsState& state);
 
   ChaserSpec chaser_spec_;
   std::vector<TargetModel> targets_;

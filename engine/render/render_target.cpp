@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "engine/render/gl_object.h"
+
 namespace avt {
 
 namespace {
@@ -17,27 +19,35 @@ GLuint generate_renderbuffer() {
 }
 }  // namespace
 
+struct RenderTarget::Gl {
+  GlFramebuffer framebuffer{generate_framebuffer()};
+  GlRenderbuffer color{generate_renderbuffer()};
+  GlRenderbuffer depth{generate_renderbuffer()};
+};
+
+RenderTarget::~RenderTarget() = default;
+RenderTarget::RenderTarget(RenderTarget&&) noexcept = default;
+RenderTarget& RenderTarget::operator=(RenderTarget&&) noexcept = default;
+
 RenderTarget::RenderTarget(int width_px, int height_px)
     : width_(width_px),
       height_(height_px),
-      framebuffer_(generate_framebuffer()),
-      color_(generate_renderbuffer()),
-      depth_(generate_renderbuffer()),
+      gl_(std::make_unique<Gl>()),
       rgba_(height_px, width_px, CV_8UC4),
       window_depth_(height_px, width_px, CV_32FC1) {
-  glBindRenderbuffer(GL_RENDERBUFFER, color_.get());
+  glBindRenderbuffer(GL_RENDERBUFFER, gl_->color.get());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_.get());
+  glBindRenderbuffer(GL_RENDERBUFFER, gl_->depth.get());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width_, height_);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->framebuffer.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->color.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, gl_->depth.get());
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("offscreen framebuffer is incomplete");
 }
 
 void RenderTarget::bind() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->framebuffer.get());
   glViewport(0, 0, width_, height_);
 }
 

@@ -1,5 +1,8 @@
 #include "engine/render/renderer.h"
 
+#include "engine/render/gl_object.h"
+#include "engine/render/gpu_mesh.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -87,16 +90,22 @@ Eigen::Matrix4f projection_from_intrinsics(const Intrinsics& k) {
   return p.cast<float>();
 }
 
-Renderer::Renderer() : program_(link_program()) {
-  const GLuint program = program_.get();
-  mvp_location_ = glGetUniformLocation(program, "mvp");
-  normal_matrix_location_ = glGetUniformLocation(program, "normal_matrix");
-  sun_location_ = glGetUniformLocation(program, "sun_C");
-  ambient_location_ = glGetUniformLocation(program, "ambient");
-  id_location_ = glGetUniformLocation(program, "object_id");
-  glUseProgram(program);
-  glUniform1i(glGetUniformLocation(program, "diffuse"), 0);
+struct Renderer::Program {
+  GlProgram program{link_program()};
+  GLint mvp_location = glGetUniformLocation(program.get(), "mvp");
+  GLint normal_matrix_location = glGetUniformLocation(program.get(), "normal_matrix");
+  GLint sun_location = glGetUniformLocation(program.get(), "sun_C");
+  GLint ambient_location = glGetUniformLocation(program.get(), "ambient");
+  GLint id_location = glGetUniformLocation(program.get(), "object_id");
+};
+
+Renderer::Renderer() : program_(std::make_unique<Program>()) {
+  glUseProgram(program_->program.get());
+  glUniform1i(glGetUniformLocation(program_->program.get(), "diffuse"), 0);
 }
+
+// Meshes and the program go before the context (reverse member order).
+Renderer::~Renderer() = default;
 
 const GpuMesh& Renderer::upload(const MeshData& mesh) {
   context_.make_current();
@@ -106,6 +115,20 @@ const GpuMesh& Renderer::upload(const MeshData& mesh) {
 
 void Renderer::draw(RenderTarget& target, const Intrinsics& k, const std::vector<DrawItem>& items,
                     const Lighting& lighting) {
+  begin_frame(target);
+  draw_items(k, items, lighting);
+}
+
+void Renderer::draw_tiles(RenderTarget& target, const Intrinsics& k, const std::vector<TiledView>& views) {
+  begin_frame(target);
+  for (const TiledView& view : views) {
+    // The projection puts image row 0 at GL row 0, so a tile's GL y is its image row.
+    glViewport(view.x_px, view.y_px, k.width_px, k.height_px);
+    draw_items(k, *view.items, view.lighting);
+  }
+}
+
+void Renderer::begin_frame(RenderTarget& target) {
   context_.make_current();
   target.bind();
   glClearColor(0, 0, 0, 0);
@@ -114,17 +137,20 @@ void Renderer::draw(RenderTarget& target, const Intrinsics& k, const std::vector
   // The y-down projection mirrors the image, so outward counter-clockwise faces arrive clockwise.
   glEnable(GL_CULL_FACE);
   glFrontFace(GL_CW);
-  glUseProgram(program_.get());
+  glUseProgram(program_->program.get());
+}
+
+void Renderer::draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting) {
   const Eigen::Vector3f sun = lighting.sun_direction_C.normalized().cast<float>();
-  glUniform3fv(sun_location_, 1, sun.data());
-  glUniform1f(ambient_location_, static_cast<float>(lighting.ambient));
+  glUniform3fv(program_->sun_location, 1, sun.data());
+  glUniform1f(program_->ambient_location, static_cast<float>(lighting.ambient));
   const Eigen::Matrix4f projection = projection_from_intrinsics(k);
   for (const DrawItem& item : items) {
     const Eigen::Matrix4f mvp = projection * item.T_C_M.matrix().cast<float>();
     const Eigen::Matrix3f normal_matrix = item.T_C_M.linear().cast<float>();
-    glUniformMatrix4fv(mvp_location_, 1, GL_FALSE, mvp.data());  // Eigen is column-major like GL
-    glUniformMatrix3fv(normal_matrix_location_, 1, GL_FALSE, normal_matrix.data());
-    glUniform1f(id_location_, item.id / 255.0f);
+    glUniformMatrix4fv(program_->mvp_location, 1, GL_FALSE, mvp.data());  // Eigen is column-major like GL
+    glUniformMatrix3fv(program_->normal_matrix_location, 1, GL_FALSE, normal_matrix.data());
+    glUniform1f(program_->id_location, item.id / 255.0f);
     item.mesh->draw();
   }
 }

@@ -5,13 +5,14 @@
 #include <memory>
 #include <vector>
 
+#include "engine/io/mesh_data.h"
 #include "engine/render/gl_context.h"
-#include "engine/render/gl_object.h"
-#include "engine/render/gpu_mesh.h"
 #include "engine/render/intrinsics.h"
 #include "engine/render/render_target.h"
 
 namespace avt {
+
+class GpuMesh;  // engine/render/gpu_mesh.h, engine-internal (GL)
 
 struct DrawItem {
   const GpuMesh* mesh = nullptr;
@@ -24,26 +25,38 @@ struct Lighting {
   double ambient = 0.12;                           // unitless share of unlit brightness
 };
 
+// One camera view of a batch: its tile of the target and what it sees, lit in its own C.
+struct TiledView {
+  int x_px = 0;                                  // px, the tile's left edge in the target
+  int y_px = 0;                                  // px, the tile's top row in the target
+  const std::vector<DrawItem>* items = nullptr;  // not owned
+  Lighting lighting;
+};
+
 // OpenGL clip matrix for intrinsics K, mapping C directly (image row 0 at GL row 0).
 Eigen::Matrix4f projection_from_intrinsics(const Intrinsics& k);
 
 class Renderer {
  public:
   Renderer();  // owns its OSMesa context
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
   // Uploads once; the returned mesh lives as long as the renderer.
   const GpuMesh& upload(const MeshData& mesh);
   void draw(RenderTarget& target, const Intrinsics& k, const std::vector<DrawItem>& items,
             const Lighting& lighting);
+  // Several cameras of the same intrinsics into tiles of one target, cleared once (the batch
+  // renderer: one target, one read-back for N environments).
+  void draw_tiles(RenderTarget& target, const Intrinsics& k, const std::vector<TiledView>& views);
   GlContext& context() { return context_; }
 
  private:
-  GlContext context_;
-  GlProgram program_;
-  GLint mvp_location_ = -1;
-  GLint normal_matrix_location_ = -1;
-  GLint sun_location_ = -1;
-  GLint ambient_location_ = -1;
-  GLint id_location_ = -1;
+  void begin_frame(RenderTarget& target);  // binds and clears the whole target
+  void draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting);
+  struct Program;  // the shader and its uniform locations, in renderer.cpp (GL)
+  GlContext context_;  // first member: current before the program and meshes exist
+  std::unique_ptr<Program> program_;
   std::vector<std::unique_ptr<GpuMesh>> meshes_;
 };
 

@@ -18,6 +18,12 @@ const NameTable<MotionPreset>& motion_names() {
   return names;
 }
 
+const NameTable<ActionSpace>& action_space_names() {
+  static const NameTable<ActionSpace> names = {{"discrete", ActionSpace::Discrete},
+                                               {"continuous", ActionSpace::Continuous}};
+  return names;
+}
+
 std::string name_list(const std::vector<std::string>& names) {
   std::string text;
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -36,5 +42,6 @@ ActuatorMode parse_actuator(const std::string& name, const std::string& file, co
 
 const char* to_string(ActuatorMode mode) { return name_of(mode, actuator_names()); }
 const char* to_string(MotionPreset preset) { return name_of(preset, motion_names()); }
+const char* to_string(ActionSpace space) { return name_of(space, action_space_names()); }
 
 }  // namespace avt

@@ -14,6 +14,7 @@ using NameTable = std::vector<std::pair<const char*, Enum>>;
 
 const NameTable<ActuatorMode>& actuator_names();  // force, velocity, position
 const NameTable<MotionPreset>& motion_names();    // none, left, ..., tumble
+const NameTable<ActionSpace>& action_space_names();  // discrete, continuous
 
 // The names alone, in table order (for a command line's choice check and for messages).
 template <typename Enum>

@@ -20,6 +20,7 @@ constexpr double kMaxSpinDegps = 360.0;
 void read_chaser(JsonReader in, ChaserSpec& c) {
   in.number("mass_kg", c.mass_kg, 1.0, 1e5);
   in.choice("actuator", c.actuator, actuator_names());
+  in.choice("action_space", c.action_space, action_space_names());
   in.number("max_force_n", c.max_force_n, 0.0, 1e4);
   in.number("max_speed_mps", c.max_speed_mps, 0.0, kMaxSpeedMps);
   in.number("position_step_m", c.position_step_m, 0.0, 10.0);
@@ -137,6 +138,7 @@ nlohmann::json scene_to_json(const SceneSpec& s) {
       {"seed", s.seed},
       {"chaser",
        {{"mass_kg", c.mass_kg}, {"actuator", to_string(c.actuator)},
+        {"action_space", to_string(c.action_space)},
         {"max_force_n", c.max_force_n}, {"max_speed_mps", c.max_speed_mps},
         {"position_step_m", c.position_step_m}, {"size_m", vec_json(c.size_m)}}},
       {"camera",

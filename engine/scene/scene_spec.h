@@ -11,6 +11,10 @@ namespace avt {
 
 enum class ActuatorMode { Force, Velocity, Position };
 
+// What an agent's action is: one of the 11 discrete actions, or a point of [-1, 1]^3 that
+// scales the actuator's bound per axis of B (SNCOAT's successor, the RAMAVT environment).
+enum class ActionSpace { Discrete, Continuous };
+
 // How a target moves from its initial state (paper Eq. 2 and Fig. 16).
 enum class MotionPreset {
   None,      // initial velocities as given (or drawn), constant
@@ -27,6 +31,7 @@ enum class MotionPreset {
 struct ChaserSpec {
   double mass_kg = 113.9;                  // kg (paper §II-A)
   ActuatorMode actuator = ActuatorMode::Force;
+  ActionSpace action_space = ActionSpace::Discrete;
   double max_force_n = 50.0;               // N, |u|inf bound in force mode
   double max_speed_mps = 5.0;              // m/s, |u'|inf bound in velocity mode
   double position_step_m = 0.5;            // m moved per action unit in position mode
@@ -100,5 +105,6 @@ struct SceneSpec {
 
 const char* to_string(ActuatorMode mode);
 const char* to_string(MotionPreset preset);
+const char* to_string(ActionSpace space);
 
 }  // namespace avt

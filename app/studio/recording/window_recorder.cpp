@@ -1,17 +1,14 @@
 #include "app/studio/recording/window_recorder.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "engine/io/atomic_file.h"
+#include "engine/io/image_file.h"
 
 namespace avt {
 
 void write_screenshot(const cv::Mat& bgr, const std::filesystem::path& path) {
-  const std::filesystem::path partial = partial_path(path);
-  if (!cv::imwrite(partial.string(), bgr)) throw std::runtime_error("cannot write " + partial.string());
-  std::filesystem::rename(partial, path);
+  write_image(bgr, path);
 }
 
 void WindowRecorder::start(const std::filesystem::path& path, cv::Size frame_size, double fps) {

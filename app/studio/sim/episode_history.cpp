@@ -1,6 +1,6 @@
 #include "app/studio/sim/episode_history.h"
 
-#include "app/cli/trajectory_log.h"
+#include "app/common/trajectory_log.h"
 
 namespace avt {
 

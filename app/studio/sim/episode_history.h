@@ -1,6 +1,6 @@
 #pragma once
 // The current episode step by step: the plot series and trajectory shown by the studio, and
-// the rows of its trajectory CSV (written with app/cli/trajectory_log.h on request).
+// the rows of its trajectory CSV (written with app/common/trajectory_log.h on request).
 #include <Eigen/Core>
 #include <filesystem>
 #include <vector>

@@ -47,7 +47,7 @@ struct Observer {
 struct CameraVideo {
   std::optional<std::filesystem::path> path;
 };
-// Writes the current episode's trajectory CSV (app/cli/trajectory_log.h).
+// Writes the current episode's trajectory CSV (app/common/trajectory_log.h).
 struct ExportTrajectory {
   std::filesystem::path path;
 };

@@ -44,6 +44,29 @@ TEST(EvalCommand, QuickRunProducesEveryFile) {
     EXPECT_EQ(entry.path().string().find(".part"), std::string::npos) << entry.path();
 }
 
+// A continuous action space: a scripted agent steps 0.1 m per step towards a still target 5 m
+// ahead (u_z = 0.2 of the 0.5 m position step). The error after step k is 0.1 k m, always in
+// view, so the return of 20 steps is sum(1 - 0.1 k) = 20 - 21 = -1 (paper Eq. 13-15).
+TEST(EvalCommand, AScriptedContinuousAgentEarnsTheAnalyticReturn) {
+  const fs::path dir = fresh_dir("continuous");
+  std::ofstream(dir / "scene.json") << R"({"chaser": {"actuator": "position", "action_space": "continuous"},
+    "targets": [{"model": "asteroid_05", "initial": {"random": false, "p_C_T_m": [0, 0, 5]}}]})";
+  std::ofstream(dir / "script.json") << R"({"actions": [{"from_step": 0, "u": [0, 0, 0.2]}]})";
+  const int code = run("eval --agent script:" + (dir / "script.json").string() + " --actuator position --scene " +
+                       (dir / "scene.json").string() + " --targets asteroid_05 --repeats 1 --max-steps 20 --out " +
+                       (dir / "out").string(), dir / "log.txt");
+  ASSERT_EQ(code, 0) << read(dir / "log.txt");
+  const nlohmann::json summary = nlohmann::json::parse(read(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["overall"]["ael"].get<double>(), 20);
+  EXPECT_NEAR(summary["overall"]["aer"].get<double>(), -1.0, 1e-3);
+  // A continuous entry out of [-1, 1] is bad input naming the file and field.
+  std::ofstream(dir / "bad.json") << R"({"actions": [{"from_step": 0, "u": [0, 0, 2]}]})";
+  EXPECT_EQ(run("eval --agent script:" + (dir / "bad.json").string() + " --quick --out " + (dir / "bad").string(),
+                dir / "bad.txt"),
+            2);
+  EXPECT_NE(read(dir / "bad.txt").find("$.actions[0].u"), std::string::npos) << read(dir / "bad.txt");
+}
+
 TEST(EvalCommand, SameOptionsGiveTheSameResults) {
   const fs::path dir = fresh_dir("repeat");
   const std::string options = "eval --agent random --repeats 2 --max-steps 30 --targets rocket_03 --seed 4 --out ";

@@ -1,0 +1,79 @@
+#pragma once
+// The boundary LibTorch lives behind. Everything that runs a network is in the shared module
+// libavt_torch.so (agents/dqn/torch/), opened on first use, so a command that never runs a
+// network never pays LibTorch's start-up (about 0.7 s and 160 MB, agents/dqn/README.md).
+// This header is the module's whole interface and pulls in no LibTorch header.
+//
+// Failure policy: a module that cannot be found or opened is a runtime error (exit code 1)
+// naming the paths tried; $AVT_TORCH_MODULE overrides where it is looked for.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/dqn/network_spec.h"
+#include "agents/dqn/replay_buffer.h"
+
+namespace avt {
+
+struct LearnerConfig {
+  double gamma = 0.99;          // unitless, reward discount (paper Table 4)
+  double learning_rate = 1e-4;  // Adam step size (SNCOAT)
+  bool huber_loss = true;       // Huber (Nature DQN's error clipping) instead of the squared error of Eq. 12
+  double max_grad_norm = 10.0;  // gradient norm clip (0: off)
+  bool double_dqn = false;      // the online network picks a', the target network values it (van Hasselt 2016)
+  int augment_shift_px = 0;     // px, random shift of every replayed state, pad and crop (DrQ, Kostrikov 2021); 0: off
+};
+
+struct UpdateStats {
+  double loss = 0;                // mean (importance-weighted) TD loss of the minibatch
+  double mean_q = 0;              // mean Q(s, a) of the replayed actions
+  std::vector<float> td_errors;   // y - Q(s, a) per transition, for prioritized replay
+};
+
+// One Q-network for acting.
+class NetworkBackend {
+ public:
+  virtual ~NetworkBackend() = default;
+  virtual long parameter_count() const = 0;
+  // n x 11 Q-values, row-major, in inference mode.
+  virtual std::vector<float> q_values(const std::uint8_t* states, int n) const = 0;
+  // The weights as bytes (torch's archive format), and back; load throws InputError naming
+  // `file` and `section` when the bytes do not fit the network.
+  virtual std::string serialize() const = 0;
+  virtual void load(const std::string& bytes, const std::string& file, const std::string& section) = 0;
+};
+
+// The online and target networks with their Adam optimizer.
+class LearnerBackend {
+ public:
+  virtual ~LearnerBackend() = default;
+  virtual std::vector<float> q_values(const std::uint8_t* states, int n) const = 0;
+  virtual UpdateStats update(const ReplayBatch& batch) = 0;
+  virtual void sync_target() = 0;  // theta- <- theta
+  // section: "online", "target" or "optimizer".
+  virtual std::string serialize(const std::string& section) const = 0;
+  virtual void load(const std::string& section, const std::string& bytes, const std::string& file) = 0;
+};
+
+class TorchModule {
+ public:
+  virtual ~TorchModule() = default;
+  // A fresh network, initialised from `seed`; without one it leaves torch's generator alone
+  // (for a network whose weights are loaded next).
+  virtual std::unique_ptr<NetworkBackend> make_network(const NetworkSpec& spec, std::optional<std::uint64_t> seed) = 0;
+  virtual std::unique_ptr<LearnerBackend> make_learner(const NetworkSpec& spec, const LearnerConfig& config,
+                                                       std::uint64_t seed) = 0;
+  // Intra-op threads: threads <= 0 means $AVT_TORCH_THREADS, else 1 (agents/dqn/torch/torch_runtime.h).
+  virtual void configure_threads(int threads) = 0;
+  virtual int threads() const = 0;
+};
+
+// Opens the module on the first call: $AVT_TORCH_MODULE, else libavt_torch.so in the
+// executable's folder or its ../lib, else where the build put it.
+TorchModule& torch_module();
+// Whether torch_module() has run in this process (for the start-up tests).
+bool torch_module_loaded();
+
+}  // namespace avt

@@ -1,0 +1,189 @@
+// The LibTorch side of agents/dqn/torch_module.h, built into libavt_torch.so. The numerics
+// are those of the paper's learner: TD target from the frozen network (Eq. 12), Huber or
+// squared loss, Adam, gradient clipping, optional Double DQN and DrQ random shift.
+#include <sstream>
+
+#include "agents/dqn/q_network.h"
+#include "agents/dqn/td_target.h"
+#include "agents/dqn/torch_module.h"
+#include "agents/dqn/torch_runtime.h"
+#include "engine/io/input_error.h"
+
+namespace avt {
+
+namespace {
+
+std::vector<float> forward_q_values(const QNetworkPtr& network, const std::uint8_t* states, int n,
+                                    const NetworkSpec& spec) {
+  torch::InferenceMode inference;
+  const torch::Tensor q = network->forward(states_to_tensor(states, n, spec)).contiguous();
+  return std::vector<float>(q.data_ptr<float>(), q.data_ptr<float>() + q.numel());
+}
+
+class NetworkTorch : public NetworkBackend {
+ public:
+  NetworkTorch(const NetworkSpec& spec, std::optional<std::uint64_t> seed) : spec_(spec) {
+    ensure_torch_runtime();
+    if (seed) torch::manual_seed(*seed);
+    network_ = make_q_network(spec);
+    network_->eval();
+  }
+  long parameter_count() const override {
+    long count = 0;
+    for (const torch::Tensor& p : network_->parameters()) count += p.numel();
+    return count;
+  }
+  std::vector<float> q_values(const std::uint8_t* states, int n) const override {
+    return forward_q_values(network_, states, n, spec_);
+  }
+  std::string serialize() const override { return serialize_network(network_); }
+  void load(const std::string& bytes, const std::string& file, const std::string& section) override {
+    load_network(network_, bytes, file, section);
+    network_->eval();
+  }
+
+ private:
+  NetworkSpec spec_;
+  QNetworkPtr network_;
+};
+
+// A (B) tensor over a batch vector; clone() so it owns its data.
+template <typename T>
+torch::Tensor vector_tensor(const std::vector<T>& values, torch::ScalarType type) {
+  return torch::from_blob(const_cast<T*>(values.data()), {static_cast<std::int64_t>(values.size())}, type).clone();
+}
+
+// DrQ's random shift: each state is padded by `pad` px (edge pixels repeated) and cropped
+// back at a random offset, so the network cannot key on exact pixel positions.
+torch::Tensor random_shift(const torch::Tensor& states, int pad) {
+  const std::int64_t n = states.size(0), side = states.size(2);
+  const torch::Tensor padded = torch::replication_pad2d(states, {pad, pad, pad, pad});
+  const torch::Tensor offsets = torch::randint(0, 2 * pad + 1, {n, 2}, torch::kInt64);
+  std::vector<torch::Tensor> crops;
+  crops.reserve(static_cast<std::size_t>(n));
+  for (std::int64_t i = 0; i < n; ++i) {
+    const std::int64_t dy = offsets[i][0].item<std::int64_t>(), dx = offsets[i][1].item<std::int64_t>();
+    crops.push_back(padded[i].narrow(1, dy, side).narrow(2, dx, side));
+  }
+  return torch::stack(crops);
+}
+
+class LearnerTorch : public LearnerBackend {
+ public:
+  LearnerTorch(const NetworkSpec& spec, const LearnerConfig& config, std::uint64_t seed)
+      : spec_(spec), config_(config) {
+    ensure_torch_runtime();
+    torch::manual_seed(seed);
+    online_ = make_q_network(spec);
+    target_ = make_q_network(spec);
+    copy_network(online_, target_);
+    target_->eval();
+    adam_ = std::make_unique<torch::optim::Adam>(online_->parameters(), torch::optim::AdamOptions(config.learning_rate));
+  }
+
+  std::vector<float> q_values(const std::uint8_t* states, int n) const override {
+    online_->eval();
+    return forward_q_values(online_, states, n, spec_);
+  }
+
+  UpdateStats update(const ReplayBatch& batch) override {
+    online_->train();
+    torch::Tensor states = states_to_tensor(batch.states.data(), batch.size, spec_);
+    torch::Tensor next_states = states_to_tensor(batch.next_states.data(), batch.size, spec_);
+    if (config_.augment_shift_px > 0) {
+      states = random_shift(states, config_.augment_shift_px);
+      next_states = random_shift(next_states, config_.augment_shift_px);
+    }
+    const torch::Tensor actions = vector_tensor(batch.actions, torch::kInt64);
+    // The bootstrap discount per sample: gamma^k of its k-step return, or gamma.
+    const torch::Tensor discounts = batch.discounts.empty()
+                                        ? torch::full({batch.size}, config_.gamma, torch::kFloat32)
+                                        : vector_tensor(batch.discounts, torch::kFloat32);
+    // TD target from the frozen network (Eq. 12), outside the graph; Double DQN lets the
+    // online network choose the next action.
+    torch::Tensor y;
+    {
+      torch::NoGradGuard no_grad;
+      const torch::Tensor next_q = target_->forward(next_states);
+      torch::Tensor next_q_online;
+      if (config_.double_dqn) next_q_online = online_->forward(next_states);
+      y = td_targets(vector_tensor(batch.rewards, torch::kFloat32), vector_tensor(batch.terminal, torch::kFloat32),
+                     next_q, discounts, next_q_online);
+    }
+    // Q(s, a) of the replayed actions and one Adam step on the (importance-weighted) TD loss.
+    const torch::Tensor q = online_->forward(states).gather(1, actions.unsqueeze(1)).squeeze(1);
+    const torch::Tensor per_sample = config_.huber_loss ? torch::smooth_l1_loss(q, y, torch::Reduction::None)
+                                                        : torch::mse_loss(q, y, torch::Reduction::None);
+    const torch::Tensor loss = batch.weights.empty()
+                                   ? per_sample.mean()
+                                   : (per_sample * vector_tensor(batch.weights, torch::kFloat32)).mean();
+    adam_->zero_grad();
+    loss.backward();
+    if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(online_->parameters(), config_.max_grad_norm);
+    adam_->step();
+    const torch::Tensor td_error = (y - q.detach()).contiguous();
+    UpdateStats stats{loss.item<double>(), q.mean().item<double>(), {}};
+    stats.td_errors.assign(td_error.data_ptr<float>(), td_error.data_ptr<float>() + td_error.numel());
+    return stats;
+  }
+
+  void sync_target() override { copy_network(online_, target_); }
+
+  std::string serialize(const std::string& section) const override {
+    if (section == "online") return serialize_network(online_);
+    if (section == "target") return serialize_network(target_);
+    torch::serialize::OutputArchive archive;
+    adam_->save(archive);
+    std::ostringstream optimizer;
+    archive.save_to(optimizer);
+    return optimizer.str();
+  }
+
+  void load(const std::string& section, const std::string& bytes, const std::string& file) override {
+    if (section == "online") return load_network(online_, bytes, file, section);
+    if (section == "target") {
+      load_network(target_, bytes, file, section);
+      target_->eval();
+      return;
+    }
+    try {
+      torch::serialize::InputArchive archive;
+      std::istringstream in(bytes);
+      archive.load_from(in);
+      adam_->load(archive);
+    } catch (const c10::Error& e) {
+      const std::string message = e.what();
+      throw InputError(file, "optimizer", "cannot read the optimizer state: " + message.substr(0, message.find('\n')));
+    }
+  }
+
+ private:
+  NetworkSpec spec_;
+  LearnerConfig config_;
+  QNetworkPtr online_;
+  QNetworkPtr target_;
+  std::unique_ptr<torch::optim::Adam> adam_;
+};
+
+class TorchModuleImpl : public TorchModule {
+ public:
+  std::unique_ptr<NetworkBackend> make_network(const NetworkSpec& spec, std::optional<std::uint64_t> seed) override {
+    return std::make_unique<NetworkTorch>(spec, seed);
+  }
+  std::unique_ptr<LearnerBackend> make_learner(const NetworkSpec& spec, const LearnerConfig& config,
+                                               std::uint64_t seed) override {
+    return std::make_unique<LearnerTorch>(spec, config, seed);
+  }
+  void configure_threads(int threads) override { configure_torch_runtime(threads); }
+  int threads() const override { return torch_threads(); }
+};
+
+}  // namespace
+
+}  // namespace avt
+
+// The module's one entry point, looked up by name (agents/dqn/torch_module.cpp).
+extern "C" __attribute__((visibility("default"))) avt::TorchModule* avt_torch_module() {
+  static avt::TorchModuleImpl module;
+  return &module;
+}

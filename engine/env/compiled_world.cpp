@@ -1,0 +1,90 @@
+#include "engine/env/compiled_world.h"
+
+#include "engine/env/gpu_world.h"
+#include "engine/io/input_error.h"
+#include "engine/io/mesh_loader.h"
+#include "engine/io/target_library.h"
+#include "engine/physics/mass_properties.h"
+
+namespace avt {
+
+namespace {
+
+// The third-person camera of videos and the studio: wide enough to frame chaser and target.
+CameraSpec observer_camera() {
+  CameraSpec c;
+  c.width_px = 384;
+  c.height_px = 384;
+  c.fov_x_deg = c.fov_y_deg = 55;
+  c.near_m = 0.1;
+  c.far_m = 200;
+  return c;
+}
+
+// Finds the mesh a target asks for: a library model or a path relative to the scene file.
+MeshData find_target_mesh(const SceneSpec& scene, std::size_t i, const std::string& field) {
+  const TargetSpec& t = scene.targets[i];
+  if (!t.model.empty()) {
+    const TargetLibrary& library = TargetLibrary::shipped();
+    const LibraryEntry* entry = library.find(t.model);
+    if (!entry)
+      throw InputError(scene.source_file.string(), field + ".model",
+                       "unknown model \"" + t.model + "\" (library: " + library.names() + ")");
+    return load_mesh(entry->file, t.scale, field + ".model");
+  }
+  std::filesystem::path path = t.mesh_path;
+  if (path.is_relative()) path = scene.source_file.parent_path() / path;
+  return load_mesh(path, t.scale, field + ".mesh_path");
+}
+
+// Any failure to find or read the mesh is reported against the scene field that asked for it.
+MeshData load_target_mesh(const SceneSpec& scene, std::size_t i) {
+  const std::string field = "$.targets[" + std::to_string(i) + "]";
+  try {
+    return find_target_mesh(scene, i, field);
+  } catch (const InputError& e) {
+    if (e.file() == scene.source_file.string()) throw;
+    throw InputError(scene.source_file.string(), field + (scene.targets[i].model.empty() ? ".mesh_path" : ".model"),
+                     e.what());
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const CompiledWorld> CompiledWorld::compile(const SceneSpec& scene) {
+  return std::shared_ptr<const CompiledWorld>(new CompiledWorld(scene, true));
+}
+
+void CompiledWorld::validate(const SceneSpec& scene) { CompiledWorld(scene, false); }
+
+CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
+    : scene_(scene),
+      intrinsics_(Intrinsics::from_camera(scene.camera)),
+      observer_intrinsics_(Intrinsics::from_camera(observer_camera())) {
+  if (scene_.targets.empty()) throw InputError(scene.source_file.string(), "$.targets", "needs at least one target");
+  if (upload) gpu_ = std::make_unique<GpuWorld>();
+  for (std::size_t i = 0; i < scene_.targets.size(); ++i) {
+    const TargetSpec& t = scene_.targets[i];
+    const MeshData mesh = load_target_mesh(scene_, i);
+    TargetModel model;
+    model.mass = compute_mass_properties(mesh, t.mass_kg);
+    model.tumble = t.tumble || t.motion == MotionPreset::Tumble;
+    for (const Eigen::Vector3f& p_M : mesh.positions)
+      model.hull_points_T.push_back(p_M - model.mass.com_M.cast<float>());
+    Eigen::Isometry3d T_T_M = Eigen::Isometry3d::Identity();
+    T_T_M.translation() = -model.mass.com_M;
+    if (gpu_) {
+      gpu_->T_T_M.push_back(T_T_M);
+      gpu_->target_meshes.push_back(&gpu_->renderer.upload(mesh));
+    }
+    target_models_.push_back(std::move(model));
+  }
+  const std::filesystem::path chaser_file = asset_dir() / "chaser" / "chaser.obj";
+  if (gpu_ && std::filesystem::exists(chaser_file))
+    gpu_->chaser_mesh = &gpu_->renderer.upload(load_mesh(chaser_file, 1.0));
+  p_B_C_ = Eigen::Vector3d(0, 0, scene_.chaser.size_m.z() / 2);
+}
+
+CompiledWorld::~CompiledWorld() = default;
+
+}  // namespace avt

@@ -1,0 +1,57 @@
+#pragma once
+// N environments on one CompiledWorld (meshes uploaded once), stepped together with
+// Gymnasium 1.x's next-step autoreset: after a step in which environment i terminated or was
+// truncated, the next step() resets i instead of stepping it (its command is ignored) and
+// reports the first observation of the new episode with reward 0, neither terminated nor
+// truncated. Episode seeds follow from the reset seed alone, so a run is the same whatever
+// the caller's thread count.
+//
+// The batch renderer (batch_render = true) draws the N cameras of one step into tiles of one
+// framebuffer in the compiled world's GL context and reads it back once; each environment
+// then finishes its step from its tile. Physics, rewards and masks are the same as with one
+// render per environment, but a tile's window offset changes llvmpipe's interpolation
+// rounding: colours may differ by one level. It is off by default: on these 2 cores it
+// measured no faster (README, "Vector environments"), and per-environment rendering gives
+// exactly what N single environments give.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "engine/env/environment.h"
+
+namespace avt {
+
+class VectorEnv {
+ public:
+  // Throws InputError on a bad scene and std::invalid_argument when num_envs < 1.
+  VectorEnv(const SceneSpec& scene, int num_envs, bool batch_render = false);
+  ~VectorEnv();
+
+  int size() const { return static_cast<int>(envs_.size()); }
+  // Environment i starts from episode_seed(seed, i, 0).
+  void reset(std::uint64_t seed);
+  // One command per environment.
+  void step(const std::vector<ChaserCommand>& commands);
+
+  const StepResult& result(int i) const { return envs_.at(static_cast<std::size_t>(i))->last(); }
+  Environment& env(int i) { return *envs_.at(static_cast<std::size_t>(i)); }
+  const std::shared_ptr<const CompiledWorld>& compiled_world() const { return world_; }
+
+  // The seed of episode k of environment i after reset(seed): splitmix64 of the three, so
+  // streams of neighbouring seeds do not overlap.
+  static std::uint64_t episode_seed(std::uint64_t seed, int env, std::uint64_t episode);
+
+ private:
+  struct Batch;  // the tiled framebuffer and its read-back images
+  // Renders every environment's camera in one pass and finishes its step or reset.
+  void render_batch(const std::vector<bool>& was_reset);
+
+  std::shared_ptr<const CompiledWorld> world_;
+  std::unique_ptr<Batch> batch_;         // null when rendering per environment
+  std::vector<std::unique_ptr<Environment>> envs_;
+  std::vector<std::uint64_t> episodes_;  // episodes started per environment
+  std::vector<bool> ended_;              // ended in the last step: reset at the next one
+  std::uint64_t seed_ = 0;
+};
+
+}  // namespace avt

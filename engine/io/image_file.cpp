@@ -1,0 +1,43 @@
+#include "engine/io/image_file.h"
+
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "engine/io/atomic_file.h"
+
+namespace avt {
+
+cv::Mat read_image_bgr(const std::filesystem::path& path) {
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* rgb = stbi_load(path.c_str(), &width, &height, &channels, 3);
+  if (!rgb) return {};
+  cv::Mat bgr;
+  cv::cvtColor(cv::Mat(height, width, CV_8UC3, rgb), bgr, cv::COLOR_RGB2BGR);
+  stbi_image_free(rgb);
+  return bgr;
+}
+
+void write_image(const cv::Mat& image, const std::filesystem::path& path) {
+  if (image.empty() || image.depth() != CV_8U || (image.channels() != 3 && image.channels() != 1))
+    throw std::runtime_error("cannot write " + path.string() + ": not an 8-bit BGR or grey image");
+  cv::Mat pixels;
+  if (image.channels() == 3) cv::cvtColor(image, pixels, cv::COLOR_BGR2RGB);
+  else pixels = image.isContinuous() ? image : image.clone();
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::filesystem::path partial = partial_path(path);
+  const int w = pixels.cols, h = pixels.rows, c = pixels.channels();
+  int ok = 0;
+  if (extension == ".png") ok = stbi_write_png(partial.c_str(), w, h, c, pixels.data, static_cast<int>(pixels.step));
+  else if (extension == ".jpg" || extension == ".jpeg") ok = stbi_write_jpg(partial.c_str(), w, h, c, pixels.data, 95);
+  else if (extension == ".bmp") ok = stbi_write_bmp(partial.c_str(), w, h, c, pixels.data);
+  else throw std::runtime_error("cannot write " + path.string() + ": use .png, .jpg or .bmp");
+  if (!ok) throw std::runtime_error("cannot write " + partial.string());
+  std::filesystem::rename(partial, path);
+}
+
+}  // namespace avt

@@ -1,0 +1,234 @@
+"""AVT Studio from Python: active visual tracking of a non-cooperative space object with the
+Gymnasium 1.x API.
+
+    import avt
+    env = avt.make("scenes/examples/default.json", chaser={"actuator": "position"})
+    obs, info = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+
+`obs` is {"rgb": uint8 H x W x 3, "depth": float32 H x W in metres}; `info` holds the ground
+truth (p_C_T, in_view, error_m, bbox, collision), never part of the observation. Keyword
+arguments of make() are scene sections merged into the file (a JSON merge patch), validated
+as the CLI validates them: bad input raises ValueError naming the file and field.
+"""
+import json
+import os
+
+import numpy as np
+
+from . import _avt
+from . import spaces
+
+__all__ = ["make", "Env", "VectorEnv", "register", "spaces", "load_agent", "evaluate"]
+
+ACTION_COUNT = 11
+
+try:  # pragma: no cover - depends on the machine
+    import gymnasium as _gym
+    _EnvBase = _gym.Env
+except ImportError:  # pragma: no cover
+    _gym = None
+    _EnvBase = object
+
+
+def _overrides_json(overrides):
+    try:
+        return json.dumps(overrides)
+    except TypeError as error:
+        raise TypeError(f"avt.make overrides must be JSON-like scene sections: {error}") from None
+
+
+def _seed_stream(seed):
+    """Seeds of successive episodes after reset(seed): Gymnasium's reset(seed=None) goes on
+    from the last seed rather than repeating it."""
+    rng = np.random.default_rng(seed)
+    while True:
+        yield int(rng.integers(0, 2**63 - 1))
+
+
+def _check_seed(seed):
+    if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
+        raise ValueError(f"seed must be a non-negative int or None (got {seed!r})")
+
+
+def _spaces_for(spec):
+    h, w, far = spec["height"], spec["width"], spec["far_m"]
+    observation = spaces.Dict({
+        "rgb": spaces.Box(0, 255, (h, w, 3), np.uint8),
+        "depth": spaces.Box(0.0, far, (h, w), np.float32),
+    })
+    if spec["action_space"] == "continuous":
+        action = spaces.Box(-1.0, 1.0, (3,), np.float32)
+    else:
+        action = spaces.Discrete(ACTION_COUNT)
+    return observation, action
+
+
+class _SeededCore:
+    """What Env and VectorEnv share: the C++ core, Gymnasium's seeding of reset, and close."""
+
+    def _reset_core(self, seed):
+        self._check_open()
+        _check_seed(seed)
+        if seed is not None or self._seeds is None:
+            self._seeds = _seed_stream(seed)
+        return self._core.reset(next(self._seeds) if seed is None else int(seed))
+
+    def close(self):
+        self._closed = True
+        self._core = None
+
+    def _check_open(self):
+        if getattr(self, "_closed", False):
+            raise RuntimeError("the environment is closed")
+
+
+class Env(_SeededCore, _EnvBase):
+    """One environment (avt.make). Actions: an int in 0..10, or, with the scene's
+    chaser.action_space "continuous", three numbers in [-1, 1] scaling the actuator's bound."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(self, scene_path, render_mode="rgb_array", **overrides):
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode must be 'rgb_array' or None (got {render_mode!r})")
+        self._core = _avt.Env(os.fspath(scene_path), _overrides_json(overrides))
+        self.render_mode = render_mode
+        self.scene_path = os.fspath(scene_path)
+        self.spec_info = self._core.spec()
+        self.observation_space, self.action_space = _spaces_for(self.spec_info)
+        self.metadata = dict(Env.metadata, render_fps=round(1.0 / self.spec_info["control_period_s"]))
+        self._seeds = None
+        self._closed = False
+
+    def reset(self, *, seed=None, options=None):
+        if _gym is not None and seed is not None:
+            _EnvBase.reset(self, seed=seed)  # gymnasium's own np_random
+        return self._reset_core(seed)
+
+    def step(self, action):
+        self._check_open()
+        return self._core.step(action)
+
+    def render(self):
+        self._check_open()
+        return self._core.render() if self.render_mode == "rgb_array" else None
+
+
+class VectorEnv(_SeededCore):
+    """num_envs environments sharing one compiled world (meshes and GPU buffers once), stepped
+    in C++ without the GIL. Batched numpy arrays carry a leading N axis. Autoreset follows
+    Gymnasium 1.x's next-step mode: after env i ends, the next step() resets it, ignores its
+    action and returns its first observation with reward 0, terminated and truncated False.
+    Episode seeds derive from the reset seed alone (avt._avt.episode_seed), so a run is the
+    same whatever the thread count."""
+
+    metadata = {"autoreset_mode": "next_step", "render_modes": []}
+
+    def __init__(self, scene_path, num_envs, **overrides):
+        if not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
+            raise ValueError(f"num_envs must be a positive int (got {num_envs!r})")
+        self._core = _avt.VectorEnv(os.fspath(scene_path), int(num_envs), _overrides_json(overrides))
+        self.num_envs = int(num_envs)
+        self.spec_info = self._core.spec()
+        self.single_observation_space, self.single_action_space = _spaces_for(self.spec_info)
+        h, w, far = self.spec_info["height"], self.spec_info["width"], self.spec_info["far_m"]
+        n = self.num_envs
+        self.observation_space = spaces.Dict({
+            "rgb": spaces.Box(0, 255, (n, h, w, 3), np.uint8),
+            "depth": spaces.Box(0.0, far, (n, h, w), np.float32),
+        })
+        if self.spec_info["action_space"] == "continuous":
+            self.action_space = spaces.Box(-1.0, 1.0, (n, 3), np.float32)
+        else:
+            self.action_space = spaces.MultiDiscrete(np.full(n, ACTION_COUNT))
+        self._seeds = None
+        self._closed = False
+
+    def reset(self, *, seed=None, options=None):
+        return self._reset_core(seed)
+
+    def step(self, actions):
+        self._check_open()
+        if self.spec_info["action_space"] == "discrete":
+            actions = [int(a) if isinstance(a, (int, np.integer)) else a for a in np.asarray(actions).tolist()]
+        else:
+            actions = np.asarray(actions, dtype=np.float64)
+        return self._core.step(actions)
+
+
+def make(scene_path, **overrides):
+    """An Env for a scene file; keyword arguments are scene sections merged into it, e.g.
+    make(path, chaser={"actuator": "position", "action_space": "continuous"})."""
+    return Env(scene_path, **overrides)
+
+
+_BASE_SCENE = os.path.join(_avt.source_dir, "scenes", "experiments", "base.json")
+
+
+class Agent:
+    """One of AVT Studio's agents (avt.load_agent): reset(obs) at an episode's start, then
+    act(obs) -> action for each observation of an avt.Env built on the same scene."""
+
+    def __init__(self, spec, scene_path):
+        self._core = _avt.Agent(spec, os.fspath(scene_path))
+        self.spec = spec
+        self.name = self._core.name
+        self._episodes = 0
+
+    def reset(self, obs=None, seed=None):
+        self._core.reset(self._episodes if seed is None else int(seed))
+        self._episodes += 1
+
+    def act(self, obs):
+        return self._core.act(obs)
+
+    def q_values(self):
+        """The DQN's 11 action values of the last act (empty for other agents)."""
+        return list(self._core.q_values())
+
+
+def load_agent(spec, scene_path):
+    """An agent by its CLI spec ("random", "pbvs:kcf", "pbvs:csrt", "dqn:PATH", ...) for the
+    scene it will fly in. act() gives a discrete action (0..10), or for agents whose commands
+    are not one of them (PBVS's PID) the continuous action u / bound in [-1, 1]^3, which a scene
+    with chaser={"action_space": "continuous"} takes. Oracles read the ground truth and run
+    only through evaluate()."""
+    return Agent(spec, scene_path)
+
+
+def evaluate(agent, split="eval", repeats=20, seed=0, actuator="position", perturb="none", targets="",
+             scene=None, max_steps=0, out=None):
+    """The `avt eval` protocol (fixed seeds, one-shot, per target x repeat) on an agent: a CLI
+    spec string, an avt.Agent, or a Python callable obs -> action. Returns the summary.json of
+    `avt eval` as a dict (AEL and AER overall and per target); the files go to `out` (default:
+    a temporary folder, removed afterwards)."""
+    import tempfile
+    if isinstance(agent, Agent):
+        agent, label = agent.spec, agent.spec
+    elif isinstance(agent, str):
+        label = agent
+    elif callable(agent):
+        label = "python:" + getattr(agent, "__name__", type(agent).__name__)
+    else:
+        raise TypeError("agent must be a spec string, an avt.Agent or a callable obs -> action")
+    if not isinstance(repeats, int) or repeats < 1:
+        raise ValueError(f"repeats must be a positive int (got {repeats!r})")
+    _check_seed(seed)
+    scene = os.fspath(scene) if scene is not None else _BASE_SCENE
+    with tempfile.TemporaryDirectory(prefix="avt_evaluate_") as temporary:
+        return _avt.evaluate(agent, split, targets, repeats, int(seed), actuator, perturb, scene, int(max_steps),
+                             os.fspath(out) if out is not None else temporary, label)
+
+
+_DEFAULT_SCENE = os.environ.get("AVT_DEFAULT_SCENE", "")
+
+
+def register():
+    """Registers AVT-v0 (discrete) and AVT-Continuous-v0 with gymnasium, when it is present.
+    Both take scene_path= (default: $AVT_DEFAULT_SCENE) and scene-section overrides."""
+    if _gym is None:
+        raise ImportError("avt.register() needs gymnasium; avt.make() works without it")
+    _gym.register(id="AVT-v0", entry_point="avt:Env", kwargs={"scene_path": _DEFAULT_SCENE})
+    _gym.register(id="AVT-Continuous-v0", entry_point="avt:Env",
+                  kwargs={"scene_path": _DEFAULT_SCENE, "chaser": {"action_space": "continuous"}})

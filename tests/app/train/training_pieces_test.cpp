@@ -1,0 +1,87 @@
+// The pieces `avt train` is built from, on known inputs: the reward variants of paper Table 6,
+// the target splits, and the CSV that a resumed training continues.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "app/train/resumable_csv.h"
+#include "app/train/reward_variant.h"
+#include "app/train/training_scene.h"
+#include "engine/env/reward.h"
+#include "engine/io/input_error.h"
+
+namespace avt {
+namespace {
+
+// Reward of one step in view and out of view, at e = 2 m, under a variant.
+std::pair<double, double> rewards(const std::string& variant) {
+  EpisodeSpec e;
+  apply_reward_variant(variant, e);
+  return {step_reward(e, true, 2.0), step_reward(e, false, 2.0)};
+}
+
+TEST(RewardVariant, TheThreeRewardsOfTable6) {
+  EXPECT_EQ(rewards("original"), std::make_pair(1.0 - 2.0, -5.0 - 2.0));  // Eq. 13-15
+  EXPECT_EQ(rewards("no-visible"), std::make_pair(-2.0, -2.0));          // Eq. 18
+  EXPECT_EQ(rewards("pm1"), std::make_pair(1.0 - 2.0, -1.0 - 2.0));       // Eq. 20
+}
+
+TEST(RewardVariant, AnUnknownNameIsAnInputErrorNamingTheFlag) {
+  EpisodeSpec e;
+  try {
+    apply_reward_variant("shaped", e);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.field(), "--reward");
+    EXPECT_NE(std::string(error.what()).find("shaped"), std::string::npos);
+  }
+}
+
+TEST(TrainingScene, TrainAndEvalSplitsAreTheTwelveAndSixAndDisjoint) {
+  const std::vector<std::string> train = target_models("train"), held_out = target_models("eval");
+  EXPECT_EQ(train.size(), 12u);
+  EXPECT_EQ(held_out.size(), 6u);
+  std::set<std::string> all(train.begin(), train.end());
+  all.insert(held_out.begin(), held_out.end());
+  EXPECT_EQ(all.size(), 18u);
+  EXPECT_EQ(target_models("single:capsule_03"), std::vector<std::string>{"capsule_03"});
+  EXPECT_THROW(target_models("single:no_such_model"), InputError);
+}
+
+TEST(TrainingScene, SceneWithModelKeepsTheBaseAndSwapsTheTarget) {
+  SceneSpec base;
+  base.chaser.actuator = ActuatorMode::Velocity;
+  TargetSpec t;
+  t.model = "asteroid_05";
+  t.mass_kg = 800;
+  base.targets = {t, t};
+  const SceneSpec s = scene_with_model(base, "capsule_03");
+  ASSERT_EQ(s.targets.size(), 1u);
+  EXPECT_EQ(s.targets[0].model, "capsule_03");
+  EXPECT_EQ(s.chaser.actuator, ActuatorMode::Velocity);
+}
+
+TEST(ResumableCsv, KeepsTheEpisodesBelowTheResumePointAndDropsATornLine) {
+  const auto dir = std::filesystem::temp_directory_path() / ("avt_resume_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    // What a killed run leaves: a .part.csv with a last line cut mid-write.
+    std::ofstream part(dir / "log.part.csv");
+    part << "episode,return\n0,1.5\n1,2.5\n2,3.5\nx";
+  }
+  ResumableCsv csv(dir / "log.csv", {"episode", "return"}, 2);
+  ASSERT_EQ(csv.rows().size(), 2u);
+  EXPECT_EQ(csv.rows()[1], (std::vector<std::string>{"1", "2.5"}));
+  csv.write_row({"2", "9"});
+  csv.close();
+  std::ifstream in(dir / "log.csv");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), "episode,return\n0,1.5\n1,2.5\n2,9\n");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace avt

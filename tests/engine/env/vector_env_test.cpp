@@ -1,0 +1,129 @@
+#include "engine/env/vector_env.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <opencv2/core.hpp>
+
+#include "engine/env/action_set.h"
+#include "tests/engine/test_scenes.h"
+
+namespace avt {
+namespace {
+
+// Short episodes, so autoreset happens within a few steps.
+SceneSpec short_scene() {
+  SceneSpec scene = testing::random_box_scene();
+  scene.episode.max_steps = 4;
+  return scene;
+}
+
+TEST(VectorEnv, EachEnvironmentMatchesASingleOneWithItsEpisodeSeed) {
+  const SceneSpec scene = short_scene();
+  VectorEnv vec(scene, 3);
+  vec.reset(42);
+  Environment single(scene);
+  const std::vector<ChaserCommand> idle(3, command_from_action(5, scene.chaser));
+  for (int i = 0; i < 3; ++i) {
+    const StepResult& expected = single.reset(VectorEnv::episode_seed(42, i, 0));
+    EXPECT_EQ(vec.result(i).info.p_C_T, expected.info.p_C_T) << "env " << i;
+  }
+  // The three start in different places.
+  EXPECT_NE(vec.result(0).info.p_C_T, vec.result(1).info.p_C_T);
+}
+
+TEST(VectorEnv, NextStepAutoresetReportsTheNewEpisodeWithZeroReward) {
+  const SceneSpec scene = short_scene();
+  VectorEnv vec(scene, 2);
+  vec.reset(7);
+  const std::vector<ChaserCommand> idle(2, command_from_action(0, scene.chaser));
+  for (int step = 1; step <= 4; ++step) vec.step(idle);
+  ASSERT_TRUE(vec.result(0).truncated);  // max_steps = 4
+  ASSERT_TRUE(vec.result(1).truncated);
+  vec.step(idle);  // the autoreset step: the command is ignored
+  Environment single(scene);
+  const StepResult& fresh = single.reset(VectorEnv::episode_seed(7, 1, 1));
+  EXPECT_EQ(vec.result(1).observation.step, 0);
+  EXPECT_EQ(vec.result(1).reward, 0);
+  EXPECT_FALSE(vec.result(1).truncated || vec.result(1).terminated);
+  EXPECT_EQ(vec.result(1).info.p_C_T, fresh.info.p_C_T);
+  vec.step(idle);
+  EXPECT_EQ(vec.result(0).observation.step, 1);  // stepping again
+}
+
+TEST(VectorEnv, SameSeedGivesTheSameBatch) {
+  const SceneSpec scene = short_scene();
+  VectorEnv a(scene, 2), b(scene, 2);
+  a.reset(3);
+  b.reset(3);
+  const std::vector<ChaserCommand> push(2, command_from_action(1, scene.chaser));
+  for (int step = 0; step < 9; ++step) {
+    a.step(push);
+    b.step(push);
+    for (int i = 0; i < 2; ++i) ASSERT_EQ(a.result(i).info.p_C_T, b.result(i).info.p_C_T) << step;
+  }
+  EXPECT_THROW(a.step({}), std::invalid_argument);
+  EXPECT_THROW(VectorEnv(scene, 0), std::invalid_argument);
+}
+
+// The batch renderer (one tiled framebuffer, one read-back) against one render per
+// environment, over an autoreset so both the step and the reset paths are covered. Physics,
+// rewards and masks agree exactly; a tile's window offset changes llvmpipe's interpolation
+// rounding, so colours may differ by one level and depth by float rounding.
+TEST(VectorEnv, BatchRenderingMatchesOneRenderPerEnvironment) {
+  SceneSpec scene = short_scene();
+  scene.targets[0].initial.w_T_degps = {20, 30, 10};
+  VectorEnv batched(scene, 5, true), separate(scene, 5, false);
+  batched.reset(21);
+  separate.reset(21);
+  const std::vector<ChaserCommand> push(5, command_from_action(3, scene.chaser));
+  double rgb_difference = 0, depth_difference_m = 0, mask_difference = 0;
+  for (int step = 0; step <= 6; ++step) {
+    for (int i = 0; i < 5; ++i) {
+      const StepResult& a = batched.result(i);
+      const StepResult& b = separate.result(i);
+      ASSERT_EQ(a.info.p_C_T, b.info.p_C_T);
+      ASSERT_EQ(a.reward, b.reward);
+      ASSERT_TRUE(a.observation.rgb.isContinuous());
+      rgb_difference = std::max(rgb_difference, cv::norm(a.observation.rgb, b.observation.rgb, cv::NORM_INF));
+      depth_difference_m =
+          std::max(depth_difference_m, cv::norm(a.observation.depth_m, b.observation.depth_m, cv::NORM_INF));
+      mask_difference = std::max(mask_difference, cv::norm(a.info.mask, b.info.mask, cv::NORM_INF));
+    }
+    batched.step(push);
+    separate.step(push);
+  }
+  std::printf("largest difference: rgb %.0f levels, depth %.3g m, mask %.0f\n", rgb_difference, depth_difference_m,
+              mask_difference);
+  EXPECT_LE(rgb_difference, 1);
+  EXPECT_LE(depth_difference_m, 1e-3);
+  EXPECT_EQ(mask_difference, 0);
+  // The frames are not empty: the target is drawn.
+  EXPECT_GT(cv::countNonZero(batched.result(0).info.mask), 100);
+}
+
+// Without the batch renderer each environment is exactly a single Environment, images too.
+TEST(VectorEnv, PerEnvironmentRenderingIsExactlyASingleEnvironment) {
+  const SceneSpec scene = short_scene();
+  VectorEnv vec(scene, 4, false);
+  vec.reset(5);
+  std::vector<std::unique_ptr<Environment>> singles;
+  for (int i = 0; i < 4; ++i) {
+    singles.push_back(std::make_unique<Environment>(scene));
+    singles.back()->reset(VectorEnv::episode_seed(5, i, 0));
+  }
+  const std::vector<ChaserCommand> push(4, command_from_action(7, scene.chaser));
+  for (int step = 0; step < 3; ++step) {
+    for (int i = 0; i < 4; ++i) {
+      ASSERT_EQ(cv::norm(vec.result(i).observation.rgb, singles[i]->last().observation.rgb, cv::NORM_INF), 0);
+      ASSERT_EQ(cv::norm(vec.result(i).observation.depth_m, singles[i]->last().observation.depth_m, cv::NORM_INF), 0);
+      ASSERT_EQ(vec.result(i).reward, singles[i]->last().reward);
+    }
+    vec.step(push);
+    for (auto& single : singles) single->step(push[0]);
+  }
+}
+
+}  // namespace
+}  // namespace avt
