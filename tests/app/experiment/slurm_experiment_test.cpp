@@ -14,6 +14,8 @@
 namespace {
 
 namespace fs = std::filesystem;
+// The same helpers as tests/app/eval/shard_merge_test.cpp: both compare a merge with an
+// unsharded run through tests/app/eval/merged_output.h.
 using avt::testing::read_json;
 using avt::testing::read_text;
 using avt::testing::untimed;
