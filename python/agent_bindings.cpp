@@ -105,13 +105,19 @@ class CallbackAgent : public Agent {
   ChaserSpec chaser_;
 };
 
+// The protocol installs its own SIGINT handler (Ctrl-C keeps finished rows); this puts
+// Python's back when the evaluation ends, however it ends.
+struct KeepSigintHandler {
+  struct sigaction previous {};
+  KeepSigintHandler() { sigaction(SIGINT, nullptr, &previous); }
+  ~KeepSigintHandler() { sigaction(SIGINT, &previous, nullptr); }
+};
+
 // avt.evaluate: the `avt eval` protocol, summary as a dict (the summary.json of `out`).
 py::dict evaluate(const py::object& agent, const EvalOptions& options) {
   EvalResult result;
-  // The protocol installs its own SIGINT handler (Ctrl-C keeps finished rows); Python's comes back after.
-  const auto previous = std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGINT, previous);
-  try {
+  {
+    const KeepSigintHandler keep;
     if (py::isinstance<py::str>(agent)) {
       EvalOptions o = options;
       o.agent = agent.cast<std::string>();
@@ -122,11 +128,7 @@ py::dict evaluate(const py::object& agent, const EvalOptions& options) {
       py::gil_scoped_release release;
       result = run_evaluation(options, callback);
     }
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
   }
-  std::signal(SIGINT, previous);
   return py::module_::import("json").attr("loads")(eval_summary_json(result).dump());
 }
 

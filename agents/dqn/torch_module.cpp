@@ -1,20 +1,15 @@
 #include "agents/dqn/torch_module.h"
 
-#include <atomic>
-
 #include "engine/io/lazy_module.h"
 
 namespace avt {
 
 namespace {
 
-std::atomic<bool> loaded{false};
-
 TorchModule* open_torch_module() {
   using Entry = TorchModule* (*)();
   const auto entry = reinterpret_cast<Entry>(
       lazy_module_symbol("libavt_torch.so", "AVT_TORCH_MODULE", AVT_TORCH_MODULE_BUILD_PATH, "avt_torch_module"));
-  loaded = true;
   return entry();
 }
 
@@ -24,7 +19,5 @@ TorchModule& torch_module() {
   static TorchModule* const module = open_torch_module();
   return *module;
 }
-
-bool torch_module_loaded() { return loaded; }
 
 }  // namespace avt

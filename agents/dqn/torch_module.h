@@ -73,7 +73,5 @@ class TorchModule {
 // Opens the module on the first call: $AVT_TORCH_MODULE, else libavt_torch.so in the
 // executable's folder or its ../lib, else where the build put it.
 TorchModule& torch_module();
-// Whether torch_module() has run in this process (for the start-up tests).
-bool torch_module_loaded();
 
 }  // namespace avt

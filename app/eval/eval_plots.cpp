@@ -73,10 +73,9 @@ void plot_ael_by_target(const EvalResult& result, const std::filesystem::path& p
 
 // Side-by-side frames of episode 0 with the agent's box (green) and the true box (red).
 void write_frame_strip(const EvalResult& result, const std::filesystem::path& png) {
-  cv::Mat strip, bgr;
+  cv::Mat strip;
   cv::hconcat(result.frame_strip, strip);
-  cv::cvtColor(strip, bgr, cv::COLOR_RGB2BGR);
-  write_image(bgr, png);
+  write_image_rgb(strip, png);
 }
 
 }  // namespace

@@ -155,17 +155,19 @@ const StepResult& Environment::finish_step() {
 // The batch renderer's images are tiles of a larger read-back: copied into this
 // environment's own continuous buffers, so the observation does not alias the batch.
 const StepResult& Environment::finish_step(const CameraImages& camera) {
-  camera.rgb.copyTo(camera_images_.rgb);
-  camera.depth_m.copyTo(camera_images_.depth_m);
-  camera.mask.copyTo(camera_images_.mask);
+  adopt_camera(camera);
   return finish_step();
 }
 
 const StepResult& Environment::finish_reset(const CameraImages& camera) {
+  adopt_camera(camera);
+  return finish_reset();
+}
+
+void Environment::adopt_camera(const CameraImages& camera) {
   camera.rgb.copyTo(camera_images_.rgb);
   camera.depth_m.copyTo(camera_images_.depth_m);
   camera.mask.copyTo(camera_images_.mask);
-  return finish_reset();
 }
 
 EpisodeState Environment::snapshot() const {

@@ -72,6 +72,7 @@ class Environment {
   void render_camera();
   const StepResult& finish_step();   // after a step's render, into camera_images_
   const StepResult& finish_reset();  // after a reset's render
+  void adopt_camera(const CameraImages& camera);  // a batch tile into this environment's buffers
   // Blur is the mean of the last frames; the first frame of an episode seeds the history.
   void blur_observation(bool first_frame);
   void blur_observation_views();  // points the observation at the blurred or raw images

@@ -4,29 +4,25 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "engine/io/atomic_file.h"
 
 namespace avt {
 
-cv::Mat read_image_bgr(const std::filesystem::path& path) {
+cv::Mat read_image_rgb(const std::filesystem::path& path) {
   int width = 0, height = 0, channels = 0;
-  stbi_uc* rgb = stbi_load(path.c_str(), &width, &height, &channels, 3);
-  if (!rgb) return {};
-  cv::Mat bgr;
-  cv::cvtColor(cv::Mat(height, width, CV_8UC3, rgb), bgr, cv::COLOR_RGB2BGR);
-  stbi_image_free(rgb);
-  return bgr;
+  stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 3);
+  if (!pixels) return {};
+  cv::Mat rgb = cv::Mat(height, width, CV_8UC3, pixels).clone();
+  stbi_image_free(pixels);
+  return rgb;
 }
 
-void write_image(const cv::Mat& image, const std::filesystem::path& path) {
+void write_image_rgb(const cv::Mat& image, const std::filesystem::path& path) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 3 && image.channels() != 1))
-    throw std::runtime_error("cannot write " + path.string() + ": not an 8-bit BGR or grey image");
-  cv::Mat pixels;
-  if (image.channels() == 3) cv::cvtColor(image, pixels, cv::COLOR_BGR2RGB);
-  else pixels = image.isContinuous() ? image : image.clone();
+    throw std::runtime_error("cannot write " + path.string() + ": not an 8-bit RGB or grey image");
+  const cv::Mat pixels = image.isContinuous() ? image : image.clone();
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
   const std::filesystem::path partial = partial_path(path);

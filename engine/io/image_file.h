@@ -7,10 +7,13 @@
 
 namespace avt {
 
-// BGR, CV_8UC3; empty when the file is missing or cannot be decoded.
-cv::Mat read_image_bgr(const std::filesystem::path& path);
-// BGR CV_8UC3 (or CV_8UC1) in, format from the extension (.png, .jpg/.jpeg, .bmp). Written
-// atomically (temporary name, then rename); throws std::runtime_error on failure.
-void write_image(const cv::Mat& image, const std::filesystem::path& path);
+// In the engine's channel order (RGB, as observations and textures are), which is stb's own,
+// so no conversion runs on either side.
+
+// RGB, CV_8UC3; empty when the file is missing or cannot be decoded.
+cv::Mat read_image_rgb(const std::filesystem::path& path);
+// RGB CV_8UC3 (or grey CV_8UC1) in, format from the extension (.png, .jpg/.jpeg, .bmp).
+// Written atomically (temporary name, then rename); throws std::runtime_error on failure.
+void write_image_rgb(const cv::Mat& image, const std::filesystem::path& path);
 
 }  // namespace avt

@@ -19,11 +19,9 @@ cv::Mat load_diffuse_texture(const aiScene& scene, const std::filesystem::path& 
     aiString name;
     if (scene.mMaterials[m]->GetTexture(aiTextureType_DIFFUSE, 0, &name) != AI_SUCCESS) continue;
     const std::filesystem::path texture_path = mesh_path.parent_path() / name.C_Str();
-    cv::Mat bgr = read_image_bgr(texture_path);
-    if (bgr.empty())
+    cv::Mat rgb = read_image_rgb(texture_path);
+    if (rgb.empty())
       throw InputError(mesh_path.string(), "map_Kd", "cannot read texture " + texture_path.string());
-    cv::Mat rgb;
-    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
     return rgb;
   }
   return {};

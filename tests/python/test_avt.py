@@ -241,6 +241,8 @@ class AgentsTest(unittest.TestCase):
             self.assertEqual(by_spec["overall"][key], by_callable["overall"][key])
             self.assertEqual(by_spec["per_target"]["capsule_03"][key], by_callable["per_target"]["capsule_03"][key])
         self.assertLessEqual(by_spec["overall"]["ael"], 30)
+        import signal
+        self.assertIs(signal.getsignal(signal.SIGINT), signal.default_int_handler)  # Python's Ctrl-C is back
         with self.assertRaises(ValueError):
             avt.evaluate(lambda obs: 99, **options)
         with self.assertRaises(ValueError):

@@ -7,8 +7,11 @@
 
 namespace avt {
 
+// The window's frames are BGR, as the video writer takes them; image files are RGB.
 void write_screenshot(const cv::Mat& bgr, const std::filesystem::path& path) {
-  write_image(bgr, path);
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  write_image_rgb(rgb, path);
 }
 
 void WindowRecorder::start(const std::filesystem::path& path, cv::Size frame_size, double fps) {
