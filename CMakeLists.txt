@@ -20,9 +20,28 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # the Makefile's test target). Third-party headers come in as SYSTEM and stay quiet.
 # -Wno-restrict: GCC 12 reports false positives inside std::string's operator+ (GCC bug 105329).
 option(AVT_WERROR "Treat warnings in first-party code as errors" OFF)
-set(AVT_WARNINGS -Wall -Wextra -Wshadow -Wno-restrict)
+set(AVT_WARNINGS -Wall -Wextra -Wshadow)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND AVT_WARNINGS -Wno-restrict)  # clang (the sanitizer build) has no such warning
+endif()
 if(AVT_WERROR)
   list(APPEND AVT_WARNINGS -Werror)
+endif()
+
+# Sanitizer builds (make test-sanitize, scripts/sanitize.sh): AddressSanitizer and
+# UndefinedBehaviorSanitizer on every first-party target, any UB fatal. AVT_FUZZ adds the
+# libFuzzer harnesses of tests/fuzz (clang only) and coverage for them.
+option(AVT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(AVT_FUZZ "Build the libFuzzer harnesses (clang; implies AVT_SANITIZE)" OFF)
+if(AVT_SANITIZE OR AVT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(AVT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AVT_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -56,7 +75,10 @@ endif()
 add_subdirectory(engine)
 add_subdirectory(agents)
 add_subdirectory(app)
-add_subdirectory(python)
+# The interpreter is not built with ASan, so it cannot load a sanitized module.
+if(NOT AVT_SANITIZE AND NOT AVT_FUZZ)
+  add_subdirectory(python)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

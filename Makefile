@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 # Warnings are errors in first-party code (CMakeLists.txt, AVT_WERROR): CI runs `make test`.
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DAVT_WERROR=ON
 
-.PHONY: setup setup-demo configure configure-demo build build-demo demo test bench clean
+.PHONY: setup setup-demo configure configure-demo build build-demo demo test test-sanitize fuzz bench clean
 
 setup:
 	bash scripts/setup.sh
@@ -34,8 +34,18 @@ demo: build-demo
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
+# Every test module under ASan and UBSan.
+test-sanitize: setup
+	JOBS=$(JOBS) bash scripts/sanitize.sh all
+
+# Each fuzzer for FUZZ_SECONDS (default 600) over its seed corpus (tests/fuzz).
+FUZZ_SECONDS ?= 600
+fuzz: setup
+	JOBS=$(JOBS) bash scripts/sanitize.sh build-only
+	bash scripts/fuzz.sh build-sanitize $(FUZZ_SECONDS)
+
 bench: build
 	$(BUILD_DIR)/bin/avt bench
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) build-sanitize build-sanitize.configure.log

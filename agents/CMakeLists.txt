@@ -57,7 +57,11 @@ add_library(avt_torch SHARED
   dqn/torch_module_impl.cpp
 )
 target_compile_options(avt_torch PRIVATE ${AVT_WARNINGS})
-target_precompile_headers(avt_torch PRIVATE <torch/torch.h>)
+# clang 14 cannot build LibTorch's header as a precompiled header with libstdc++ 12 (an
+# incomplete c10::IValue in a vector); the sanitizer build (clang) compiles it in each file.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  target_precompile_headers(avt_torch PRIVATE <torch/torch.h>)
+endif()
 target_link_libraries(avt_torch PUBLIC avt_dqn_spec ${TORCH_LIBRARIES})
 # Where the build puts it: the loader's last resort when it is not beside the executable.
 target_compile_definitions(avt_agents PRIVATE AVT_TORCH_MODULE_BUILD_PATH="$<TARGET_FILE:avt_torch>")

@@ -83,8 +83,9 @@ avt_app_library(avt_cli
     cli/run_command.cpp
     cli/bench_command.cpp
     cli/vector_bench.cpp
+    cli/soak_bench.cpp
     cli/scene_command.cpp
-  LIBS avt_train CLI11::CLI11)
+  LIBS avt_train avt_studio CLI11::CLI11)
 
 # `avt studio` (app/studio has its own list): the only library that links GLFW and ImGui.
 add_subdirectory(studio)

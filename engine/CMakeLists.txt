@@ -5,6 +5,10 @@ add_library(avt_engine
   io/image_file.cpp
   io/json_reader.cpp
   io/mesh_loader.cpp
+  io/mesh_import_limits.cpp
+  io/mesh_wire.cpp
+  io/isolated_mesh_import.cpp
+  io/texture_path.cpp
   io/target_library.cpp
   io/video_writer.cpp
   io/csv_writer.cpp

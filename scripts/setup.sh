@@ -11,9 +11,10 @@ packages=(
   ffmpeg gnuplot-nox
   python3-dev python3-numpy python3-pybind11 pybind11-dev
 )
-# The tests also drive the studio's window (Xvfb, xdotool) and a real single-node Slurm.
+# The tests also drive the studio's window (Xvfb, xdotool) and a real single-node Slurm, and
+# build the sanitizer and fuzzer tree with clang (its ASan, UBSan and libFuzzer runtimes).
 if [ "${1:-}" != "--demo" ]; then
-  packages+=(xvfb xdotool slurm-wlm munge python3-pytest)
+  packages+=(xvfb xdotool slurm-wlm munge python3-pytest clang libclang-rt-14-dev)
 fi
 # Only call apt when something is missing, so repeated runs are instant.
 missing=()

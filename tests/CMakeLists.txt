@@ -53,6 +53,9 @@ avt_test_module(engine_tests engine
     engine/env/vector_env_test.cpp
     engine/io/target_library_test.cpp
     engine/io/mesh_loader_test.cpp
+    engine/io/isolated_mesh_import_test.cpp
+    engine/io/mesh_wire_test.cpp
+    engine/io/texture_path_test.cpp
     engine/io/csv_writer_test.cpp
     engine/io/video_writer_test.cpp
     engine/public_headers_test.cpp
@@ -135,8 +138,15 @@ add_test(NAME Studio.UiCodeReferencesNoGlSymbolDirectly
     "! nm -A -u $<TARGET_FILE:avt_studio> | grep -v 'thumbnail_worker\\.cpp\\.o' | grep -E ' U gl[A-Z]'")
 set_tests_properties(Studio.UiCodeReferencesNoGlSymbolDirectly PROPERTIES LABELS studio TIMEOUT 60)
 
-# The Python package (tests/python mirrors python/), with pytest on Debian's interpreter.
-add_test(NAME Python.AvtPackage
-  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
-set_tests_properties(Python.AvtPackage PROPERTIES LABELS app TIMEOUT 600
-  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+if(TARGET _avt)
+  # The Python package (tests/python mirrors python/), with pytest on Debian's interpreter.
+  add_test(NAME Python.AvtPackage
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+  set_tests_properties(Python.AvtPackage PROPERTIES LABELS app TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+endif()
+
+# libFuzzer harnesses (clang builds with AVT_FUZZ=ON; scripts/fuzz.sh runs them).
+if(AVT_FUZZ)
+  add_subdirectory(fuzz)
+endif()

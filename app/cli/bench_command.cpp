@@ -8,6 +8,7 @@
 
 #include "agents/registry.h"
 #include "app/common/episode_runner.h"
+#include "app/cli/soak_bench.h"
 #include "app/cli/vector_bench.h"
 #include "app/train/network_bench.h"
 
@@ -50,6 +51,13 @@ void add_bench_command(CLI::App& app, BenchOptions& o) {
   bench->add_flag("--vector", o.vector,
                   "Instead, measure VectorEnv's aggregate steps/s for N = 1, 2, 4, 8, 16 (batched and per-env "
                   "render) against one Environment");
+  bench->add_option("--soak", o.soak,
+                    "Run N short episodes in one process (evaluation loop and studio reset path); "
+                    "print RSS and open file descriptors at the start and the end")
+      ->check(CLI::Range(1, 10000000));
+  bench->add_option("--soak-steps", o.soak_steps, "Control steps per soak episode")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   bench->add_flag("--dqn", o.dqn,
                   "Instead, measure each Q-network at its default resolution: forward and update ms, decisions/s");
 }
@@ -112,6 +120,7 @@ int bench_dqn(const BenchOptions& o) {
 int bench_command(const BenchOptions& o) {
   if (o.dqn) return bench_dqn(o);
   if (o.vector) return bench_vector(o);
+  if (o.soak > 0) return bench_soak({o.soak, o.soak_steps, std::min(100, o.soak / 10), o.json});
   if (!o.agents.empty()) return bench_agents(o);
   nlohmann::json per_target = nlohmann::json::object();
   std::vector<double> rates;

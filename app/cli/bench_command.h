@@ -15,6 +15,8 @@ struct BenchOptions {
   std::string agents;  // comma list of agent specs: measure their decisions/s instead
   bool dqn = false;    // measure each Q-network's cost and decisions/s instead
   bool vector = false; // measure VectorEnv's aggregate steps/s for N = 1..16 instead
+  int soak = 0;        // > 0: run this many short episodes and report memory and descriptors
+  int soak_steps = 5;  // steps per soak episode
 };
 
 // The paper's default scene with library model `model` held at r*, slowly spinning, so every

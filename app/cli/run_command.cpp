@@ -47,7 +47,7 @@ int run_command(const RunOptions& o) {
     throw InputError("command line", "--out", "must name a folder (got \"" + o.out + "\")");
 
   Environment env(scene);
-  std::filesystem::create_directories(out);
+  create_output_folder(out);
   install_interrupt_handler();
   std::unique_ptr<VideoWriter> video;
   if (o.video) {

@@ -17,7 +17,7 @@ void add_scene_command(CLI::App& app, SceneOptions& o) {
 int scene_validate_command(const SceneOptions& o) {
   const SceneSpec scene = load_scene(o.file);
   // Every model, mesh and texture loads, without a GL context (engine/env/compiled_world.h).
-  CompiledWorld::validate(scene);
+  for (const std::string& warning : CompiledWorld::validate(scene)) std::fprintf(stderr, "warning: %s\n", warning.c_str());
   std::printf("%s: ok (%zu target%s, %s actuator)\n", o.file.c_str(), scene.targets.size(),
               scene.targets.size() == 1 ? "" : "s", to_string(scene.chaser.actuator));
   return 0;

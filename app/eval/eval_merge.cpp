@@ -80,7 +80,7 @@ nlohmann::json merge_evaluation(const EvalOptions& requested, const std::vector<
 
   // The unsharded layout, in the same order run_evaluation writes it.
   const std::filesystem::path out(o.out);
-  std::filesystem::create_directories(out);
+  create_output_folder(out);
   write_results_csv(result.rows, out / "results.csv");
   write_traces_csv(result.traces, out / "traces.csv");
   nlohmann::json summary = eval_summary_json(result);

@@ -234,7 +234,7 @@ EvalResult run_evaluation(EvalOptions o, Agent& agent_ref) {
   for (std::size_t t = 0; t < targets.size(); ++t)
     for (int repeat = 0; repeat < o.repeats; ++repeat) result.planned_episodes += o.shard.owns(episode_unit(o, t, repeat));
   const std::filesystem::path out(o.out);
-  std::filesystem::create_directories(out);
+  create_output_folder(out);
   install_interrupt_handler();
 
   // Resuming: episodes already finished with the same seeds are kept, except those the plots
@@ -276,7 +276,7 @@ EvalResult run_evaluation(EvalOptions o, Agent& agent_ref) {
       Environment& env = *env_holder;
       std::unique_ptr<VideoWriter> video;
       if (o.video_every > 0 && episode_index % o.video_every == 0) {
-        std::filesystem::create_directories(out / "videos");
+        create_output_folder(out / "videos");
         const int side = env.observer_intrinsics().height_px;
         video = std::make_unique<VideoWriter>(
             out / "videos" / (targets[t] + "_r" + std::to_string(repeat) + ".mp4"), cv::Size(2 * side, side), 10.0);

@@ -56,7 +56,7 @@ nlohmann::json run_motion_row(const ExperimentRow& row, bool quick) {
 std::optional<nlohmann::json> run_row(const ExperimentRow& row, const ShardSpec& shard, bool quick) {
   if (row.study == "motion") {
     if (!shard.owns(row.unit_offset)) return nlohmann::json::object();
-    std::filesystem::create_directories(row.eval.out);
+    create_output_folder(row.eval.out);
     return run_motion_row(row, quick);
   }
   EvalOptions eval = row.eval;
@@ -103,7 +103,7 @@ int run_experiment(const ExperimentOptions& o, const Experiment& experiment, con
     if (o.train_job.empty() && (o.row_group.empty() || row_group(row) == o.row_group)) rows.push_back(&row);
   require_trainings(experiment, rows, shard, o.row_group.empty() && o.train_job.empty());
 
-  std::filesystem::create_directories(out);
+  create_output_folder(out);
   install_interrupt_handler();
   if (!run_training_jobs(trainings)) return 130;
   const std::filesystem::path rows_root = sharded ? shard_folder(out, shard) : out;
@@ -130,7 +130,7 @@ int run_experiment(const ExperimentOptions& o, const Experiment& experiment, con
     if (!summary) break;
     summaries.push_back(*summary);
     if (sharded) {
-      std::filesystem::create_directories(row.eval.out);
+      create_output_folder(row.eval.out);
       const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       write_shard_marker(row.eval.out, {experiment.fingerprint, shard.label(), owned_units(row, shard), wall_s});
     }

@@ -23,6 +23,7 @@ add_library(avt_studio
   model/scene_edits.cpp
   model/agent_choices.cpp
   model/ui_model.cpp
+  model/scene_recovery.cpp
   sim/session_stats.cpp
   sim/episode_history.cpp
   sim/step_pacer.cpp
@@ -47,6 +48,7 @@ add_library(avt_studio
   panels/agent_panel.cpp
   panels/recording_panel.cpp
   panels/help_overlay.cpp
+  panels/recovery_banner.cpp
   panels/target_editor.cpp
   panels/scene_params_editor.cpp
   panels/library_browser.cpp

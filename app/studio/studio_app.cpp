@@ -8,6 +8,8 @@
 #include "app/studio/studio_app.h"
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "agents/registry.h"
@@ -17,6 +19,7 @@
 #include "app/studio/gl/imgui_renderer.h"
 #include "app/studio/imgui_context.h"
 #include "app/studio/input/keyboard_shortcuts.h"
+#include "app/studio/model/scene_recovery.h"
 #include "app/studio/model/ui_model.h"
 #include "app/studio/panels/agent_panel.h"
 #include "app/studio/panels/camera_panel.h"
@@ -26,6 +29,7 @@
 #include "app/studio/panels/layout.h"
 #include "app/studio/panels/observer_panel.h"
 #include "app/studio/panels/plots_panel.h"
+#include "app/studio/panels/recovery_banner.h"
 #include "app/studio/panels/recording_panel.h"
 #include "app/studio/panels/status_bar.h"
 #include "app/studio/panels/teleop_panel.h"
@@ -40,6 +44,7 @@
 #include "app/studio/world_textures.h"
 #include "engine/io/target_library.h"
 #include "engine/scene/scene_json.h"
+#include "engine/io/atomic_file.h"
 
 namespace avt {
 
@@ -71,6 +76,15 @@ std::vector<LibraryEntry> library_entries() {
   } catch (const std::exception&) {
     return {};
   }
+}
+
+// What a studio that died left behind, offered once; a file that cannot be read is said.
+std::optional<RecoveredScene> offered_recovery(const SceneRecovery& recovery, UiModel& model) {
+  std::string problem;
+  std::optional<RecoveredScene> recovered = recovery.load(&problem);
+  if (!problem.empty()) model.set_message("error: " + problem, true);
+  if (recovered) model.set_message("unsaved edits recovered from " + recovery.file().string(), false);
+  return recovered;
 }
 
 std::unique_ptr<Platform> make_platform(const StudioOptions& o, cv::Size size, double fps, const SceneSpec& scene) {
@@ -107,6 +121,11 @@ class Studio {
   WorldTextures textures_;
   ThumbnailWorker thumbnails_;
   UiModel model_;
+  // The edited scene, kept while it has unsaved edits. Off for scripted offscreen runs, which
+  // no one is editing, unless AVT_STUDIO_RECOVERY names a file (the tests of it do).
+  bool recovering_;
+  SceneRecovery recovery_;
+  RecoveryBanner recovery_banner_;
   EditorPanel editor_;
   ObserverPanel observer_;
   AgentPanel agent_;
@@ -138,10 +157,12 @@ Studio::Studio(const StudioOptions& o)
       textures_(platform_->gl()),
       thumbnails_(library_entries(), kThumbnailPx),
       model_(scene_, o.agent, out_),
+      recovering_(!o.offscreen || std::getenv("AVT_STUDIO_RECOVERY")),
+      recovery_banner_(recovering_ ? offered_recovery(recovery_, model_) : std::nullopt),
       editor_(library_entries()),
       agent_(agent_specs_help()),
       limiter_(fps_cap_) {
-  std::filesystem::create_directories(out_);
+  create_output_folder(out_);
   if (o.offscreen) session_video_.start(out_ / "studio.mp4", platform_->framebuffer_size(), fps_cap_);
   install_interrupt_handler();
 }
@@ -150,6 +171,15 @@ Studio::~Studio() = default;
 
 int Studio::run() {
   while (frame() && !interrupted()) limiter_.wait();
+  // SIGINT/SIGTERM or quit: unsaved edits go to the recovery file (unless an offer is still
+  // open, whose file stays as the dead studio left it).
+  if (recovering_ && !recovery_banner_.pending()) {
+    try {
+      recovery_.write_now(model_.draft(), model_.unsaved_edits());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "runtime error: cannot keep the unsaved edits: %s\n", e.what());
+    }
+  }
   // Videos are closed (and renamed into place) even after Ctrl-C.
   window_video_.stop();
   session_video_.stop();
@@ -187,6 +217,7 @@ bool Studio::frame() {
   for (SimCommand& command : effects.sim) sim_->send(std::move(command));
   ++frames_;
   ui_rate_.tick(now_s);
+  if (recovering_ && !recovery_banner_.pending()) recovery_.update(model_.draft(), model_.unsaved_edits(), now_s);
   write_status();
   const bool script_done = script_ && script_->finished();
   const bool enough_frames = options_.frames > 0 && frames_ >= options_.frames;
@@ -224,6 +255,7 @@ void Studio::draw_panels(const PanelContext& ctx) {
   draw_recording_panel(ctx, layout.recording);
   draw_status_bar(ctx, layout.status);
   draw_help_overlay(ctx);
+  recovery_banner_.draw(ctx);
 }
 
 // ---------------------------------------------------------------------------------------------

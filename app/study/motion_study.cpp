@@ -173,7 +173,7 @@ MotionStudyResult run_motion_study(MotionStudyOptions o) {
 
   // Files: the counts, the agreement, a summary and the two figures.
   const std::filesystem::path out(o.out);
-  std::filesystem::create_directories(out);
+  create_output_folder(out);
   write_csvs(result, out);
   write_file_atomically(out / "summary.json", motion_summary_json(result, o).dump(2) + "\n");
   plot_actions(result, targets, out / "actions_by_pattern.png");

@@ -16,6 +16,7 @@
 #include "engine/io/csv_writer.h"
 #include "engine/io/input_error.h"
 #include "engine/scene/scene_json.h"
+#include "engine/io/atomic_file.h"
 
 namespace avt {
 
@@ -144,7 +145,7 @@ void run_qmap_study(QmapStudyOptions o) {
   base.chaser.actuator = ActuatorMode::Position;
   check_agent_fits(*agent, base, o.allow_mismatch);  // before any work (agents/agent_fit.h)
   const std::filesystem::path out(o.out);
-  std::filesystem::create_directories(out);
+  create_output_folder(out);
   for (const std::string& target : targets) {
     const SceneSpec scene = scene_with_model(base, target);
     study_episode(scene, *agent, o, out);

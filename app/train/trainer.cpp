@@ -123,7 +123,7 @@ TrainResult train_dqn(const TrainOptions& o) {
                 state.at("wall_s").get<double>(), state.value("best_validation", nlohmann::json())};
     std::istringstream(state.at("rng").get<std::string>()) >> rng;
   }
-  std::filesystem::create_directories(out / "models");
+  create_output_folder(out / "models");
   const std::string command = train_command_line(o);
   write_file_atomically(out / "command.txt", command + (o.resume ? " --resume" : "") + "\n");
   install_interrupt_handler();

@@ -2,6 +2,7 @@
 
 #include "engine/env/gpu_world.h"
 #include "engine/io/input_error.h"
+#include "engine/io/isolated_mesh_import.h"
 #include "engine/io/mesh_loader.h"
 #include "engine/io/target_library.h"
 #include "engine/physics/mass_properties.h"
@@ -21,7 +22,8 @@ CameraSpec observer_camera() {
   return c;
 }
 
-// Finds the mesh a target asks for: a library model or a path relative to the scene file.
+// Finds the mesh a target asks for: a library model (ours, loaded in process) or a user's file
+// relative to the scene, imported in a child process under the scene's limits.
 MeshData find_target_mesh(const SceneSpec& scene, std::size_t i, const std::string& field) {
   const TargetSpec& t = scene.targets[i];
   if (!t.model.empty()) {
@@ -34,7 +36,7 @@ MeshData find_target_mesh(const SceneSpec& scene, std::size_t i, const std::stri
   }
   std::filesystem::path path = t.mesh_path;
   if (path.is_relative()) path = scene.source_file.parent_path() / path;
-  return load_mesh(path, t.scale, field + ".mesh_path");
+  return import_mesh_isolated(path, t.scale, field + ".mesh_path", scene.mesh_import.with_environment());
 }
 
 // Any failure to find or read the mesh is reported against the scene field that asked for it.
@@ -45,7 +47,8 @@ MeshData load_target_mesh(const SceneSpec& scene, std::size_t i) {
   } catch (const InputError& e) {
     if (e.file() == scene.source_file.string()) throw;
     throw InputError(scene.source_file.string(), field + (scene.targets[i].model.empty() ? ".mesh_path" : ".model"),
-                     e.what());
+                     e.file() + (e.field().empty() || e.field().rfind("$.", 0) == 0 ? "" : ": " + e.field()) + ": " +
+                         e.reason());
   }
 }
 
@@ -55,7 +58,7 @@ std::shared_ptr<const CompiledWorld> CompiledWorld::compile(const SceneSpec& sce
   return std::shared_ptr<const CompiledWorld>(new CompiledWorld(scene, true));
 }
 
-void CompiledWorld::validate(const SceneSpec& scene) { CompiledWorld(scene, false); }
+std::vector<std::string> CompiledWorld::validate(const SceneSpec& scene) { return CompiledWorld(scene, false).warnings_; }
 
 CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
     : scene_(scene),
@@ -66,6 +69,7 @@ CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
   for (std::size_t i = 0; i < scene_.targets.size(); ++i) {
     const TargetSpec& t = scene_.targets[i];
     const MeshData mesh = load_target_mesh(scene_, i);
+    warnings_.insert(warnings_.end(), mesh.warnings.begin(), mesh.warnings.end());
     TargetModel model;
     model.mass = compute_mass_properties(mesh, t.mass_kg);
     model.tumble = t.tumble || t.motion == MotionPreset::Tumble;

@@ -1,6 +1,10 @@
 #pragma once
 // Row-by-row CSV that survives interruption: each row is flushed as it is written to
-// "<stem>.part.csv", and close() renames the file into place.
+// "<stem>.part.csv", and close() renames the file into place. A row the disk refuses (full,
+// read-only) throws std::runtime_error naming the file and the reason, and the file then
+// keeps its .part name for good: it is never renamed as if it were complete. Destroyed by an
+// exception instead of closed, it keeps the .part name too.
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -22,6 +26,8 @@ class CsvWriter {
  private:
   std::filesystem::path path_;
   std::ofstream out_;
+  bool failed_ = false;  // a row or the close failed: the file stays .part
+  int uncaught_at_start_ = std::uncaught_exceptions();  // to tell an unwinding destructor
 };
 
 // Formats a number in the shortest text that round-trips the double exactly.

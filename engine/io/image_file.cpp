@@ -4,6 +4,7 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include "engine/io/atomic_file.h"
@@ -13,6 +14,16 @@ namespace avt {
 cv::Mat read_image_rgb(const std::filesystem::path& path) {
   int width = 0, height = 0, channels = 0;
   stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 3);
+  if (!pixels) return {};
+  cv::Mat rgb = cv::Mat(height, width, CV_8UC3, pixels).clone();
+  stbi_image_free(pixels);
+  return rgb;
+}
+
+cv::Mat decode_image_rgb(const unsigned char* bytes, std::size_t size) {
+  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) return {};
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* pixels = stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 3);
   if (!pixels) return {};
   cv::Mat rgb = cv::Mat(height, width, CV_8UC3, pixels).clone();
   stbi_image_free(pixels);

@@ -12,6 +12,8 @@ namespace avt {
 
 // RGB, CV_8UC3; empty when the file is missing or cannot be decoded.
 cv::Mat read_image_rgb(const std::filesystem::path& path);
+// The same from an encoded image in memory (a texture embedded in a mesh file).
+cv::Mat decode_image_rgb(const unsigned char* bytes, std::size_t size);
 // RGB CV_8UC3 (or grey CV_8UC1) in, format from the extension (.png, .jpg/.jpeg, .bmp).
 // Written atomically (temporary name, then rename); throws std::runtime_error on failure.
 void write_image_rgb(const cv::Mat& image, const std::filesystem::path& path);

@@ -12,14 +12,17 @@ class InputError : public std::runtime_error {
   InputError(std::string file, std::string field, const std::string& message)
       : std::runtime_error(file + (field.empty() ? "" : ": " + field) + ": " + message),
         file_(std::move(file)),
-        field_(std::move(field)) {}
+        field_(std::move(field)),
+        reason_(message) {}
 
   const std::string& file() const { return file_; }
   const std::string& field() const { return field_; }
+  const std::string& reason() const { return reason_; }  // the message without file and field
 
  private:
   std::string file_;
   std::string field_;
+  std::string reason_;
 };
 
 // Exit code for bad input, per DESIGN.md §Error handling.

@@ -16,6 +16,7 @@ struct MeshData {
   std::vector<std::uint32_t> indices;      // 3 per triangle, counter-clockwise outside
   cv::Mat texture;                         // CV_8UC3 RGB diffuse map, or empty (white)
   std::string source;                      // file it came from, for messages
+  std::vector<std::string> warnings;       // what was read with a fallback (a missing texture)
 
   std::size_t triangle_count() const { return indices.size() / 3; }
 };

@@ -8,20 +8,41 @@
 
 #include "engine/io/image_file.h"
 #include "engine/io/input_error.h"
+#include "engine/io/texture_path.h"
 
 namespace avt {
 
 namespace {
 
+// Decodes a texture stored inside the mesh file (glTF, FBX: a name "*N" or one of its own).
+cv::Mat embedded_texture(const aiTexture& texture, const std::string& mesh_label) {
+  cv::Mat rgb;
+  if (texture.mHeight == 0)  // compressed (PNG, JPEG) bytes, mWidth of them
+    rgb = decode_image_rgb(reinterpret_cast<const unsigned char*>(texture.pcData), texture.mWidth);
+  if (rgb.empty())
+    throw InputError(mesh_label, "map_Kd", "cannot decode the texture embedded in the mesh");
+  return rgb;
+}
+
 // Loads the first diffuse texture the materials reference (library models share one atlas).
-cv::Mat load_diffuse_texture(const aiScene& scene, const std::filesystem::path& mesh_path) {
+// A texture that is not there is a warning and a flat colour; one that is there but cannot
+// be decoded is an error.
+cv::Mat load_diffuse_texture(const aiScene& scene, const std::filesystem::path& mesh_path,
+                             std::vector<std::string>& warnings) {
   for (unsigned m = 0; m < scene.mNumMaterials; ++m) {
     aiString name;
     if (scene.mMaterials[m]->GetTexture(aiTextureType_DIFFUSE, 0, &name) != AI_SUCCESS) continue;
-    const std::filesystem::path texture_path = mesh_path.parent_path() / name.C_Str();
-    cv::Mat rgb = read_image_rgb(texture_path);
+    if (const aiTexture* embedded = scene.GetEmbeddedTexture(name.C_Str()))
+      return embedded_texture(*embedded, mesh_path.string());
+    const std::optional<std::filesystem::path> file = resolve_texture_path(mesh_path.parent_path(), name.C_Str());
+    if (!file) {
+      warnings.push_back(mesh_path.string() + ": map_Kd: texture \"" + std::string(name.C_Str()) +
+                         "\" not found; drawn in its flat material colour");
+      return {};
+    }
+    cv::Mat rgb = read_image_rgb(*file);
     if (rgb.empty())
-      throw InputError(mesh_path.string(), "map_Kd", "cannot read texture " + texture_path.string());
+      throw InputError(mesh_path.string(), "map_Kd", "cannot decode texture " + file->string());
     return rgb;
   }
   return {};
@@ -80,7 +101,7 @@ MeshData load_mesh(const std::filesystem::path& path, double scale, const std::s
   mesh.source = label;
   append_node(*scene, *scene->mRootNode, aiMatrix4x4(), static_cast<float>(scale), mesh);
   if (mesh.indices.empty()) throw InputError(label, field, "mesh has no triangles");
-  mesh.texture = load_diffuse_texture(*scene, path);
+  mesh.texture = load_diffuse_texture(*scene, path, mesh.warnings);
   return mesh;
 }
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,6 +42,13 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, cv::Size frame_size,
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  // ffmpeg's complaints go to an unlinked scratch file, not our stderr: a failure is reported
+  // once, by us, with ffmpeg's last line as the reason when the disk's state does not say it.
+  ffmpeg_log_ = std::tmpfile();
+  if (ffmpeg_log_) {
+    ::fcntl(fileno(ffmpeg_log_), F_SETFD, FD_CLOEXEC);  // ffmpeg gets it as stderr only
+    posix_spawn_file_actions_adddup2(&actions, fileno(ffmpeg_log_), STDERR_FILENO);
+  }
   const std::vector<std::string> arguments = ffmpeg_arguments(partial_path(path_), frame_size, fps);
   std::vector<char*> argv;
   for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
@@ -50,17 +58,36 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, cv::Size frame_size,
   ::close(fds[0]);
   if (spawned != 0) {
     ::close(fds[1]);
+    if (ffmpeg_log_) std::fclose(ffmpeg_log_);
     throw std::runtime_error("cannot start ffmpeg for " + path_.string() + " (is Debian's ffmpeg installed?)");
   }
   pipe_ = fdopen(fds[1], "wb");
 }
 
+std::string VideoWriter::failure(const std::string& what) const {
+  // The disk's state says most (full, read-only); else ffmpeg's own last line.
+  std::string reason = disk_problem(partial_path(path_));
+  if (reason.empty() && ffmpeg_log_) {
+    std::rewind(ffmpeg_log_);
+    char line[512];
+    while (std::fgets(line, sizeof line, ffmpeg_log_))
+      if (line[0] != '\n') reason = line;
+    while (!reason.empty() && (reason.back() == '\n' || reason.back() == '\r')) reason.pop_back();
+    if (!reason.empty()) reason = "ffmpeg: " + reason;
+  }
+  return "cannot write " + partial_path(path_).string() + ": " + what + (reason.empty() ? "" : " (" + reason + ")");
+}
+
 VideoWriter::~VideoWriter() {
+  // Destroyed by an error rather than closed: ffmpeg finishes the fragments it has (the file
+  // plays), but it keeps the .part name, since the run it belongs to did not finish.
+  if (std::uncaught_exceptions() > uncaught_at_start_) keep_partial_ = true;
   try {
     close();
   } catch (const std::exception&) {
     // a destructor must not throw; close() reports failures to callers that call it
   }
+  if (ffmpeg_log_) std::fclose(ffmpeg_log_);
 }
 
 void VideoWriter::write(const cv::Mat& bgr_frame) {
@@ -68,8 +95,10 @@ void VideoWriter::write(const cv::Mat& bgr_frame) {
   if (bgr_frame.size() != size_ || bgr_frame.type() != CV_8UC3)
     throw std::invalid_argument("video frame must be CV_8UC3 of the writer's size");
   const cv::Mat frame = bgr_frame.isContinuous() ? bgr_frame : bgr_frame.clone();
-  if (std::fwrite(frame.data, 1, frame.total() * 3, pipe_) != frame.total() * 3)
-    throw std::runtime_error("ffmpeg stopped taking frames for " + path_.string());
+  if (std::fwrite(frame.data, 1, frame.total() * 3, pipe_) != frame.total() * 3) {
+    keep_partial_ = true;  // whatever ffmpeg made of it, this video is not whole
+    throw std::runtime_error(failure("ffmpeg stopped taking frames"));
+  }
   ++frames_;
 }
 
@@ -81,8 +110,8 @@ void VideoWriter::close() {
   int status = 0;
   waitpid(ffmpeg_, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("ffmpeg failed to write " + partial_path(path_).string());
-  std::filesystem::rename(partial_path(path_), path_);
+    throw std::runtime_error(failure("ffmpeg failed"));
+  if (!keep_partial_) std::filesystem::rename(partial_path(path_), path_);
 }
 
 }  // namespace avt

@@ -92,6 +92,13 @@ void read_episode(JsonReader in, EpisodeSpec& e) {
   in.reject_unknown_keys();
 }
 
+void read_mesh_import(JsonReader in, MeshImportLimits& m) {
+  in.number("memory_mb", m.memory_mb, 16.0, 1e6);
+  in.number("time_s", m.time_s, 0.1, 3600.0);
+  in.number("output_mb", m.output_mb, 1.0, 1e6);
+  in.reject_unknown_keys();
+}
+
 nlohmann::json vec_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
@@ -108,6 +115,7 @@ SceneSpec scene_from_json(const nlohmann::json& document, const std::string& fil
   if (scene.targets.empty()) in.fail("targets", "needs at least one target");
   if (auto p = in.object("perturbations")) read_perturbations(*p, scene.perturbations);
   if (auto e = in.object("episode")) read_episode(*e, scene.episode);
+  if (auto m = in.object("mesh_import")) read_mesh_import(*m, scene.mesh_import);
   in.reject_unknown_keys();
   return scene;
 }
@@ -155,6 +163,9 @@ nlohmann::json scene_to_json(const SceneSpec& s) {
         {"in_view_reward", e.in_view_reward}, {"out_of_view_reward", e.out_of_view_reward},
         {"lost_distance_m", e.lost_distance_m}, {"patience_steps", e.patience_steps},
         {"max_steps", e.max_steps}}},
+      {"mesh_import",
+       {{"memory_mb", s.mesh_import.memory_mb}, {"time_s", s.mesh_import.time_s},
+        {"output_mb", s.mesh_import.output_mb}}},
   };
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/mesh_import_limits.h"
+
 namespace avt {
 
 enum class ActuatorMode { Force, Velocity, Position };
@@ -100,6 +102,7 @@ struct SceneSpec {
   std::vector<TargetSpec> targets;    // the first one is the tracked target
   PerturbationSpec perturbations;
   EpisodeSpec episode;
+  MeshImportLimits mesh_import;       // bounds of the child process that imports user meshes
   std::filesystem::path source_file;  // the scene file it was loaded from; names it in errors (not saved)
 };
 

@@ -18,6 +18,7 @@ namespace avt {
 
 UiModel::UiModel(const SceneSpec& scene, std::string agent_spec, std::filesystem::path output_dir)
     : draft_(scene),
+      saved_(scene),
       running_(scene),
       draft_refusal_(scene_refusal(scene)),
       agent_spec_(std::move(agent_spec)),
@@ -37,6 +38,8 @@ std::filesystem::path UiModel::numbered_output(const std::string& stem, int numb
   std::snprintf(name, sizeof name, "%s-%03d.%s", stem.c_str(), number, extension.c_str());
   return output_dir_ / name;
 }
+
+bool UiModel::unsaved_edits() const { return !same_scene(draft_, saved_); }
 
 void UiModel::scene_refused() {
   running_ = previous_running_;
@@ -119,6 +122,7 @@ void UiModel::on(const ui::LoadScene& i, UiEffects& e) {
   // A bad file is reported like `avt scene validate` reports it; the current scene stays.
   try {
     set_draft(load_scene(i.path));
+    saved_ = draft_;
   } catch (const InputError& error) {
     set_message(std::string("error: ") + error.what(), true);
     return;
@@ -136,6 +140,7 @@ void UiModel::on(const ui::SaveScene& i, UiEffects&) {
     const SceneSpec saved = rebased_scene(draft_, i.path);
     save_scene(saved, i.path);
     set_draft(saved);
+    saved_ = saved;
     set_message("saved " + i.path.string(), false);
   } catch (const std::exception& error) {
     set_message(std::string("runtime error: ") + error.what(), true);

@@ -46,6 +46,8 @@ class UiModel {
   // The scene the simulation was last told to run.
   const SceneSpec& running() const { return running_; }
   bool draft_pending() const { return draft_pending_; }
+  // The draft differs from the scene as it is in its file (or, never saved, as it started).
+  bool unsaved_edits() const;
   // The engine's message refusing the draft ("error: ..."), "" when it is acceptable.
   const std::string& draft_refusal() const { return draft_refusal_; }
   int selection() const { return selection_; }
@@ -96,6 +98,7 @@ class UiModel {
   void set_draft(const SceneSpec& scene);
 
   SceneSpec draft_;
+  SceneSpec saved_;              // the scene as last loaded or saved: what its file holds
   SceneSpec running_;
   SceneSpec previous_running_;   // running_ before the last scene was sent
   bool draft_pending_ = false;

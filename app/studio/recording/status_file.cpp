@@ -51,6 +51,7 @@ nlohmann::json studio_status(const StudioFrameInfo& f, const UiModel& m, const S
         {"selection", m.selection()},
         {"draft_targets", m.draft().targets.size()},
         {"draft_pending", m.draft_pending()},
+        {"unsaved_edits", m.unsaved_edits()},
         {"draft_refusal", m.draft_refusal()},
         {"help", m.view().help},
         {"orbit", {{"yaw_deg", m.orbit().yaw_deg}, {"pitch_deg", m.orbit().pitch_deg},

@@ -610,6 +610,110 @@ TEST_F(AvtCli, SceneValidateRejectsABadScene) {
   expect_bad_input({"scene", "validate", kData + "bad_corrupt_stl.json"}, {"corrupt.stl"});
 }
 
+// Malformed user meshes are imported in a child process (engine/io/isolated_mesh_import.h):
+// one that crashes the importer, one that makes it loop, one that makes it allocate without end.
+// Each exits 2 naming the file and the reason, within seconds, from validate and run alike.
+TEST_F(AvtCli, MalformedMeshesExitTwoInSecondsFromValidateAndRun) {
+  const std::string dir = "tests/testdata/malformed/";
+  // Bounds small enough that the test costs little; the defaults are tested in the engine.
+  const AvtProcess::Options bounded{{{"AVT_MESH_MEMORY_MB", "512"}, {"AVT_MESH_TIME_S", "3"}}, std::nullopt};
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"body_cut_after_header", "the importer crashed"},
+      {"header_cut_mid_property_list", "the importer took over 3 s"},
+      {"absurd_vertex_count", "the importer"}};
+  for (const auto& [name, reason] : cases) {
+    const std::string scene = dir + name + ".json";
+    expect_bad_input({"scene", "validate", scene}, {name + ".json", "$.targets[0].mesh_path", name + ".", reason}, bounded);
+    expect_bad_input({"run", scene, "--steps", "5", "--out", (tmp_ / name).string()}, {name + ".", reason}, bounded);
+  }
+}
+
+// Textures as Windows exporters write them (tests/testdata/cli/textures): a backslash and
+// another case resolve; a missing texture is a warning; one that cannot be decoded, exit 2.
+TEST_F(AvtCli, TexturesResolveAsExportedAndAMissingOneIsAWarning) {
+  const std::string dir = kData + "textures/";
+  const Result windows = avt({"scene", "validate", dir + "box_windows.json"});
+  EXPECT_EQ(windows.code, 0) << windows.err;
+  EXPECT_EQ(windows.err.find("warning"), std::string::npos) << windows.err;
+  const Result missing = avt({"scene", "validate", dir + "box_missing_texture.json"});
+  EXPECT_EQ(missing.code, 0) << missing.err;
+  EXPECT_NE(missing.err.find("warning: "), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("gone.jpg"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("flat"), std::string::npos) << missing.err;
+  expect_bad_input({"scene", "validate", dir + "box_broken_texture.json"}, {"box_broken_texture.obj", "broken.png"});
+}
+
+TEST_F(AvtCli, ABadMeshImportLimitExitsTwoNamingTheVariable) {
+  expect_bad_input({"scene", "validate", "tests/testdata/box_scene.json"}, {"AVT_MESH_TIME_S", "positive"},
+                   {{{"AVT_MESH_TIME_S", "soon"}}, std::nullopt});
+}
+
+// ---------------------------------------------------------------------------------------------
+// Disks that fail
+// ---------------------------------------------------------------------------------------------
+
+// `avt ARGS` with its output folder on a tmpfs of its own, mounted with `mount_options`, in a
+// private user and mount namespace (unshare), so the test needs no root and leaves no mount.
+// The folder's contents are copied out to `copy` before the namespace goes.
+struct FailingDiskRun {
+  int code = -1;
+  std::string err;
+  std::vector<std::string> files;  // names under the output folder, as the run left them
+};
+
+FailingDiskRun run_on_tmpfs(const fs::path& tmp, const std::string& mount_options, const std::string& args) {
+  const fs::path mount = tmp / "disk", copy = tmp / "copy", err = tmp / "stderr.txt", code = tmp / "code.txt";
+  fs::create_directories(mount);
+  fs::create_directories(copy);
+  const std::string script = "mount -t tmpfs -o " + mount_options + " tmpfs " + mount.string() + " || exit 99; " +
+                             kAvt + " " + args + " --out " + (mount / "run").string() + " 2>" + err.string() +
+                             " >/dev/null; echo \\$? >" + code.string() + "; cp -a " + mount.string() + "/. " +
+                             copy.string() + "/ 2>/dev/null; true";
+  const std::string command = "cd '" + kSourceDir.string() + "' && unshare -rm sh -c \"" + script + "\"";
+  FailingDiskRun run;
+  if (std::system(command.c_str()) != 0 || !fs::exists(code)) return run;
+  run.code = std::stoi(read_text(code));
+  run.err = read_text(err);
+  if (fs::exists(copy / "run"))
+    for (const auto& entry : fs::directory_iterator(copy / "run")) run.files.push_back(entry.path().filename().string());
+  return run;
+}
+
+// Lines of stderr that report an error (progress lines go there too).
+int error_lines(const std::string& err) {
+  int n = 0;
+  std::istringstream lines(err);
+  for (std::string line; std::getline(lines, line);) n += line.find("error") != std::string::npos;
+  return n;
+}
+
+bool unshare_works() { return std::system("unshare -rm true >/dev/null 2>&1") == 0; }
+
+TEST_F(AvtCli, AFullDiskExitsOneWithOneMessageAndRenamesNoPartialFile) {
+  if (!unshare_works()) GTEST_SKIP() << "unshare -rm is not permitted here (user namespaces are off)";
+  // 160 kB: the video of a 400-step run needs several times that.
+  const FailingDiskRun run = run_on_tmpfs(tmp_, "size=160k", "run " + kData + "long_box.json --agent idle --steps 400");
+  ASSERT_NE(run.code, -1) << "the tmpfs could not be mounted";
+  EXPECT_EQ(run.code, 1) << run.err;
+  EXPECT_NE(run.err.find("No space left on device"), std::string::npos) << run.err;
+  EXPECT_EQ(error_lines(run.err), 1) << "one message:\n" << run.err;
+  // Whatever was cut short stays .part: no output took its final name.
+  for (const std::string& name : run.files) EXPECT_NE(name.find(".part"), std::string::npos) << name;
+}
+
+TEST_F(AvtCli, AReadOnlyOutputFolderExitsOneNamingIt) {
+  if (!unshare_works()) GTEST_SKIP() << "unshare -rm is not permitted here (user namespaces are off)";
+  for (const std::string& command : {std::string("run ") + kData + "forward_box.json --agent idle --steps 3",
+                                     std::string("eval --agent idle --split eval --repeats 1 --max-steps 3")}) {
+    const FailingDiskRun run = run_on_tmpfs(tmp_, "ro", command);
+    ASSERT_NE(run.code, -1) << "the tmpfs could not be mounted";
+    EXPECT_EQ(run.code, 1) << command << "\n" << run.err;
+    EXPECT_NE(run.err.find("cannot write to output folder"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("Read-only file system"), std::string::npos) << run.err;
+    EXPECT_EQ(error_lines(run.err), 1) << "one message:\n" << run.err;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // docs/scene-format.md
 // ---------------------------------------------------------------------------------------------

@@ -79,7 +79,40 @@ class StudioWindow : public ::testing::Test {
     if (!HasFailure() && !dir_.empty()) fs::remove_all(dir_);
   }
 
-  std::vector<std::pair<std::string, std::string>> env() const { return {{"DISPLAY", x_->display()}}; }
+  // The recovery file goes to the test's folder, never to the user's state folder.
+  std::vector<std::pair<std::string, std::string>> env() const {
+    return {{"DISPLAY", x_->display()}, {"AVT_STUDIO_RECOVERY", recovery_file().string()}};
+  }
+  fs::path recovery_file() const { return dir_ / "recovery.json"; }
+
+  testing::ChildProcess start_studio(const std::string& name) {
+    fs::remove(dir_ / "status.json");
+    return testing::ChildProcess(kAvt,
+                                 {"studio", kScene.string(), "--status-file", (dir_ / "status.json").string(), "--out",
+                                  (dir_ / "out").string(), "--width", std::to_string(kWidthPx), "--height",
+                                  std::to_string(kHeightPx)},
+                                 dir_ / name, env());
+  }
+
+  // The studio's window, focused so that the keyboard goes to it (there is no window manager).
+  std::string focus_window() {
+    const std::string found = xdotool({"search", "--sync", "--name", "AVT Studio"});
+    const std::string window = found.substr(0, found.find('\n'));
+    if (!window.empty()) xdotool({"windowfocus", "--sync", window});
+    return window;
+  }
+
+  // A real mouse click in the middle of the widget the status file names `widget`.
+  bool click_widget(const std::string& window, const std::string& widget) {
+    if (!wait_for([&](const nlohmann::json& s) { return s["widgets"].contains(widget); })) return false;
+    const nlohmann::json rect = status()["widgets"][widget];
+    const int x = static_cast<int>(rect[0].get<double>() + rect[2].get<double>() / 2);
+    const int y = static_cast<int>(rect[1].get<double>() + rect[3].get<double>() / 2);
+    xdotool({"mousemove", "--window", window, std::to_string(x), std::to_string(y)});
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    xdotool({"click", "1"});
+    return true;
+  }
 
   // xdotool with arguments; its stdout.
   std::string xdotool(const std::vector<std::string>& args) {
@@ -170,6 +203,72 @@ TEST_F(StudioWindow, KeysAndClicksFromXdotoolDriveTheStudio) {
   // Ctrl-C closes the studio cleanly.
   studio.signal(SIGINT);
   EXPECT_EQ(studio.wait(30), 130) << studio.err();
+}
+
+}  // namespace
+}  // namespace avt
+
+namespace avt {
+namespace {
+
+// No lost edits: a studio killed with SIGKILL leaves its unsaved edits in the recovery file,
+// and the next one offers them; Restore brings them back into the editor, Discard drops them.
+TEST_F(StudioWindow, EditsOfAKilledStudioAreOfferedAtTheNextStart) {
+  std::size_t targets_before = 0;
+  {
+    testing::ChildProcess studio = start_studio("studio1");
+    ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["frame"].get<long>() > 10; }, 60)) << studio.err();
+    targets_before = status()["ui"]["draft_targets"].get<std::size_t>();
+    const std::string window = focus_window();
+    ASSERT_FALSE(window.empty());
+    // An edit: open the library and its asteroids, then the first model's "Add" button.
+    ASSERT_TRUE(click_widget(window, "editor/library"));
+    ASSERT_TRUE(click_widget(window, "editor/library-asteroid"));
+    std::string add;
+    wait_for([&](const nlohmann::json& s) {
+      for (const auto& [name, rect] : s["widgets"].items())
+        if (name.rfind("editor/add-", 0) == 0 && name != "editor/add-mesh") add = name;
+      return !add.empty();
+    });
+    ASSERT_FALSE(add.empty()) << "no library Add button in the status file";
+    ASSERT_TRUE(click_widget(window, add));
+    ASSERT_TRUE(wait_for([&](const nlohmann::json& s) {
+      return s["ui"]["draft_targets"].get<std::size_t>() == targets_before + 1 && s["ui"]["unsaved_edits"].get<bool>();
+    })) << "the click did not add a target";
+    // The recovery file follows within its period (3 s); then the studio dies without warning.
+    ASSERT_TRUE(wait_for([&](const nlohmann::json&) { return fs::exists(recovery_file()); }, 30));
+    studio.signal(SIGKILL);
+    studio.wait(30);
+  }
+  ASSERT_TRUE(fs::exists(recovery_file()));
+
+  // The next studio offers the edits; the editor still shows the file's scene until Restore.
+  {
+    testing::ChildProcess studio = start_studio("studio2");
+    ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["frame"].get<long>() > 10; }, 60)) << studio.err();
+    EXPECT_EQ(status()["ui"]["draft_targets"].get<std::size_t>(), targets_before);
+    const std::string window = focus_window();
+    ASSERT_TRUE(click_widget(window, "recovery/restore")) << "no recovery offer";
+    EXPECT_TRUE(wait_for([&](const nlohmann::json& s) {
+      return s["ui"]["draft_targets"].get<std::size_t>() == targets_before + 1;
+    })) << "Restore did not bring the edit back";
+    studio.signal(SIGINT);
+    EXPECT_EQ(studio.wait(30), 130) << studio.err();
+  }
+  // Still unsaved, so still kept.
+  ASSERT_TRUE(fs::exists(recovery_file()));
+
+  // Discard: the file's scene stays in the editor and the recovery file goes.
+  {
+    testing::ChildProcess studio = start_studio("studio3");
+    ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["frame"].get<long>() > 10; }, 60)) << studio.err();
+    const std::string window = focus_window();
+    ASSERT_TRUE(click_widget(window, "recovery/discard"));
+    EXPECT_TRUE(wait_for([&](const nlohmann::json&) { return !fs::exists(recovery_file()); }, 30));
+    EXPECT_EQ(status()["ui"]["draft_targets"].get<std::size_t>(), targets_before);
+    studio.signal(SIGINT);
+    EXPECT_EQ(studio.wait(30), 130) << studio.err();
+  }
 }
 
 }  // namespace

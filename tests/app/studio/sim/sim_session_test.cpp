@@ -71,19 +71,31 @@ TEST(SimSession, UnknownAgentIsRefusedWithTheRegistryMessage) {
       << s.message.text;
 }
 
-TEST(SimSession, MissingMeshKeepsTheOldWorldAndNamesTheField) {
+// A reset to the box scene with `mesh_path` instead is refused with a message holding `says`;
+// the old world stays and still steps.
+void expect_mesh_refused(const std::string& mesh_path, const std::string& says) {
   SimSession session(box_scene(), "manual", 1);
   SceneSpec broken = box_scene();
-  broken.targets[0].mesh_path = "no_such_mesh.obj";
+  broken.targets[0].mesh_path = mesh_path;
   session.apply(sim::Reset{broken, 2});
   const SimSnapshot s = snapshot_of(session);
   EXPECT_TRUE(s.message.error);
   EXPECT_NE(s.message.text.find("$.targets[0].mesh_path"), std::string::npos) << s.message.text;
+  EXPECT_NE(s.message.text.find(says), std::string::npos) << s.message.text;
   EXPECT_EQ(session.environment().scene().targets[0].mesh_path, "box.obj");
   EXPECT_EQ(s.scene_refusals, 1u);
-  // The old world still steps.
   session.step();
   EXPECT_EQ(session.environment().last().observation.step, 1);
+}
+
+TEST(SimSession, MissingMeshKeepsTheOldWorldAndNamesTheField) {
+  expect_mesh_refused("no_such_mesh.obj", "mesh file not found");
+}
+
+// A mesh that crashes the importer (tests/testdata/malformed) is refused like a missing one:
+// the import runs in a child process, so the studio survives it and keeps its world.
+TEST(SimSession, AMeshThatCrashesTheImporterKeepsTheOldWorld) {
+  expect_mesh_refused("malformed/body_cut_after_header.ply", "the importer crashed");
 }
 
 TEST(SimSession, FinishedEpisodesFeedTheSessionAelAndTheNextSeed) {

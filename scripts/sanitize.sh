@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The sanitizer build: clang with AddressSanitizer and UndefinedBehaviorSanitizer (any UB is
+# fatal), in build-sanitize, with the libFuzzer harnesses beside the tests.
+#   scripts/sanitize.sh all    every test module (make test-sanitize)
+#   scripts/sanitize.sh core   the engine and agent tests, then a 60 s fuzz smoke (make test, CI)
+#   scripts/sanitize.sh build-only   the fuzzers only (make fuzz)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scope=${1:-all}
+dir=${SANITIZE_BUILD_DIR:-build-sanitize}
+jobs=${JOBS:-$(nproc)}
+CC=clang CXX=clang++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAVT_FUZZ=ON -DAVT_WERROR=ON \
+  -DAVT_BUILD_ASSET_GENERATOR=OFF > "$dir.configure.log" || { cat "$dir.configure.log"; exit 1; }
+# Third-party code is not ours to fix; each suppression in this file says why it is there.
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_odr_violation=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+if [ "$scope" = build-only ]; then
+  cmake --build "$dir" -j"$jobs" --target avt_fuzzers
+elif [ "$scope" = core ]; then
+  cmake --build "$dir" -j"$jobs" --target engine_tests agents_tests avt_torch avt_fuzzers
+  (cd "$dir" && ctest --output-on-failure -j"$jobs" -L 'engine|agents')
+  scripts/fuzz.sh "$dir" 12
+else
+  cmake --build "$dir" -j"$jobs"
+  (cd "$dir" && ctest --output-on-failure -j"$jobs")
+fi
