@@ -31,8 +31,11 @@ build-demo: configure-demo
 demo: build-demo
 	$(BUILD_DIR)/bin/avt run scenes/examples/demo_dqn.json --agent dqn:assets/models/convnet_rgbd.avtdqn --seed 1 --out out/demo
 
+# The whole suite, then the engine and agent tests again under ASan and UBSan (clang, in
+# build-sanitize) and a 60 s smoke of every fuzzer (scripts/sanitize.sh).
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
+	JOBS=$(JOBS) bash scripts/sanitize.sh core
 
 # Every test module under ASan and UBSan.
 test-sanitize: setup

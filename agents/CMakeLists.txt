@@ -57,9 +57,12 @@ add_library(avt_torch SHARED
   dqn/torch_module_impl.cpp
 )
 target_compile_options(avt_torch PRIVATE ${AVT_WARNINGS})
-# clang 14 cannot build LibTorch's header as a precompiled header with libstdc++ 12 (an
-# incomplete c10::IValue in a vector); the sanitizer build (clang) compiles it in each file.
-if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+# clang 14 with libstdc++ 12 cannot compile LibTorch's headers as C++20 (its constexpr
+# std::vector needs c10::IValue complete where LibTorch has only declared it): under clang
+# (the sanitizer build) the LibTorch code is C++17, which it is written in.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set_target_properties(avt_torch PROPERTIES CXX_STANDARD 17)
+else()
   target_precompile_headers(avt_torch PRIVATE <torch/torch.h>)
 endif()
 target_link_libraries(avt_torch PUBLIC avt_dqn_spec ${TORCH_LIBRARIES})

@@ -91,6 +91,10 @@ avt_test_module(agents_tests agents
     agents/dqn/frame_encoder_test.cpp
     agents/dqn/shipped_model_test.cpp
   LIBS avt_agents avt_torch)
+# As avt_torch (agents/CMakeLists.txt): its tests include LibTorch, which clang 14 compiles as C++17 only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set_target_properties(agents_tests PROPERTIES CXX_STANDARD 17)
+endif()
 
 # App: the library pieces, and `avt` end to end as a child process.
 avt_test_module(app_tests app

@@ -29,6 +29,10 @@
 #endif
 #endif
 
+// A sanitizer runtime, when one is linked, calls this function's callback as the process dies
+// (libFuzzer writes its crash file there); weak, so a plain build does not need it.
+extern "C" void __sanitizer_set_death_callback(void (*callback)()) __attribute__((weak));
+
 namespace avt {
 
 namespace {
@@ -83,6 +87,10 @@ bool write_all(int fd, const std::string& bytes) {
   signal(SIGINT, SIG_IGN);  // a Ctrl+C is the parent's to handle; the child ends on its own
   signal(SIGTERM, SIG_DFL);
   signal(SIGPIPE, SIG_DFL);
+  // A crash here is the importer's, and the parent reports it: none of the parent's crash
+  // handlers (a sanitizer's, a fuzzer's) may act on it as if the parent had crashed.
+  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP}) signal(sig, SIG_DFL);
+  if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
   const rlimit no_core{0, 0};
   setrlimit(RLIMIT_CORE, &no_core);
   const auto cpu_s = static_cast<rlim_t>(std::ceil(limits.time_s));
@@ -118,7 +126,8 @@ std::string failure_reason(int status, const MeshImportLimits& limits) {
     return "the importer needed over " + mb_text(limits.memory_mb);
   if (WIFEXITED(status) && WEXITSTATUS(status) == kExitOverOutput)
     return "the mesh is over " + mb_text(limits.output_mb);
-  return "the importer failed (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+  // Any other end without a reply is a crash too: a sanitizer, for one, exits 1 on a SIGSEGV.
+  return "the importer crashed (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
 }
 
 // Reads the child's reply while watching its memory, its time and the reply's size; kills it

@@ -4,7 +4,7 @@
 //
 // Failure policy: every way the child can fail becomes an InputError naming the file, the
 // field and the reason, within about `limits.time_s`:
-//   - it crashes (a signal): "the importer crashed (SIGSEGV)";
+//   - it crashes (a signal, or an exit without a reply): "the importer crashed (SIGSEGV)";
 //   - it grows past limits.memory_mb: "the importer needed over 2048 MB";
 //   - it runs past limits.time_s of CPU or wall time: "the importer took over 10 s";
 //   - its arrays pass limits.output_mb: "the mesh is over 1024 MB";

@@ -21,9 +21,11 @@ nlohmann::json read_json_file(const std::filesystem::path& path, const std::stri
   if (std::filesystem::is_directory(path)) throw InputError(label, "", "is a folder, expected a " + what);
   std::ifstream file(path);
   if (!file) throw InputError(label, "", "cannot open " + what);
+  // Every parser exception is the file's fault: a syntax error (parse_error), and also a
+  // number too large for a double (out_of_range 406, found by tests/fuzz/scene_json_fuzzer).
   try {
     return nlohmann::json::parse(file);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw InputError(label, "", std::string("malformed JSON: ") + e.what());
   }
 }

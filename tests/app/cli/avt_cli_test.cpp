@@ -461,6 +461,13 @@ TEST_F(AvtCli, MalformedSceneJsonExitsTwoNamingFile) {
                    {"bad_malformed.json", "malformed JSON", "line 3"});
 }
 
+// Found by tests/fuzz/scene_json_fuzzer: a number too large for a double made the JSON
+// parser throw out_of_range, which escaped as a runtime error (exit 1) instead of bad input.
+TEST_F(AvtCli, ANumberTooLargeForADoubleIsMalformedJsonExitTwo) {
+  expect_bad_input({"scene", "validate", kData + "bad_number_overflow.json"},
+                   {"bad_number_overflow.json", "malformed JSON", "number overflow"});
+}
+
 TEST_F(AvtCli, MissingMeshExitsTwoNamingMeshAndField) {
   expect_bad_input({"run", kData + "bad_missing_mesh.json", "--out", (tmp_ / "o").string()},
                    {"no_such_mesh.obj", "$.targets[0].mesh_path", "not found"});
