@@ -21,10 +21,11 @@ avt_app_library(avt_app_common
     common/video_frame.cpp
     common/trajectory_log.cpp
     common/episode_runner.cpp
+    common/action_statistics.cpp
   LIBS avt_agents)
 
-# app/report: plots through gnuplot, knowing nothing of what they plot.
-avt_app_library(avt_report SOURCES report/gnuplot.cpp LIBS avt_engine)
+# app/report: plots through gnuplot; the action histogram draws app/common's action statistics.
+avt_app_library(avt_report SOURCES report/gnuplot.cpp report/action_histogram_plot.cpp LIBS avt_app_common)
 
 # app/eval: `avt eval`, its metrics, shards, merges, reports and plots.
 avt_app_library(avt_eval

@@ -100,6 +100,7 @@ endif()
 avt_test_module(app_tests app
   SOURCES
     app/cli/avt_cli_test.cpp
+    app/common/action_statistics_test.cpp
     app/report/gnuplot_test.cpp
     app/eval/metrics_test.cpp
     app/eval/paper_reference_test.cpp

@@ -5,11 +5,13 @@
 
 #include "agents/agent_fit.h"
 #include "agents/registry.h"
+#include "app/common/action_statistics.h"
 #include "app/common/interrupt.h"
 #include "app/common/progress_line.h"
 #include "app/common/trajectory_log.h"
 #include "app/common/video_frame.h"
 #include "app/common/episode_runner.h"
+#include "app/report/action_histogram_plot.h"
 #include "engine/env/environment.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/input_error.h"
@@ -23,7 +25,8 @@ constexpr double kVideoFps = 10.0;  // one frame per 0.1 s control step: real ti
 }
 
 void add_run_command(CLI::App& app, RunOptions& o) {
-  CLI::App* run = app.add_subcommand("run", "Run one episode headless: video.mp4, trajectory.csv, summary.json");
+  CLI::App* run = app.add_subcommand(
+      "run", "Run one episode headless: video.mp4, trajectory.csv, actions.csv, actions.png, summary.json");
   run->add_option("scene", o.scene, "Scene file (JSON, see docs/scene-format.md)")->required();
   run->add_option("--agent", o.agent, "Agent spec: " + agent_specs_help())->capture_default_str();
   run->add_option("--seed", o.seed, "Episode seed (default: the scene's seed)")->check(CLI::NonNegativeNumber);
@@ -58,9 +61,12 @@ int run_command(const RunOptions& o) {
   ProgressLine progress("run " + scene.name, max_steps, "steps");
   cv::Mat frame;
   double running_return = 0;
-  // Every step goes to the CSV (flushed) and, when asked, to the video.
+  ActionStatistics actions;
+  // Every step goes to the CSV (flushed), the action statistics and, when asked, the video.
   const auto record = [&](const StepResult& r, const ChaserCommand* command) {
     trajectory.write(r, command ? command->action : -1);
+    if (command) actions.record(r, command->action);
+    else actions.start_episode(r);
     if (video) {
       const FrameOverlay overlay{r.observation.step, r.reward, r.info.error_m, r.info.in_view, agent->name()};
       compose_video_frame(r.observation.rgb, env.render_observer().rgb, overlay, frame);
@@ -76,6 +82,11 @@ int run_command(const RunOptions& o) {
   progress.finish();
   if (video) video->close();
   trajectory.close();
+  // The same statistics the studio shows: per phase, in actions.csv and actions.png.
+  actions.write_csv(out / "actions.csv");
+  if (actions.steps() > 0)
+    plot_action_histogram(actions, scene.name + ": actions of " + o.agent + " (seed " + std::to_string(seed) + ")",
+                          out / "actions.png");
 
   nlohmann::json summary = {
       {"scene", o.scene},
@@ -90,6 +101,7 @@ int run_command(const RunOptions& o) {
       {"env_steps_per_s", stats.env_steps_per_s()},
       {"agent_decisions_per_s", stats.decisions_per_s()},
       {"video_frames", video ? video->frames_written() : 0},
+      {"actions", actions.summary()},
   };
   if (!mismatches.empty()) summary["allowed_mismatches"] = mismatches;
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");

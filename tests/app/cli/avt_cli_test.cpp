@@ -3,6 +3,7 @@
 // Scenes use the mesh tests/testdata/box.obj only, never the generated library models.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -283,6 +284,47 @@ TEST_F(AvtCli, RunWritesVideoTrajectoryAndSummary) {
   EXPECT_NEAR(summary["return"].get<double>(), reward_sum, 1e-4);
 
   EXPECT_TRUE(partial_files(out).empty()) << partial_files(out).front();
+}
+
+// actions.csv, actions.png and summary.json's "actions" hold the decisions per phase, and the
+// phases agree with the trajectory: a decision is counted in the phase of the row before it
+// (lost: out of view; tracking: in view once within 1 m of r*; approach: in view before that).
+TEST_F(AvtCli, RunWritesActionStatisticsPerPhaseThatMatchTheTrajectory) {
+  const fs::path out = tmp_ / "run";
+  // Constant forward thrust at a box 3 m beyond r*: it approaches, passes r*, then loses it.
+  const Result r = avt({"run", kData + "forward_box.json", "--agent", "script:" + kData + "script_forward.json",
+                        "--steps", "200", "--no-video", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Csv trajectory = read_csv(out / "trajectory.csv");
+  std::map<std::string, long> expected;  // phase -> decisions, all of them action 5
+  bool reached = false;
+  for (std::size_t i = 1; i < trajectory.rows.size(); ++i) {
+    const bool in_view = trajectory.rows[i - 1].at("in_view") == "1";
+    if (in_view && trajectory.number(i - 1, "error_m") <= 1.0) reached = true;
+    ++expected[!in_view ? "lost" : (reached ? "tracking" : "approach")];
+    ASSERT_EQ(trajectory.rows[i].at("action"), "5");
+  }
+  EXPECT_GT(expected["approach"], 0);
+  EXPECT_GT(expected["tracking"], 0);
+
+  const Csv actions = read_csv(out / "actions.csv");
+  ASSERT_EQ(actions.rows.size(), 11u);
+  for (int a = 0; a < 11; ++a) {
+    const auto& row = actions.rows[a];
+    EXPECT_EQ(row.at("action"), std::to_string(a));
+    for (const std::string phase : {"approach", "tracking", "lost"}) {
+      EXPECT_EQ(std::stol(row.at(phase + "_count")), a == 5 ? expected[phase] : 0) << phase << " action " << a;
+      EXPECT_DOUBLE_EQ(std::stod(row.at(phase + "_share")), a == 5 && expected[phase] > 0 ? 1.0 : 0.0);
+    }
+    EXPECT_EQ(std::stol(row.at("all_count")), a == 5 ? 200 : 0);
+  }
+  EXPECT_GT(cv::imread((out / "actions.png").string()).cols, 0);
+  const nlohmann::json summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary["actions"]["steps"], 200);
+  EXPECT_EQ(summary["actions"]["most_chosen"], 5);
+  EXPECT_EQ(summary["actions"]["phases"]["approach"]["steps"], expected["approach"]);
+  EXPECT_EQ(summary["actions"]["phases"]["tracking"]["steps"], expected["tracking"]);
+  EXPECT_EQ(summary["actions"]["phases"]["lost"]["steps"], expected["lost"]);
 }
 
 TEST_F(AvtCli, NoVideoSkipsTheVideoFile) {
