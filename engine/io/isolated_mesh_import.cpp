@@ -59,9 +59,10 @@ std::string s_text(double s) { return number_text(s, "s"); }
   return pages * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
-// Resident bytes of process `pid` (/proc/PID/statm, second field); 0 once it is gone.
-double resident_bytes(pid_t pid) {
-  std::ifstream statm("/proc/" + std::to_string(pid) + "/statm");
+// Resident bytes of process `pid` (/proc/PID/statm, second field; "self" for this one); 0 once
+// it is gone.
+double resident_bytes(const std::string& pid) {
+  std::ifstream statm("/proc/" + pid + "/statm");
   double size = 0, resident = 0;
   statm >> size >> resident;
   return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
@@ -132,7 +133,10 @@ std::string failure_reason(int status, const MeshImportLimits& limits) {
 
 // Reads the child's reply while watching its memory, its time and the reply's size; kills it
 // at the first bound it passes. Returns the reason it was killed, or "" when it finished.
-std::string collect_reply(pid_t pid, int fd, const MeshImportLimits& limits, std::string& reply) {
+// `inherited_bytes`: what the child had resident at the fork, the parent's pages it shares
+// (a training's replay buffer, say); only its growth beyond them counts.
+std::string collect_reply(pid_t pid, int fd, const MeshImportLimits& limits, double inherited_bytes,
+                          std::string& reply) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.time_s);
   char buffer[1 << 16];
   while (true) {
@@ -146,7 +150,7 @@ std::string collect_reply(pid_t pid, int fd, const MeshImportLimits& limits, std
       if (n < 0 && errno != EINTR) return std::string("cannot read the importer's reply: ") + std::strerror(errno);
     }
     if (static_cast<double>(reply.size()) > limits.output_mb * kMb) return "the mesh is over " + mb_text(limits.output_mb);
-    if (resident_bytes(pid) > limits.memory_mb * kMb) return "the importer needed over " + mb_text(limits.memory_mb);
+    if (resident_bytes(std::to_string(pid)) - inherited_bytes > limits.memory_mb * kMb) return "the importer needed over " + mb_text(limits.memory_mb);
     if (std::chrono::steady_clock::now() > deadline) return "the importer took over " + s_text(limits.time_s);
   }
 }
@@ -158,6 +162,7 @@ MeshData import_mesh_isolated(const std::filesystem::path& path, double scale, c
   const std::string label = path.string();
   // The cheap checks stay in process, so a missing file says so without a fork.
   if (!std::filesystem::is_regular_file(path)) throw InputError(label, field, "mesh file not found");
+  const double inherited_bytes = resident_bytes("self");
   int pipe_fds[2];
   if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
     throw std::runtime_error(std::string("cannot start the mesh importer: ") + std::strerror(errno));
@@ -173,7 +178,7 @@ MeshData import_mesh_isolated(const std::filesystem::path& path, double scale, c
   }
   ::close(pipe_fds[1]);
   std::string reply;
-  const std::string killed_for = collect_reply(pid, pipe_fds[0], limits, reply);
+  const std::string killed_for = collect_reply(pid, pipe_fds[0], limits, inherited_bytes, reply);
   ::close(pipe_fds[0]);
   if (!killed_for.empty()) ::kill(pid, SIGKILL);
   int status = 0;

@@ -87,6 +87,17 @@ TEST(IsolatedMeshImport, AnImporterThatEatsMemoryIsStoppedAtTheMemoryLimit) {
 #endif
 }
 
+// The child starts with the parent's pages resident (a training's replay buffer, say): only
+// what it adds counts against the limit.
+TEST(IsolatedMeshImport, AParentLargerThanTheLimitCanStillImport) {
+  std::vector<char> resident(384u << 20, 1);  // 384 MB, touched, so resident in this process
+  MeshImportLimits limits;
+  limits.memory_mb = 256;
+  const MeshData mesh = import_mesh_isolated(testing::testdata("box.obj"), 1.0, kField, limits);
+  EXPECT_EQ(mesh.triangle_count(), 12u);
+  EXPECT_EQ(resident[resident.size() / 2], 1);
+}
+
 TEST(IsolatedMeshImport, AReplyOverTheOutputLimitIsRefused) {
   MeshImportLimits limits;
   limits.output_mb = 1e-4;  // 105 bytes: less than the box's 24 vertices
