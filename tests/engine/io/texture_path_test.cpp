@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 
 #include "engine/io/image_file.h"
@@ -19,7 +21,10 @@ namespace {
 class TexturePaths : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "avt_texture_paths";
+    // One folder per test process: ctest runs the tests of this fixture in parallel.
+    dir_ = fs::temp_directory_path() /
+           ("avt_texture_paths_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "Maps");
     write_image_rgb(cv::Mat(4, 4, CV_8UC3, cv::Scalar(200, 100, 50)), dir_ / "wal67ar_small.jpg");
