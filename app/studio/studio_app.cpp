@@ -217,7 +217,8 @@ bool Studio::frame() {
   for (SimCommand& command : effects.sim) sim_->send(std::move(command));
   ++frames_;
   ui_rate_.tick(now_s);
-  if (recovering_ && !recovery_banner_.pending()) recovery_.update(model_.draft(), model_.unsaved_edits(), now_s);
+  if (recovering_ && !recovery_banner_.pending() && recovery_.due(now_s))
+    recovery_.update(model_.draft(), model_.unsaved_edits(), now_s);
   write_status();
   const bool script_done = script_ && script_->finished();
   const bool enough_frames = options_.frames > 0 && frames_ >= options_.frames;

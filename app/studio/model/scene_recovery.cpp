@@ -24,8 +24,8 @@ std::string utc_now() {
   return text;
 }
 
-std::string scene_text(const SceneSpec& scene) {
-  return nlohmann::json{{"source_file", scene.source_file.string()}, {"scene", scene_to_json(scene)}}.dump();
+nlohmann::json scene_document(const SceneSpec& scene) {
+  return {{"source_file", scene.source_file.string()}, {"scene", scene_to_json(scene)}};
 }
 
 }  // namespace
@@ -58,13 +58,12 @@ std::optional<RecoveredScene> SceneRecovery::load(std::string* problem) const {
 }
 
 void SceneRecovery::update(const SceneSpec& draft, bool unsaved_edits, double now_s) {
-  if (unsaved_edits && now_s - last_write_s_ < kPeriodS) return;
+  last_update_s_ = now_s;
   try {
     write_now(draft, unsaved_edits);
   } catch (const std::exception&) {
     // A full or read-only disk must not stop the studio; the next period tries again.
   }
-  last_write_s_ = now_s;
 }
 
 void SceneRecovery::write_now(const SceneSpec& draft, bool unsaved_edits) {
@@ -76,9 +75,9 @@ void SceneRecovery::write_now(const SceneSpec& draft, bool unsaved_edits) {
     }
     return;
   }
-  const std::string text = scene_text(draft);
+  nlohmann::json document = scene_document(draft);
+  const std::string text = document.dump();
   if (text == written_) return;
-  nlohmann::json document = nlohmann::json::parse(text);
   document["saved_at"] = utc_now();
   fs::create_directories(file_.parent_path());
   write_file_atomically(file_, document.dump(2) + "\n");

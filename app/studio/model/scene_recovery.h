@@ -30,8 +30,11 @@ class SceneRecovery {
   // (then `problem` says why, for the status bar).
   std::optional<RecoveredScene> load(std::string* problem = nullptr) const;
 
-  // Called once per UI frame: writes `draft` when it has unsaved edits that changed since the
-  // last write and kPeriodS has passed; removes the file when there are no unsaved edits.
+  // Whether kPeriodS has passed since the last update: the caller asks this every UI frame, so
+  // that comparing and serialising the draft costs nothing on the frames in between.
+  bool due(double now_s) const { return now_s - last_update_s_ >= kPeriodS; }
+  // Writes `draft` when it has unsaved edits that changed since the last write; removes the
+  // file when there are no unsaved edits. A failed write is retried at the next update.
   void update(const SceneSpec& draft, bool unsaved_edits, double now_s);
   // The same, at once (SIGINT/SIGTERM, quit). Throws std::runtime_error when it cannot write.
   void write_now(const SceneSpec& draft, bool unsaved_edits);
@@ -39,7 +42,7 @@ class SceneRecovery {
  private:
   std::filesystem::path file_;
   std::string written_;         // the JSON of the last scene written, "" when the file is absent
-  double last_write_s_ = -1e9;  // s, UI time of the last write
+  double last_update_s_ = -1e9;  // s, UI time of the last update
 };
 
 }  // namespace avt
