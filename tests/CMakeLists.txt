@@ -6,6 +6,11 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(AVT_TEST_TIMEOUT_S 900)  # s, per test; the slowest ordinary test takes about 80 s
+# Under ASan and UBSan our code runs several times slower (the trainings' replay and batching
+# most of all), so a hang is still caught, only later.
+if(AVT_SANITIZE OR AVT_FUZZ)
+  set(AVT_TEST_TIMEOUT_S 3600)
+endif()
 
 # avt_test_module(NAME LABEL SOURCES ... LIBS ... [TIMEOUT s]): one executable for one module's tests.
 function(avt_test_module name label)

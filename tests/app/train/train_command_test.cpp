@@ -131,12 +131,14 @@ TEST(TrainCommand, ResumeContinuesAKilledRun) {
   const std::string command = std::string(AVT_BINARY_DIR) + "/bin/avt " + small_training(out, 1000) + " >" +
                               (dir / "first.txt").string() + " 2>&1 & echo $! >" + (dir / "pid").string();
   ASSERT_EQ(std::system(command.c_str()), 0);
-  const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(out / "checkpoint.avtdqn") && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+  // No time limit of our own: a slow machine (or a sanitizer build) only waits longer, and a
+  // run that dies before its first checkpoint ends the wait; ctest's timeout catches a hang.
+  const pid_t pid = std::stoi(read(dir / "pid"));
+  while (!fs::exists(out / "checkpoint.avtdqn") && kill(pid, 0) == 0)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   // Killed as soon as a checkpoint exists, wherever the run is: checkpoints are renamed into
   // place whole, so any moment must do.
-  kill(std::stoi(read(dir / "pid")), SIGKILL);
+  kill(pid, SIGKILL);
   ASSERT_TRUE(fs::exists(out / "checkpoint.avtdqn")) << read(dir / "first.txt");
   // The checkpoint is whole, and --resume carries on from its episode to the new total.
   const int done = read_checkpoint_file(out / "checkpoint.avtdqn").header["state"]["episode"];
