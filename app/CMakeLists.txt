@@ -1,6 +1,6 @@
 # One library per app folder. Dependencies point one way only (checked by the
 # AppLayers.IncludeGraphHasNoCycle test, scripts/app_layers.sh):
-#   common <- report <- eval <- train <- study <- experiment <- cli; common <- studio <- cli
+#   common <- report <- eval <- train <- study <- experiment <- cli; study <- studio <- cli
 # Only avt_studio links GLFW and ImGui; the headless libraries below never do.
 
 # avt_app_library(NAME SOURCES ... LIBS ...): one folder's library, seen from the source root.

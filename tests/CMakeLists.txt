@@ -137,6 +137,7 @@ avt_test_module(studio_tests studio
     app/studio/sim/sim_thread_test.cpp
     app/studio/script/ui_script_test.cpp
     app/studio/studio_offscreen_test.cpp
+    app/studio/studio_study_test.cpp
     app/studio/studio_window_test.cpp
   LIBS avt_studio opencv_imgcodecs)
 add_dependencies(studio_tests avt)

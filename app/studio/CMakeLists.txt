@@ -25,6 +25,7 @@ add_library(avt_studio
   model/ui_model.cpp
   model/scene_recovery.cpp
   sim/session_stats.cpp
+  sim/q_history.cpp
   sim/episode_history.cpp
   sim/step_pacer.cpp
   sim/depth_colormap.cpp
@@ -53,6 +54,15 @@ add_library(avt_studio
   panels/scene_params_editor.cpp
   panels/library_browser.cpp
   panels/editor_panel.cpp
+  panels/q_over_time_view.cpp
+  panels/qmap_view.cpp
+  panels/action_stats_view.cpp
+  panels/motion_study_view.cpp
+  panels/study_panel.cpp
+  study/study_worker.cpp
+  study/study_results.cpp
+  study/qmap_images.cpp
+  study/study_dump.cpp
   script/ui_script.cpp
   script/script_player.cpp
   recording/window_recorder.cpp
@@ -64,5 +74,5 @@ target_compile_options(avt_studio PRIVATE ${AVT_WARNINGS})
 # for thumbnails; GLFW: the window. Neither libGL nor libOpenGL is linked: a window's GL comes
 # from glfwGetProcAddress at run time.
 target_link_libraries(avt_studio
-  PUBLIC avt_app_common PkgConfig::IMGUI
+  PUBLIC avt_study PkgConfig::IMGUI
   PRIVATE glfw PkgConfig::OSMESA Threads::Threads)

@@ -32,6 +32,7 @@
 #include "app/studio/panels/recovery_banner.h"
 #include "app/studio/panels/recording_panel.h"
 #include "app/studio/panels/status_bar.h"
+#include "app/studio/panels/study_panel.h"
 #include "app/studio/panels/teleop_panel.h"
 #include "app/studio/platform/offscreen_platform.h"
 #include "app/studio/platform/window_platform.h"
@@ -41,6 +42,9 @@
 #include "app/studio/script/script_player.h"
 #include "app/studio/sim/sim_thread.h"
 #include "app/studio/sim/thumbnail_worker.h"
+#include "app/studio/study/qmap_images.h"
+#include "app/studio/study/study_dump.h"
+#include "app/studio/study/study_worker.h"
 #include "app/studio/world_textures.h"
 #include "engine/io/target_library.h"
 #include "engine/scene/scene_json.h"
@@ -51,6 +55,8 @@ namespace avt {
 namespace {
 
 constexpr int kThumbnailPx = 64;  // px, library thumbnails
+constexpr int kStudySettleFrames = 2;  // frames: one to draw the outcome, one to record its widgets
+constexpr int kQmapCellPx = 12;   // px per grid cell of the Study panel's Q-map textures
 using Clock = std::chrono::steady_clock;
 
 std::optional<ScriptPlayer> load_script(const StudioOptions& o) {
@@ -104,6 +110,8 @@ class Studio {
   bool frame();
   void draw_panels(const PanelContext& ctx);
   void take_snapshot();
+  void take_study_outcome();
+  void apply_study_effects(const UiEffects& effects);
   void write_outputs(const UiEffects& effects, const std::vector<std::string>& script_screenshots);
   void write_status();
 
@@ -130,11 +138,16 @@ class Studio {
   ObserverPanel observer_;
   AgentPanel agent_;
   TeleopPanel teleop_;
+  StudyPanel study_panel_;
+  StudyWorker study_worker_;
+  StudyResults study_;
   WidgetRegistry widgets_;
   SimSnapshot snapshot_;
   std::uint64_t shown_message_id_ = 0;     // last simulation message copied into the model
   std::uint64_t seen_scene_refusals_ = 0;  // scene refusals the model has been told of
   std::vector<UiIntent> intents_;
+  bool study_waiting_ = false;   // a study job was started and its outcome has not arrived
+  int study_settle_frames_ = 0;  // frames to draw with a new outcome before a script's sync ends
   WindowRecorder window_video_;   // started from the recording panel
   WindowRecorder session_video_;  // offscreen: the whole scripted run, OUT/studio.mp4
   RateMeter ui_rate_;
@@ -194,15 +207,21 @@ bool Studio::frame() {
   FrameInput input;
   if (!platform_->begin_frame(input)) return false;
   ImGuiIO& io = ImGui::GetIO();
-  if (script_) script_->inject(io, input, widgets_, ScriptSync{sim_->commands_sent(), snapshot_.commands_applied});
+  // The script's sync waits for the study job too, and for its result to have been laid out
+  // (the panel grows with it, so widgets below it move).
+  const bool study_busy = study_waiting_ || study_settle_frames_ > 0;
+  if (study_settle_frames_ > 0) --study_settle_frames_;
+  if (script_)
+    script_->inject(io, input, widgets_, ScriptSync{sim_->commands_sent(), snapshot_.commands_applied, study_busy});
   take_snapshot();
+  take_study_outcome();
 
   // Draw: keys and panels turn into intents; nothing changes while drawing.
   ImGui::NewFrame();
   intents_.clear();
   intents_from_keys(input.keys, io.WantTextInput, intents_);
   const double now_s = std::chrono::duration<double>(Clock::now() - t0_).count();
-  const PanelContext ctx{model_, snapshot_, textures_.views(), widgets_, intents_, ui_rate_.rate(now_s)};
+  const PanelContext ctx{model_, snapshot_, textures_.views(), study_, widgets_, intents_, ui_rate_.rate(now_s)};
   draw_panels(ctx);
   widgets_.end_frame();
   ImGui::Render();
@@ -212,6 +231,7 @@ bool Studio::frame() {
   // Then the intents apply, and the frame goes to files before it is shown.
   UiEffects effects;
   for (const UiIntent& intent : intents_) model_.apply(intent, effects);
+  apply_study_effects(effects);
   write_outputs(effects, script_ ? script_->take_screenshots() : std::vector<std::string>{});
   platform_->present();
   for (SimCommand& command : effects.sim) sim_->send(std::move(command));
@@ -244,12 +264,54 @@ void Studio::take_snapshot() {
   for (const auto& [model, rgb] : thumbnails_.take_finished()) textures_.add_thumbnail(model, rgb);
 }
 
+void Studio::take_study_outcome() {
+  study_.progress = study_worker_.progress();
+  std::optional<StudyOutcome> outcome = study_worker_.take_finished();
+  if (!outcome) return;
+  study_waiting_ = false;
+  study_settle_frames_ = kStudySettleFrames;
+  std::string message;
+  bool error = false;
+  const std::uint64_t version = study_.qmap_version;
+  study_.take(std::move(*outcome), message, error);
+  if (study_.qmap_version != version) textures_.upload_qmap(qmap_images(*study_.qmap, kQmapCellPx));
+  model_.set_message(message, error);
+  study_.progress = study_worker_.progress();
+}
+
+void Studio::apply_study_effects(const UiEffects& e) {
+  if (e.cancel_study) study_worker_.cancel();
+  if (e.study_job) {
+    if (study_worker_.start(*e.study_job)) {
+      study_waiting_ = true;  // until its outcome arrives, for the script's sync
+      model_.set_message(std::string("computing the ") + study_worker_.progress().what + " in the background", false);
+    } else {
+      model_.set_message("error: a study is still running (cancel it first)", true);
+    }
+  }
+  if (e.study_dump) {
+    // The same writers as `avt study`; a folder that cannot be written is reported, never fatal.
+    try {
+      const std::vector<std::string> files = dump_study(study_, snapshot_, model_.running(), *e.study_dump);
+      model_.set_message("study dumped into " + e.study_dump->string() + " (" + std::to_string(files.size()) +
+                             " files)", false);
+    } catch (const std::exception& error) {
+      model_.set_message(std::string("runtime error: ") + error.what(), true);
+    }
+  }
+}
+
 void Studio::draw_panels(const PanelContext& ctx) {
   const StudioLayout layout = studio_layout(ImGui::GetIO().DisplaySize);
   editor_.draw(ctx, layout.editor);
-  observer_.draw(ctx, layout.observer);
-  draw_plots_panel(ctx, layout.plots);
-  teleop_.draw(ctx, layout.teleop);
+  // The Study panel takes the centre column; the observer's scene stays in the camera panel.
+  if (model_.view().study) {
+    study_panel_.draw(ctx, layout.study);
+  } else {
+    observer_.draw(ctx, layout.observer);
+    draw_plots_panel(ctx, layout.plots);
+    teleop_.draw(ctx, layout.teleop);
+  }
   draw_camera_panel(ctx, layout.camera);
   draw_controls_panel(ctx, layout.controls);
   agent_.draw(ctx, layout.agent);

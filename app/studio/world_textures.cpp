@@ -23,4 +23,13 @@ void WorldTextures::add_thumbnail(const std::string& model, const cv::Mat& rgb) 
   views_.thumbnails[model] = view_of(texture);
 }
 
+void WorldTextures::upload_qmap(const std::vector<cv::Mat>& images) {
+  while (qmap_.size() < images.size()) qmap_.emplace_back(gl_);
+  views_.qmap.clear();
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    qmap_[i].upload(images[i]);
+    views_.qmap.push_back(view_of(qmap_[i]));
+  }
+}
+
 }  // namespace avt

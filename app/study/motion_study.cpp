@@ -13,6 +13,7 @@
 #include "engine/env/initial_state.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/csv_writer.h"
+#include "engine/io/input_error.h"
 #include "engine/scene/scene_json.h"
 #include "engine/scene/enum_names.h"
 
@@ -24,8 +25,13 @@ constexpr int kQuickTargets = 2;
 constexpr int kQuickSteps = 20;
 
 // The scene of one cell: the target at r* (fixed attitude, no spin) moving in `pattern`.
+// `model` empty: the base scene's own first target (a library model or a user mesh).
 SceneSpec pattern_scene(const SceneSpec& base, const std::string& model, MotionPreset pattern, double speed) {
-  SceneSpec scene = scene_with_model(base, model);
+  SceneSpec scene = base;
+  if (model.empty())
+    scene.targets.resize(1);
+  else
+    scene = scene_with_model(base, model);
   TargetSpec& target = scene.targets[0];
   target.motion = pattern;
   target.motion_speed_mps = speed;
@@ -47,12 +53,13 @@ void write_csvs(const MotionStudyResult& r, const std::filesystem::path& out) {
 }
 
 // Fig. 16: one panel per pattern, clustered bars of action counts per target.
-void plot_actions(const MotionStudyResult& r, const std::vector<std::string>& targets, const std::filesystem::path& png) {
+void plot_actions(const MotionStudyResult& r, const std::filesystem::path& png) {
+  const std::vector<std::string>& targets = r.targets;
   std::string commands = "set multiplot layout 2,3 title \"Chosen actions with the chaser held still: " +
                          r.agent_name + "\" noenhanced\nset style data histograms\nset style histogram clustered gap 1\n"
                          "set style fill solid 0.8 noborder\nset grid ytics\nset xlabel 'action'\nset ylabel 'count'\n"
                          "set key top right font ',7' noenhanced\nset yrange [0:*]\n";
-  for (MotionPreset pattern : motion_patterns()) {
+  for (MotionPreset pattern : r.patterns) {
     std::ostringstream rows;
     rows << "action";
     for (const std::string& t : targets) rows << ' ' << t;
@@ -83,7 +90,7 @@ double pattern_agreement(const MotionStudyResult& r, MotionPreset pattern, doubl
 
 void plot_agreement(const MotionStudyResult& r, const std::filesystem::path& png) {
   std::ostringstream rows;
-  for (MotionPreset pattern : motion_patterns())
+  for (MotionPreset pattern : r.patterns)
     rows << to_string(pattern) << ' ' << pattern_agreement(r, pattern) << ' '
          << pattern_agreement(r, pattern, &MotionCell::chance) << '\n';
   render_gnuplot_png(gnuplot_datablock("a", rows.str()) + "set title \"Agreement with the target's motion: " +
@@ -112,25 +119,28 @@ bool decision_agrees(int action, MotionPreset pattern, double error_m, double ho
 
 nlohmann::json motion_summary_json(const MotionStudyResult& r, const MotionStudyOptions& o) {
   nlohmann::json per_pattern = nlohmann::json::object(), chance = nlohmann::json::object();
-  for (MotionPreset pattern : motion_patterns()) {
+  for (MotionPreset pattern : r.patterns) {
     per_pattern[to_string(pattern)] = pattern_agreement(r, pattern);
     chance[to_string(pattern)] = pattern_agreement(r, pattern, &MotionCell::chance);
   }
-  std::vector<std::string> targets;
-  for (const MotionCell& c : r.cells)
-    if (targets.empty() || targets.back() != c.target) targets.push_back(c.target);
   return {{"agent", o.agent},   {"agent_name", r.agent_name}, {"actuator", o.actuator},
-          {"targets", targets}, {"steps", o.steps},           {"speed_mps", o.speed_mps},
+          {"targets", r.targets}, {"steps", r.steps},           {"speed_mps", o.speed_mps},
           {"agreement", r.agreement}, {"agreement_per_pattern", per_pattern},
           {"chance", r.chance},       {"chance_per_pattern", chance},
           {"hold_rule", "action 0 agrees while e <= the position step"}};
 }
 
-MotionStudyResult run_motion_study(MotionStudyOptions o) {
+std::vector<std::string> motion_study_targets(const MotionStudyOptions& o, const SceneSpec& base) {
+  if (o.targets != "scene") return target_models(o.targets);
+  if (base.targets.empty()) throw InputError("command line", "--targets", "the scene has no target");
+  const TargetSpec& t = base.targets[0];
+  return {t.model.empty() ? std::filesystem::path(t.mesh_path).stem().string() : t.model};
+}
+
+MotionStudyResult compute_motion_study(MotionStudyOptions o, SceneSpec base, const StudyProgress& progress) {
   if (o.quick) o.steps = std::min(o.steps, kQuickSteps);
-  SceneSpec base = load_scene(o.scene);
   base.chaser.actuator = parse_actuator(o.actuator, "command line", "--actuator");
-  std::vector<std::string> targets = target_models(o.targets);
+  std::vector<std::string> targets = motion_study_targets(o, base);
   if (o.quick && targets.size() > kQuickTargets) targets.resize(kQuickTargets);
   std::unique_ptr<Agent> agent = make_agent(o.agent);
   check_agent_fits(*agent, base, o.allow_mismatch);  // before any work (agents/agent_fit.h)
@@ -141,12 +151,16 @@ MotionStudyResult run_motion_study(MotionStudyOptions o) {
   // One episode per (target, pattern); every decision is counted.
   MotionStudyResult result;
   result.agent_name = agent->name();
+  result.targets = targets;
+  result.patterns = o.patterns.empty() ? std::vector<MotionPreset>(motion_patterns().begin(), motion_patterns().end())
+                                       : o.patterns;
   const double hold_radius_m = base.chaser.position_step_m;  // within one action step of r*
+  const int episodes = static_cast<int>(targets.size() * result.patterns.size());
   double agree_total = 0, chance_total = 0;
   int steps_total = 0;
   for (const std::string& target : targets)
-    for (MotionPreset pattern : motion_patterns()) {
-      Environment env(pattern_scene(base, target, pattern, o.speed_mps));
+    for (MotionPreset pattern : result.patterns) {
+      Environment env(pattern_scene(base, o.targets == "scene" ? "" : target, pattern, o.speed_mps));
       // e at each decision: the state after reset, then after every step.
       std::vector<double> error_m;
       run_headless_episode(env, held, o.seed, o.steps,
@@ -167,17 +181,26 @@ MotionStudyResult run_motion_study(MotionStudyOptions o) {
       chance_total += chance;
       steps_total += cell.steps;
       result.cells.push_back(cell);
+      report_progress(progress, static_cast<int>(result.cells.size()), episodes);
     }
   result.agreement = steps_total > 0 ? agree_total / steps_total : 0;
   result.chance = steps_total > 0 ? chance_total / steps_total : 0;
+  result.steps = o.steps;
+  return result;
+}
 
+void write_motion_study(const MotionStudyResult& result, const MotionStudyOptions& o, const std::filesystem::path& out) {
   // Files: the counts, the agreement, a summary and the two figures.
-  const std::filesystem::path out(o.out);
   create_output_folder(out);
   write_csvs(result, out);
   write_file_atomically(out / "summary.json", motion_summary_json(result, o).dump(2) + "\n");
-  plot_actions(result, targets, out / "actions_by_pattern.png");
+  plot_actions(result, out / "actions_by_pattern.png");
   plot_agreement(result, out / "agreement.png");
+}
+
+MotionStudyResult run_motion_study(MotionStudyOptions o, const StudyProgress& progress) {
+  const MotionStudyResult result = compute_motion_study(o, load_scene(o.scene), progress);
+  write_motion_study(result, o, o.out);
   return result;
 }
 

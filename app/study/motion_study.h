@@ -9,12 +9,16 @@
 // actions would get on the same decisions (3/11 for a lateral pattern, 1/11 for forward or
 // backward, plus 1/11 while holding counts), so patterns can be compared.
 // Writes motion_actions.csv, motion_agreement.csv, summary.json, actions_by_pattern.png and
-// agreement.png into the output folder.
+// agreement.png into the output folder. The studio's Study panel computes and writes with the
+// same two functions (compute_motion_study, write_motion_study), so its dump and the CLI give
+// the same files for the same inputs.
 #include <array>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "app/study/study_progress.h"
 #include "engine/env/action_set.h"
 #include "engine/scene/scene_spec.h"
 
@@ -22,7 +26,8 @@ namespace avt {
 
 struct MotionStudyOptions {
   std::string agent = "oracle";                        // agent spec (any: dqn:PATH, pbvs:kcf, oracle, ...)
-  std::string targets = "eval";                        // eval | train | all | single:NAME | NAME,NAME
+  std::string targets = "eval";                        // eval | train | all | single:NAME | NAME,NAME | scene
+  std::vector<MotionPreset> patterns;                  // empty: the six of motion_patterns()
   std::string actuator = "position";                   // actuator the agent commands (held at action 0)
   std::string scene = "scenes/experiments/base.json";  // base scene: chaser, camera, episode rules
   std::string out = "out/study/motion";                // output folder
@@ -45,7 +50,10 @@ struct MotionCell {
 
 struct MotionStudyResult {
   std::string agent_name;
-  std::vector<MotionCell> cells;            // targets x six patterns
+  std::vector<std::string> targets;         // in study order
+  std::vector<MotionPreset> patterns;       // in study order
+  std::vector<MotionCell> cells;            // targets x patterns
+  int steps = 0;                            // steps per pattern episode, after the quick and scene limits
   double agreement = 0;                     // share over all decisions
   double chance = 0;                        // a uniform choice's share over the same decisions
 };
@@ -58,8 +66,17 @@ bool action_agrees(int action, MotionPreset pattern);
 // `hold_radius_m` of r* (its error `error_m` when the decision was made).
 bool decision_agrees(int action, MotionPreset pattern, double error_m, double hold_radius_m);
 
-// Throws InputError on a bad agent, target list or scene.
-MotionStudyResult run_motion_study(MotionStudyOptions options);
+// Library models of --targets, or for "scene" the base scene's first target as it is.
+std::vector<std::string> motion_study_targets(const MotionStudyOptions& options, const SceneSpec& base);
+// The study over `base` (options.scene is not read): options.actuator replaces the base's,
+// the quick limits apply. Throws InputError on a bad agent or target list, StudyCancelled
+// when `progress` asks to stop (after each pattern episode).
+MotionStudyResult compute_motion_study(MotionStudyOptions options, SceneSpec base, const StudyProgress& progress = {});
+// The five files into `out` (created if missing).
+void write_motion_study(const MotionStudyResult& result, const MotionStudyOptions& options,
+                        const std::filesystem::path& out);
+// The CLI: options.scene loaded, computed, written into options.out.
+MotionStudyResult run_motion_study(MotionStudyOptions options, const StudyProgress& progress = {});
 // What summary.json holds: the options and the agreement overall and per pattern.
 nlohmann::json motion_summary_json(const MotionStudyResult& result, const MotionStudyOptions& options);
 

@@ -28,6 +28,10 @@ void add_study_command(CLI::App& app, StudyOptions& o) {
   CLI::App* motion = study->add_subcommand("motion", "Paper Fig. 16: actions chosen with the chaser held still");
   motion->add_option("--agent", o.motion.agent, "Agent spec: " + agent_specs_help())->capture_default_str();
   motion->add_option("--targets", o.motion.targets, "eval, train, all, single:NAME or NAME,NAME")->capture_default_str();
+  std::vector<std::string> pattern_names;
+  for (MotionPreset pattern : motion_patterns()) pattern_names.emplace_back(to_string(pattern));
+  motion->add_option("--patterns", o.motion_patterns, "Comma list of patterns (default: all six)")
+      ->delimiter(',')->check(CLI::IsMember(pattern_names));
   motion->add_option("--actuator", o.motion.actuator, "Actuator the agent commands")
       ->check(CLI::IsMember(names_of(actuator_names())))->capture_default_str();
   motion->add_option("--scene", o.motion.scene, "Base scene")->capture_default_str();
@@ -46,7 +50,11 @@ int study_command(const CLI::App& app, const StudyOptions& o) {
     std::printf("qmap study of %s -> %s\n", o.qmap.agent.c_str(), o.qmap.out.c_str());
     return 0;
   }
-  const MotionStudyResult r = run_motion_study(o.motion);
+  MotionStudyOptions motion = o.motion;
+  for (const std::string& name : o.motion_patterns)
+    for (MotionPreset pattern : motion_patterns())
+      if (name == to_string(pattern)) motion.patterns.push_back(pattern);
+  const MotionStudyResult r = run_motion_study(motion);
   std::printf("motion study of %s: agreement %.3f over %zu episodes -> %s\n", r.agent_name.c_str(), r.agreement,
               r.cells.size(), o.motion.out.c_str());
   return 0;

@@ -10,6 +10,7 @@ namespace avt {
 struct StudyOptions {
   QmapStudyOptions qmap;
   MotionStudyOptions motion;
+  std::vector<std::string> motion_patterns;  // --patterns, names of the Fig. 16 patterns
 };
 
 void add_study_command(CLI::App& app, StudyOptions& options);

@@ -31,6 +31,7 @@ std::optional<UiIntent> command_key(int key) {
     case GLFW_KEY_RIGHT: return ui::StepOnce{};
     case GLFW_KEY_BACKSPACE: return ui::ResetEpisode{};
     case GLFW_KEY_F1: return ui::ToggleHelp{};
+    case GLFW_KEY_F2: return ui::ToggleStudy{};
     case GLFW_KEY_F12: return ui::TakeScreenshot{};
     default: return std::nullopt;
   }

@@ -2,13 +2,17 @@
 // What panels and keys ask for. Panels read the model and the latest snapshot and emit
 // intents; UiModel::apply turns them into model changes and simulation commands. Panels never
 // change the model or talk to the simulation themselves.
+#include <Eigen/Geometry>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "agents/manual/manual_agent.h"
 #include "app/studio/model/orbit_camera.h"
 #include "app/studio/model/view_options.h"
+#include "app/study/spatial_qmap_request.h"
 #include "engine/scene/scene_spec.h"
 
 namespace avt::ui {
@@ -62,6 +66,29 @@ struct RecordCamera {
 };
 struct ExportTrajectory {};
 struct Quit {};
+// The Study panel (docs/studio.md, "Study"): shown in place of the observer and plots.
+struct ToggleStudy {};
+// A spatial Q map of this moment: the tracked target swept over a grid at its attitude now.
+struct SweepQmap {
+  SpatialQmapRequest request;
+  Eigen::Quaterniond q_C_T = Eigen::Quaterniond::Identity();  // the target's attitude now
+  std::uint64_t seed = 0;                                      // the episode's
+};
+// The motion-pattern study of the running agent over the chosen patterns.
+struct RunMotionStudy {
+  std::vector<MotionPreset> patterns;
+  bool held_out = false;   // the six held-out targets, else the current target
+  int steps = 50;          // steps per pattern episode
+};
+struct CancelStudy {};
+// Writes what the Study panel holds into `folder` (app/studio/study/study_dump.h).
+struct DumpStudy {
+  std::filesystem::path folder;
+};
+// Moves the tracked target to p_C_T now (a click on a Q-map cell).
+struct PlaceTarget {
+  Eigen::Vector3d p_C_T_m = Eigen::Vector3d(0, 0, 5);  // m
+};
 
 }  // namespace avt::ui
 
@@ -71,6 +98,7 @@ using UiIntent = std::variant<ui::EditScene, ui::SelectTarget, ui::TogglePlay, u
                               ui::RevertScene, ui::SetSpeed, ui::SwitchAgent, ui::TeleopKey, ui::TeleopButton,
                               ui::SetOrbit, ui::SetView, ui::ToggleHelp, ui::LoadScene, ui::SaveScene,
                               ui::TakeScreenshot, ui::RecordWindow, ui::RecordCamera, ui::ExportTrajectory,
-                              ui::Quit>;
+                              ui::Quit, ui::ToggleStudy, ui::SweepQmap, ui::RunMotionStudy, ui::CancelStudy,
+                              ui::DumpStudy, ui::PlaceTarget>;
 
 }  // namespace avt

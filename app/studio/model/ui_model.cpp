@@ -174,4 +174,31 @@ void UiModel::on(const ui::ExportTrajectory&, UiEffects& e) {
 
 void UiModel::on(const ui::Quit&, UiEffects& e) { e.quit = true; }
 
+void UiModel::on(const ui::ToggleStudy&, UiEffects&) { view_.study = !view_.study; }
+
+void UiModel::on(const ui::SweepQmap& i, UiEffects& e) {
+  // The scene and agent as they run now (not the draft): the map is of this moment.
+  e.study_job = SpatialSweepJob{running_, agent_spec_, i.request, i.q_C_T, i.seed};
+}
+
+void UiModel::on(const ui::RunMotionStudy& i, UiEffects& e) {
+  MotionStudyOptions o;
+  o.agent = agent_spec_;
+  o.patterns = i.patterns;
+  o.targets = i.held_out ? "eval" : "scene";
+  o.actuator = to_string(running_.chaser.actuator);
+  o.steps = i.steps;
+  // The current target is the selected one: it goes first, as the study takes target 0.
+  SceneSpec base = running_;
+  if (selection_ > 0 && selection_ < static_cast<int>(base.targets.size()))
+    std::swap(base.targets[0], base.targets[static_cast<std::size_t>(selection_)]);
+  e.study_job = MotionStudyJob{base, o};
+}
+
+void UiModel::on(const ui::CancelStudy&, UiEffects& e) { e.cancel_study = true; }
+
+void UiModel::on(const ui::DumpStudy& i, UiEffects& e) { e.study_dump = i.folder.empty() ? output_dir_ : i.folder; }
+
+void UiModel::on(const ui::PlaceTarget& i, UiEffects& e) { e.sim.push_back(sim::PlaceTarget{i.p_C_T_m}); }
+
 }  // namespace avt

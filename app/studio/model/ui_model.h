@@ -12,6 +12,7 @@
 #include "app/studio/model/ui_intent.h"
 #include "app/studio/model/view_options.h"
 #include "app/studio/sim/sim_command.h"
+#include "app/studio/study/study_job.h"
 #include "engine/scene/scene_spec.h"
 
 namespace avt {
@@ -23,6 +24,9 @@ struct UiEffects {
   std::optional<std::filesystem::path> start_window_video;  // begin recording the window there
   bool stop_window_video = false;
   bool quit = false;
+  std::optional<StudyJob> study_job;                   // for the Study panel's background worker
+  bool cancel_study = false;
+  std::optional<std::filesystem::path> study_dump;     // write the Study panel's results there
 };
 
 struct RecordingState {
@@ -94,6 +98,12 @@ class UiModel {
   void on(const ui::RecordCamera& i, UiEffects& e);
   void on(const ui::ExportTrajectory& i, UiEffects& e);
   void on(const ui::Quit& i, UiEffects& e);
+  void on(const ui::ToggleStudy& i, UiEffects& e);
+  void on(const ui::SweepQmap& i, UiEffects& e);
+  void on(const ui::RunMotionStudy& i, UiEffects& e);
+  void on(const ui::CancelStudy& i, UiEffects& e);
+  void on(const ui::DumpStudy& i, UiEffects& e);
+  void on(const ui::PlaceTarget& i, UiEffects& e);
 
   void set_draft(const SceneSpec& scene);
 

@@ -9,6 +9,7 @@ struct ViewOptions {
   bool trajectories = true;       // observer: chaser and target paths this episode
   bool axes = true;               // observer: I's axes at the origin and the r* marker
   bool help = false;              // the F1 key and mouse help overlay
+  bool study = false;             // the Study panel in place of the observer and plots (F2)
 };
 
 }  // namespace avt

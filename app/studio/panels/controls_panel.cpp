@@ -27,6 +27,8 @@ void draw_controls_panel(const PanelContext& ctx, const PanelRect& rect) {
   ImGui::SameLine();
   if (named_button(ctx.widgets, "controls/reset", m.draft_pending() ? "Reset (apply edits)" : "Reset"))
     ctx.emit(ui::ResetEpisode{});
+  ImGui::SameLine();
+  if (named_button(ctx.widgets, "controls/study", m.view().study ? "Observer" : "Study")) ctx.emit(ui::ToggleStudy{});
 
   // Speed: real-time factors, or as fast as the machine goes.
   ImGui::TextUnformatted("Speed");
@@ -43,7 +45,7 @@ void draw_controls_panel(const PanelContext& ctx, const PanelRect& rect) {
     ctx.emit(ui::SetSpeed{m.speed(), true});
 
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("Space play/pause   Right step   Backspace reset   F1 help");
+  ImGui::TextWrapped("Space play/pause   Right step   Backspace reset   F1 help   F2 study");
   ImGui::PopStyleColor();
 }
 

@@ -35,6 +35,7 @@ StudioLayout studio_layout(ImVec2 display) {
   l.agent = {{right_x, agent_y}, {right_w, agent_h}};
   l.recording = {{right_x, agent_y + agent_h}, {right_w, kRecordingHeightPx}};
   l.status = {{0, body_h}, {display.x, kStatusHeightPx}};
+  l.study = {{centre_x, 0}, {centre_w, body_h}};
   return l;
 }
 

@@ -20,6 +20,7 @@ struct StudioLayout {
   PanelRect agent;      // right: agent switcher and telemetry
   PanelRect recording;  // right: videos, screenshots, trajectory export
   PanelRect status;     // bottom bar
+  PanelRect study;      // the whole centre column, when the Study panel replaces observer, plots and teleop
 };
 
 StudioLayout studio_layout(ImVec2 display_px);

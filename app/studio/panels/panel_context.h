@@ -10,6 +10,7 @@
 #include "app/studio/model/ui_intent.h"
 #include "app/studio/model/ui_model.h"
 #include "app/studio/sim/sim_snapshot.h"
+#include "app/studio/study/study_results.h"
 #include "app/studio/widgets/widget_registry.h"
 
 namespace avt {
@@ -27,12 +28,14 @@ struct StudioTextures {
   TextureView depth;     // chaser camera depth, colour-mapped
   TextureView observer;  // observer view
   std::map<std::string, TextureView> thumbnails;  // library model name -> thumbnail
+  std::vector<TextureView> qmap;  // the Study panel's spatial Q maps: 11 actions, then greedy
 };
 
 struct PanelContext {
   const UiModel& model;
   const SimSnapshot& snapshot;
   const StudioTextures& textures;
+  const StudyResults& study;  // the Study panel's results and the job in progress
   WidgetRegistry& widgets;
   std::vector<UiIntent>& intents;
   double ui_fps = 0;  // UI frames per second, measured

@@ -21,7 +21,7 @@ bool ScriptPlayer::hover(const ScriptAction& a, const WidgetRegistry& widgets) {
     throw InputError(script_.file.string(), a.json_path,
                      "no widget named \"" + a.widget + "\" (widgets: " + widgets.names() + ")");
   }
-  mouse_ = ImVec2(rect->centre_x(), rect->centre_y());
+  mouse_ = ImVec2(rect->x + a.at_x * rect->width, rect->y + a.at_y * rect->height);
   hover_frame_ = phase_;
   return false;
 }
@@ -36,6 +36,11 @@ void ScriptPlayer::inject(ImGuiIO& io, FrameInput& input, const WidgetRegistry& 
   }
   // The scripted state holds from frame to frame, as a real mouse and keyboard would.
   if (mouse_.x >= 0) io.MousePos = mouse_;
+  // A click's or drag's modifiers are held for the whole action, as a hand holds Ctrl, and
+  // released after it.
+  const bool acting = next_ < script_.actions.size();
+  io.KeyCtrl = acting && script_.actions[next_].ctrl;
+  io.KeyShift = acting && script_.actions[next_].shift;
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = mouse_down_[b];
   for (int key : keys_down_) io.KeysDown[key] = true;
 }
@@ -54,8 +59,9 @@ bool ScriptPlayer::run(const ScriptAction& a, ImGuiIO& io, FrameInput& input, co
     case Kind::WaitFrames:
       return step >= a.frames;
     case Kind::Sync:
-      // Done once a frame has been drawn from a snapshot that applied every command sent.
-      return sync.commands_shown >= sync.commands_sent;
+      // Done once a frame has been drawn from a snapshot that applied every command sent,
+      // and the Study panel's background job (if any) has finished and been shown.
+      return sync.commands_shown >= sync.commands_sent && !sync.study_busy;
     case Kind::Click:
       // Press on one frame, release on the next (ImGui buttons fire on release, over the
       // button: so the next action may move the mouse only a frame later).

@@ -19,6 +19,7 @@ namespace avt {
 struct ScriptSync {
   std::uint64_t commands_sent = 0;   // commands the UI has sent
   std::uint64_t commands_shown = 0;  // commands applied in the snapshot the last frame drew
+  bool study_busy = false;           // the Study panel's background job is still running
 };
 
 class ScriptPlayer {

@@ -75,6 +75,15 @@ ScriptAction read_action(JsonReader& in, const std::string& path) {
   } else {
     throw InputError(in.file(), path, std::string("needs one action key: ") + kActionKeys);
   }
+  if (a.kind == Kind::Click || a.kind == Kind::Drag) {
+    double at_x = 0.5, at_y = 0.5;
+    in.number("at_x", at_x, 0, 1);
+    in.number("at_y", at_y, 0, 1);
+    a.at_x = static_cast<float>(at_x);
+    a.at_y = static_cast<float>(at_y);
+    in.boolean("ctrl", a.ctrl);
+    in.boolean("shift", a.shift);
+  }
   in.reject_unknown_keys();
   return a;
 }

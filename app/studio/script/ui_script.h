@@ -6,6 +6,8 @@
 //                {"wait_frames": 20}, {"key_up": "w"}, {"click": "editor/scene-path"},
 //                {"type": "scenes/examples/default.json"}, {"sync": true},
 //                {"screenshot": "studio.png"}]}
+// A click or drag may say where on its widget ("at_x", "at_y": shares of its width and height,
+// 0.5 each by default) and hold a modifier ("ctrl": true, "shift": true).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,6 +24,10 @@ struct ScriptAction {
   float dx_px = 0;         // drag: px moved right
   float dy_px = 0;         // drag: px moved down
   float wheel_steps = 0;   // scroll: wheel steps (positive zooms in)
+  float at_x = 0.5f;       // click, drag: where on the widget, as a share of its width from the left
+  float at_y = 0.5f;       //   and of its height from the top
+  bool ctrl = false;       // click, drag: with Ctrl held
+  bool shift = false;      // click, drag: with Shift held
   int repeat = 1;          // key: how many taps
   std::string text;        // type: characters typed into the focused text field
   std::string file;        // screenshot: PNG name inside the output folder

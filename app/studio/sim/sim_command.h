@@ -1,6 +1,7 @@
 #pragma once
 // What the UI asks of the simulation thread. Commands are queued and applied in order
 // between steps; the simulation never waits for the UI to send them.
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -51,6 +52,11 @@ struct CameraVideo {
 struct ExportTrajectory {
   std::filesystem::path path;
 };
+// Sets the tracked target (target 0) at p_C_T in the current camera frame
+// (Environment::place_target), keeping its attitude: the Study panel's click on a Q-map cell.
+struct PlaceTarget {
+  Eigen::Vector3d p_C_T_m = Eigen::Vector3d(0, 0, 5);  // m
+};
 
 }  // namespace avt::sim
 
@@ -58,6 +64,6 @@ namespace avt {
 
 using SimCommand = std::variant<sim::Play, sim::Step, sim::Reset, sim::Speed, sim::SwitchAgent, sim::TeleopKey,
                                 sim::TeleopButton, sim::ReleaseTeleop, sim::Observer, sim::CameraVideo,
-                                sim::ExportTrajectory>;
+                                sim::ExportTrajectory, sim::PlaceTarget>;
 
 }  // namespace avt

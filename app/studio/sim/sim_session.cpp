@@ -8,12 +8,14 @@
 //   fill()             the snapshot for the UI
 #include "app/studio/sim/sim_session.h"
 
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 
 #include "agents/agent_fit.h"
 #include "agents/agent_loop.h"
 #include "agents/registry.h"
 #include "app/studio/sim/depth_colormap.h"
+#include "app/study/held_chaser_agent.h"
 #include "engine/io/input_error.h"
 
 namespace avt {
@@ -79,6 +81,8 @@ void SimSession::on(const sim::SwitchAgent& c) {
   agent->reset(make_agent_context(env_->scene(), env_->intrinsics(), seed_));
   agent_ = std::move(agent);
   agent_spec_ = c.spec;
+  // Its statistics join the episode here, in the approach phase.
+  session_actions_[agent_spec_].start_episode(env_->last());
 }
 
 void SimSession::on(const sim::TeleopKey& c) {
@@ -113,6 +117,17 @@ void SimSession::on(const sim::ExportTrajectory& c) {
   post(false, "trajectory written to " + c.path.string() + " (" + std::to_string(history_.rows()) + " rows)");
 }
 
+void SimSession::on(const sim::PlaceTarget& c) {
+  // The agent carries on from the new frame, as if the target had jumped there.
+  const Eigen::Quaterniond q_C_T = env_->last().info.q_C_T;
+  const StepResult& result = env_->place_target(0, c.p_C_T_m, q_C_T);
+  record(result, -1);
+  char text[96];
+  std::snprintf(text, sizeof text, "target placed at (%.2f, %.2f, %.2f) m in C", c.p_C_T_m.x(), c.p_C_T_m.y(),
+                c.p_C_T_m.z());
+  post(false, text);
+}
+
 void SimSession::rebuild(const SceneSpec& scene) {
   // Only one environment may live at a time on this thread: GL objects are deleted in
   // whichever OSMesa context is current, so the old world goes before the new one is built.
@@ -137,6 +152,10 @@ void SimSession::start_episode(std::uint64_t seed) {
   last_action_ = -1;
   const StepResult& result = begin_episode(*env_, *agent_, seed);
   history_.clear();
+  q_history_.clear();
+  episode_actions_ = ActionStatistics();
+  episode_actions_.start_episode(result);
+  session_actions_[agent_spec_].start_episode(result);
   record(result, -1);
 }
 
@@ -148,9 +167,14 @@ void SimSession::step() {
     return;
   }
   const ChaserCommand command = decide(*agent_, env_->last());
+  const int decision_step = env_->last().observation.step;
+  const std::vector<double> q_values = agent_->telemetry().q_values;  // of this decision
   const StepResult& result = env_->step(command);
+  q_history_.record(decision_step, discrete_action_of(command), result.info.error_m, q_values);
   last_action_ = command.action;
   episode_return_ += result.reward;
+  episode_actions_.record(result, command.action);
+  session_actions_[agent_spec_].record(result, command.action);
   record(result, command.action);
   if (result.terminated || result.truncated) {
     ended_ = true;
@@ -213,6 +237,9 @@ void SimSession::fill(SimSnapshot& out, double steps_per_s) {
   out.agent_spec = agent_spec_;
   out.agent_name = agent_->name();
   out.telemetry = agent_->telemetry();
+  out.q_history = q_history_.rows();
+  out.episode_actions = episode_actions_;
+  out.session_actions = session_actions_;
   out.playing = playing_;
   out.speed = speed_;
   out.as_fast_as_possible = as_fast_as_possible_;

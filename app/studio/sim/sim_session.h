@@ -4,12 +4,15 @@
 // own thread; tests drive it directly. Everything here must stay on the thread that built it,
 // because the environment's OSMesa context is current there.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 
 #include "agents/agent.h"
 #include "app/studio/model/orbit_camera.h"
+#include "app/common/action_statistics.h"
 #include "app/studio/sim/episode_history.h"
+#include "app/studio/sim/q_history.h"
 #include "app/studio/sim/session_stats.h"
 #include "app/studio/sim/sim_command.h"
 #include "app/studio/sim/sim_snapshot.h"
@@ -57,6 +60,7 @@ class SimSession {
   void on(const sim::Observer& c);
   void on(const sim::CameraVideo& c);
   void on(const sim::ExportTrajectory& c);
+  void on(const sim::PlaceTarget& c);
 
   void rebuild(const SceneSpec& scene);
   void start_episode(std::uint64_t seed);
@@ -79,6 +83,9 @@ class SimSession {
   StepPacer pacer_;
   OrbitCamera orbit_;
   EpisodeHistory history_;
+  QHistory q_history_;
+  ActionStatistics episode_actions_;                        // this episode, whichever agent chose
+  std::map<std::string, ActionStatistics> session_actions_; // since the session began, per agent spec
   SessionStats stats_;
   std::unique_ptr<VideoWriter> camera_video_;
   cv::Mat camera_bgr_;              // staging frame for the camera video

@@ -8,8 +8,13 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include <map>
+#include <vector>
+
 #include "agents/agent.h"
+#include "app/common/action_statistics.h"
 #include "app/studio/sim/episode_history.h"
+#include "app/studio/sim/q_history.h"
 #include "engine/env/observation.h"
 #include "engine/render/intrinsics.h"
 
@@ -52,6 +57,9 @@ struct SimSnapshot {
   std::string agent_spec;     // registry spec, e.g. "pbvs:kcf"
   std::string agent_name;     // the agent's own name, e.g. "pbvs-kcf"
   AgentTelemetry telemetry;   // of the last decision
+  std::vector<QDecision> q_history;  // Q-values of this episode's decisions (agents that report them)
+  ActionStatistics episode_actions;                        // actions chosen this episode
+  std::map<std::string, ActionStatistics> session_actions; // since the studio started, per agent spec
   bool playing = false;
   double speed = 1.0;               // unitless, simulated per wall time
   bool as_fast_as_possible = false;

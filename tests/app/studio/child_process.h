@@ -16,14 +16,9 @@
 #include <utility>
 #include <vector>
 
-namespace avt::testing {
+#include "tests/app/avt_command.h"
 
-inline std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+namespace avt::testing {
 
 // The first directory of $PATH holding `name` as an executable, or "" when none does.
 inline std::string find_program(const std::string& name) {
