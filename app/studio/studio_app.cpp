@@ -356,7 +356,7 @@ void Studio::write_status() {
   const cv::Size fb = platform_->framebuffer_size();
   const double now_s = std::chrono::duration<double>(Clock::now() - t0_).count();
   const StudioFrameInfo info{frames_, ui_rate_.rate(now_s), platform_->offscreen(), fb.width, fb.height,
-                             sim_->commands_sent()};
+                             sim_->commands_sent(), study_.progress};
   write_status_file(options_.status_file, studio_status(info, model_, snapshot_, widgets_));
 }
 

@@ -62,6 +62,12 @@ nlohmann::json studio_status(const StudioFrameInfo& f, const UiModel& m, const S
         {"message", m.message()},
         {"message_is_error", m.message_is_error()},
         {"commands_sent", f.commands_sent}}},
+      {"study",
+       {{"open", m.view().study},
+        {"busy", f.study.busy},
+        {"what", f.study.what},
+        {"done", f.study.done},
+        {"total", f.study.total}}},
       {"widgets", widget_rects},
   };
 }

@@ -6,6 +6,7 @@
 
 #include "app/studio/model/ui_model.h"
 #include "app/studio/sim/sim_snapshot.h"
+#include "app/studio/study/study_worker.h"
 #include "app/studio/widgets/widget_registry.h"
 
 namespace avt {
@@ -17,6 +18,7 @@ struct StudioFrameInfo {
   int width_px = 0;        // px, framebuffer
   int height_px = 0;
   std::uint64_t commands_sent = 0;
+  StudyProgressView study;  // the Study panel's background job
 };
 
 nlohmann::json studio_status(const StudioFrameInfo& frame, const UiModel& model, const SimSnapshot& snapshot,
