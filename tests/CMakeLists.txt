@@ -131,6 +131,7 @@ add_dependencies(slow_tests avt)
 avt_test_module(studio_tests studio
   SOURCES
     app/studio/model/ui_model_test.cpp
+    app/studio/model/edit_history_test.cpp
     app/studio/model/orbit_camera_test.cpp
     app/studio/model/agent_choices_test.cpp
     app/studio/sim/sim_session_test.cpp
@@ -138,6 +139,7 @@ avt_test_module(studio_tests studio
     app/studio/script/ui_script_test.cpp
     app/studio/studio_offscreen_test.cpp
     app/studio/studio_study_test.cpp
+    app/studio/studio_editing_test.cpp
     app/studio/studio_window_test.cpp
   LIBS avt_studio opencv_imgcodecs)
 add_dependencies(studio_tests avt)

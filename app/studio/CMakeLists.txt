@@ -21,6 +21,7 @@ add_library(avt_studio
   input/keyboard_shortcuts.cpp
   model/orbit_camera.cpp
   model/scene_edits.cpp
+  model/edit_history.cpp
   model/agent_choices.cpp
   model/ui_model.cpp
   model/scene_recovery.cpp

@@ -230,6 +230,7 @@ bool Studio::frame() {
 
   // Then the intents apply, and the frame goes to files before it is shown.
   UiEffects effects;
+  model_.set_frame(frames_);
   for (const UiIntent& intent : intents_) model_.apply(intent, effects);
   apply_study_effects(effects);
   write_outputs(effects, script_ ? script_->take_screenshots() : std::vector<std::string>{});

@@ -41,6 +41,16 @@ std::optional<UiIntent> command_key(int key) {
 
 void intents_from_keys(const std::vector<KeyEvent>& keys, bool typing, std::vector<UiIntent>& out) {
   for (const KeyEvent& k : keys) {
+    // Ctrl+Z undoes, Ctrl+Shift+Z (or Ctrl+Y) redoes; with Ctrl held, Z is not a thrust.
+    if (k.ctrl && (k.key == GLFW_KEY_Z || k.key == GLFW_KEY_Y)) {
+      if (k.down && !typing) {
+        if (k.key == GLFW_KEY_Y || k.shift)
+          out.push_back(ui::Redo{});
+        else
+          out.push_back(ui::Undo{});
+      }
+      continue;
+    }
     if (const auto manual = teleop_key(k.key)) {
       if (!typing || !k.down) out.push_back(ui::TeleopKey{*manual, k.down});
       continue;

@@ -1,6 +1,6 @@
 #pragma once
 // The studio's keys, turned into intents: Space play/pause, Right single step, Backspace reset
-// (as MuJoCo's simulate), F1 help, F12 screenshot, and the teleoperation keys of
+// (as MuJoCo's simulate), F1 help, F2 study, F12 screenshot, Ctrl+Z undo, Ctrl+Shift+Z (Ctrl+Y) redo, and the teleoperation keys of
 // agents/manual/manual_agent.h (press and release, so a held key keeps thrusting).
 #include <vector>
 

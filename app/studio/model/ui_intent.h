@@ -85,6 +85,12 @@ struct CancelStudy {};
 struct DumpStudy {
   std::filesystem::path folder;
 };
+// Scene edits back and forward (Ctrl+Z, Ctrl+Shift+Z), or to an entry of the history list.
+struct Undo {};
+struct Redo {};
+struct JumpToEdit {
+  int index = 0;  // into UiModel::history().entries()
+};
 // Moves the tracked target to p_C_T now (a click on a Q-map cell).
 struct PlaceTarget {
   Eigen::Vector3d p_C_T_m = Eigen::Vector3d(0, 0, 5);  // m
@@ -99,6 +105,6 @@ using UiIntent = std::variant<ui::EditScene, ui::SelectTarget, ui::TogglePlay, u
                               ui::SetOrbit, ui::SetView, ui::ToggleHelp, ui::LoadScene, ui::SaveScene,
                               ui::TakeScreenshot, ui::RecordWindow, ui::RecordCamera, ui::ExportTrajectory,
                               ui::Quit, ui::ToggleStudy, ui::SweepQmap, ui::RunMotionStudy, ui::CancelStudy,
-                              ui::DumpStudy, ui::PlaceTarget>;
+                              ui::DumpStudy, ui::PlaceTarget, ui::Undo, ui::Redo, ui::JumpToEdit>;
 
 }  // namespace avt

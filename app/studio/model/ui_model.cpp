@@ -18,6 +18,7 @@ namespace avt {
 
 UiModel::UiModel(const SceneSpec& scene, std::string agent_spec, std::filesystem::path output_dir)
     : draft_(scene),
+      history_(scene),
       saved_(scene),
       running_(scene),
       draft_refusal_(scene_refusal(scene)),
@@ -58,7 +59,20 @@ void UiModel::set_draft(const SceneSpec& scene) {
   selection_ = std::clamp(selection_, 0, std::max(0, static_cast<int>(draft_.targets.size()) - 1));
 }
 
-void UiModel::on(const ui::EditScene& i, UiEffects&) { set_draft(i.scene); }
+void UiModel::edit_draft(const SceneSpec& scene, const std::string& label) {
+  set_draft(scene);
+  history_.record(draft_, frame_, label);
+}
+
+void UiModel::show_history_step(const char* verb) {
+  const EditEntry& entry = history_.entries()[static_cast<std::size_t>(history_.current())];
+  set_draft(entry.scene);
+  set_message(std::string(verb) + ": at \"" + entry.label + "\" (" + std::to_string(history_.current()) + " of " +
+                  std::to_string(history_.entries().size() - 1) + " edits)",
+              false);
+}
+
+void UiModel::on(const ui::EditScene& i, UiEffects&) { edit_draft(i.scene); }
 
 void UiModel::on(const ui::SelectTarget& i, UiEffects&) {
   if (i.index >= 0 && i.index < static_cast<int>(draft_.targets.size())) selection_ = i.index;
@@ -91,7 +105,7 @@ void UiModel::on(const ui::ResetEpisode&, UiEffects& e) {
   set_message("reset: " + draft_.name + ", seed " + std::to_string(draft_.seed), false);
 }
 
-void UiModel::on(const ui::RevertScene&, UiEffects&) { set_draft(running_); }
+void UiModel::on(const ui::RevertScene&, UiEffects&) { edit_draft(running_, "revert edits"); }
 
 void UiModel::on(const ui::SetSpeed& i, UiEffects& e) {
   speed_ = i.factor;
@@ -121,7 +135,7 @@ void UiModel::on(const ui::ToggleHelp&, UiEffects&) { view_.help = !view_.help; 
 void UiModel::on(const ui::LoadScene& i, UiEffects& e) {
   // A bad file is reported like `avt scene validate` reports it; the current scene stays.
   try {
-    set_draft(load_scene(i.path));
+    edit_draft(load_scene(i.path), "load " + i.path.string());
     saved_ = draft_;
   } catch (const InputError& error) {
     set_message(std::string("error: ") + error.what(), true);
@@ -139,7 +153,7 @@ void UiModel::on(const ui::SaveScene& i, UiEffects&) {
     // Relative mesh paths are rewritten for the new folder; the draft then names the file.
     const SceneSpec saved = rebased_scene(draft_, i.path);
     save_scene(saved, i.path);
-    set_draft(saved);
+    edit_draft(saved, "save " + i.path.string());
     saved_ = saved;
     set_message("saved " + i.path.string(), false);
   } catch (const std::exception& error) {
@@ -200,5 +214,22 @@ void UiModel::on(const ui::CancelStudy&, UiEffects& e) { e.cancel_study = true; 
 void UiModel::on(const ui::DumpStudy& i, UiEffects& e) { e.study_dump = i.folder.empty() ? output_dir_ : i.folder; }
 
 void UiModel::on(const ui::PlaceTarget& i, UiEffects& e) { e.sim.push_back(sim::PlaceTarget{i.p_C_T_m}); }
+
+void UiModel::on(const ui::Undo&, UiEffects&) {
+  if (!history_.can_undo()) return set_message("nothing to undo", false);
+  history_.undo();
+  show_history_step("undo");
+}
+
+void UiModel::on(const ui::Redo&, UiEffects&) {
+  if (!history_.can_redo()) return set_message("nothing to redo", false);
+  history_.redo();
+  show_history_step("redo");
+}
+
+void UiModel::on(const ui::JumpToEdit& i, UiEffects&) {
+  history_.jump_to(i.index);
+  show_history_step("history");
+}
 
 }  // namespace avt

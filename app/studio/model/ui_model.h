@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/model/edit_history.h"
 #include "app/studio/model/orbit_camera.h"
 #include "app/studio/model/ui_intent.h"
 #include "app/studio/model/view_options.h"
@@ -54,6 +55,10 @@ class UiModel {
   bool unsaved_edits() const;
   // The engine's message refusing the draft ("error: ..."), "" when it is acceptable.
   const std::string& draft_refusal() const { return draft_refusal_; }
+  // Undo and redo of the draft's edits (model/edit_history.h).
+  const EditHistory& history() const { return history_; }
+  // The UI frame the next intents come from: edits of one field within a second merge.
+  void set_frame(long frame) { frame_ = frame; }
   int selection() const { return selection_; }
   bool playing() const { return playing_; }
   double speed() const { return speed_; }
@@ -104,10 +109,19 @@ class UiModel {
   void on(const ui::CancelStudy& i, UiEffects& e);
   void on(const ui::DumpStudy& i, UiEffects& e);
   void on(const ui::PlaceTarget& i, UiEffects& e);
+  void on(const ui::Undo& i, UiEffects& e);
+  void on(const ui::Redo& i, UiEffects& e);
+  void on(const ui::JumpToEdit& i, UiEffects& e);
 
   void set_draft(const SceneSpec& scene);
+  // set_draft for an edit the history records (label: describe_edit's when empty).
+  void edit_draft(const SceneSpec& scene, const std::string& label = "");
+  // The draft at a history entry, said in the status line.
+  void show_history_step(const char* verb);
 
   SceneSpec draft_;
+  EditHistory history_;          // every draft the editor made, for undo and redo
+  long frame_ = 0;               // UI frame the intents being applied come from
   SceneSpec saved_;              // the scene as last loaded or saved: what its file holds
   SceneSpec running_;
   SceneSpec previous_running_;   // running_ before the last scene was sent

@@ -83,6 +83,32 @@ void EditorPanel::draw_file(const PanelContext& ctx) {
   ImGui::BeginDisabled(!ctx.model.draft_pending());
   if (named_button(ctx.widgets, "editor/revert", "Revert edits")) ctx.emit(ui::RevertScene{});
   ImGui::EndDisabled();
+  draw_history(ctx);
+}
+
+void EditorPanel::draw_history(const PanelContext& ctx) {
+  // Undo, redo, and every edit so far: a click on one goes back (or forward) to it.
+  const EditHistory& h = ctx.model.history();
+  ImGui::BeginDisabled(!h.can_undo());
+  if (named_button(ctx.widgets, "editor/undo", "Undo")) ctx.emit(ui::Undo{});
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!h.can_redo());
+  if (named_button(ctx.widgets, "editor/redo", "Redo")) ctx.emit(ui::Redo{});
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  const std::string title = "History (" + std::to_string(h.entries().size() - 1) + " edits)###history";
+  if (!ImGui::TreeNode(title.c_str())) return;
+  ctx.widgets.mark("editor/history");
+  for (int i = static_cast<int>(h.entries().size()) - 1; i >= 0; --i) {
+    const std::string label = std::to_string(i) + ": " + h.entries()[static_cast<std::size_t>(i)].label;
+    // Entries after the current one are the undone edits, greyed until redone or replaced.
+    if (i > h.current()) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    if (ImGui::Selectable(label.c_str(), i == h.current())) ctx.emit(ui::JumpToEdit{i});
+    if (i > h.current()) ImGui::PopStyleColor();
+    ctx.widgets.mark("editor/history-" + std::to_string(i));
+  }
+  ImGui::TreePop();
 }
 
 bool EditorPanel::draw_targets(const PanelContext& ctx, SceneSpec& scene) {

@@ -1,5 +1,5 @@
 #pragma once
-// The scene editor: file (load, save, revert), the targets (select, add from the library or a
+// The scene editor: file (load, save, revert), undo, redo and the history of edits, the targets (select, add from the library or a
 // mesh path, remove), the selected target, the seed, perturbations, chaser, camera and episode.
 // It edits a copy of the model's draft and emits it whole; the next reset applies it.
 #include <string>
@@ -18,6 +18,7 @@ class EditorPanel {
 
  private:
   void draw_file(const PanelContext& ctx);
+  void draw_history(const PanelContext& ctx);
   bool draw_targets(const PanelContext& ctx, SceneSpec& scene);
 
   LibraryBrowser library_;

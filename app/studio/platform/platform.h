@@ -14,6 +14,8 @@ namespace avt {
 struct KeyEvent {
   int key = 0;       // GLFW_KEY_*
   bool down = false; // pressed (true) or released (false)
+  bool ctrl = false; // Ctrl held (Ctrl+Z undoes)
+  bool shift = false;
 };
 
 // Input gathered for one UI frame, beyond what ImGui's io holds. Key transitions are kept as

@@ -46,11 +46,12 @@ WindowPlatform::WindowPlatform(cv::Size size_px, const std::string& title) : lib
 
 WindowPlatform::~WindowPlatform() = default;
 
-void WindowPlatform::on_key(GLFWwindow* window, int key, int, int action, int) {
+void WindowPlatform::on_key(GLFWwindow* window, int key, int, int action, int mods) {
   // Auto-repeat is not a transition: a held key stays one press.
   if (action == GLFW_REPEAT) return;
   auto* self = static_cast<WindowPlatform*>(glfwGetWindowUserPointer(window));
-  self->pending_keys_.push_back({key, action == GLFW_PRESS});
+  self->pending_keys_.push_back(
+      {key, action == GLFW_PRESS, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
 }
 
 bool WindowPlatform::begin_frame(FrameInput& input) {

@@ -1,11 +1,18 @@
 #include "app/studio/recording/status_file.h"
 
 #include "engine/io/atomic_file.h"
+#include "engine/scene/scene_json.h"
 
 namespace avt {
 
 namespace {
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json history_json(const EditHistory& h) {
+  nlohmann::json labels = nlohmann::json::array();
+  for (const EditEntry& e : h.entries()) labels.push_back(e.label);
+  return {{"labels", labels}, {"current", h.current()}};
+}
 }  // namespace
 
 nlohmann::json studio_status(const StudioFrameInfo& f, const UiModel& m, const SimSnapshot& s,
@@ -52,6 +59,8 @@ nlohmann::json studio_status(const StudioFrameInfo& f, const UiModel& m, const S
         {"draft_targets", m.draft().targets.size()},
         {"draft_pending", m.draft_pending()},
         {"unsaved_edits", m.unsaved_edits()},
+        {"draft", scene_to_json(m.draft())},
+        {"history", history_json(m.history())},
         {"draft_refusal", m.draft_refusal()},
         {"help", m.view().help},
         {"orbit", {{"yaw_deg", m.orbit().yaw_deg}, {"pitch_deg", m.orbit().pitch_deg},

@@ -1,19 +1,42 @@
 #include "app/studio/script/script_player.h"
 
+#include <cmath>
+
 #include "engine/io/input_error.h"
 
 namespace avt {
 
 namespace {
 constexpr int kWidgetWaitFrames = 30;  // frames to wait for a widget to appear before failing
+constexpr int kMaxRehovers = 10;       // times the mouse follows a widget that moved before pressing
 }
 
 ScriptPlayer::ScriptPlayer(UiScript script) : script_(std::move(script)) {}
 
 std::vector<std::string> ScriptPlayer::take_screenshots() { return std::exchange(screenshots_, {}); }
 
+ImVec2 ScriptPlayer::point_on(const ScriptAction& a, const WidgetRect& rect) {
+  return ImVec2(rect.x + a.at_x * rect.width, rect.y + a.at_y * rect.height);
+}
+
 bool ScriptPlayer::hover(const ScriptAction& a, const WidgetRegistry& widgets) {
-  if (hover_frame_ >= 0) return phase_ > hover_frame_;
+  if (hover_frame_ >= 0) {
+    // Just before pressing: the widget may have moved since it was hovered (the edit of the
+    // action before added a line above it), so the mouse follows it and hovers another frame.
+    if (phase_ == hover_frame_ + 1 && rehovers_ < kMaxRehovers) {
+      const std::optional<WidgetRect> now = widgets.find(a.widget);
+      if (now) {
+        const ImVec2 p = point_on(a, *now);
+        if (std::abs(p.x - mouse_.x) > 0.5f || std::abs(p.y - mouse_.y) > 0.5f) {
+          mouse_ = p;
+          hover_frame_ = phase_;
+          ++rehovers_;
+          return false;
+        }
+      }
+    }
+    return phase_ > hover_frame_;
+  }
   const std::optional<WidgetRect> rect = widgets.find(a.widget);
   if (!rect) {
     // Panels draw their widgets from the first frame on; a little patience covers start-up.
@@ -21,7 +44,8 @@ bool ScriptPlayer::hover(const ScriptAction& a, const WidgetRegistry& widgets) {
     throw InputError(script_.file.string(), a.json_path,
                      "no widget named \"" + a.widget + "\" (widgets: " + widgets.names() + ")");
   }
-  mouse_ = ImVec2(rect->x + a.at_x * rect->width, rect->y + a.at_y * rect->height);
+  mouse_ = point_on(a, *rect);
+  rehovers_ = 0;
   hover_frame_ = phase_;
   return false;
 }
@@ -70,12 +94,12 @@ bool ScriptPlayer::run(const ScriptAction& a, ImGuiIO& io, FrameInput& input, co
     case Kind::Key: {
       // Each tap: down on one frame, up on the next.
       const bool down = step % 2 == 0;
-      input.keys.push_back({a.key, down});
+      input.keys.push_back({a.key, down, a.ctrl, a.shift});
       io.KeysDown[a.key] = down;
       return !down && step + 1 >= 2 * a.repeat;
     }
     case Kind::KeyDown:
-      input.keys.push_back({a.key, true});
+      input.keys.push_back({a.key, true, a.ctrl, a.shift});
       keys_down_.insert(a.key);
       return true;
     case Kind::KeyUp:

@@ -40,11 +40,14 @@ class ScriptPlayer {
            const ScriptSync& sync);
   // Moves the mouse onto the action's widget; true from the frame after it got there.
   bool hover(const ScriptAction& a, const WidgetRegistry& widgets);
+  // Where on the widget the action points (at_x, at_y).
+  static ImVec2 point_on(const ScriptAction& a, const WidgetRect& rect);
 
   UiScript script_;
   std::size_t next_ = 0;      // index of the action in progress
   int phase_ = 0;             // frames spent on it so far
   int hover_frame_ = -1;      // phase at which the mouse reached the action's widget, -1 not yet
+  int rehovers_ = 0;          // times this action's mouse followed its widget to a new place
   ImVec2 mouse_{-1, -1};      // px, scripted mouse position (negative: outside)
   bool mouse_down_[3] = {};   // left, right, middle
   std::set<int> keys_down_;   // GLFW codes held by key_down

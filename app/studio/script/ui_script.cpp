@@ -75,6 +75,10 @@ ScriptAction read_action(JsonReader& in, const std::string& path) {
   } else {
     throw InputError(in.file(), path, std::string("needs one action key: ") + kActionKeys);
   }
+  if (a.kind == Kind::Key || a.kind == Kind::KeyDown) {
+    in.boolean("ctrl", a.ctrl);
+    in.boolean("shift", a.shift);
+  }
   if (a.kind == Kind::Click || a.kind == Kind::Drag) {
     double at_x = 0.5, at_y = 0.5;
     in.number("at_x", at_x, 0, 1);
