@@ -18,6 +18,22 @@ namespace fs = std::filesystem;
 namespace avt {
 namespace {
 
+// Under LeakSanitizer, the studio's window process preloads Mesa's DRI driver. libGLX_mesa
+// dlopens it and closes it when the window goes; two 56-byte blocks it still points to from
+// its globals then look leaked from an "<unknown module>" (no suppression can name it). Kept
+// loaded, the driver's globals still reach them and nothing is reported: they are not leaks.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define AVT_TEST_ASAN 1
+#endif
+#endif
+#if defined(AVT_TEST_ASAN) || defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+const char* const kMesaDriDriver = "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so";
+
 const std::string kAvt = AVT_BINARY_DIR "/bin/avt";
 const fs::path kScene = fs::path(AVT_SOURCE_DIR) / "tests/testdata/studio/scene.json";
 constexpr int kWidthPx = 1280;
@@ -81,7 +97,10 @@ class StudioWindow : public ::testing::Test {
 
   // The recovery file goes to the test's folder, never to the user's state folder.
   std::vector<std::pair<std::string, std::string>> env() const {
-    return {{"DISPLAY", x_->display()}, {"AVT_STUDIO_RECOVERY", recovery_file().string()}};
+    std::vector<std::pair<std::string, std::string>> vars = {{"DISPLAY", x_->display()},
+                                                             {"AVT_STUDIO_RECOVERY", recovery_file().string()}};
+    if (kSanitized && fs::exists(kMesaDriDriver)) vars.emplace_back("LD_PRELOAD", kMesaDriDriver);
+    return vars;
   }
   fs::path recovery_file() const { return dir_ / "recovery.json"; }
 
