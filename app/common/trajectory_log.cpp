@@ -7,7 +7,7 @@ std::vector<std::string> header() {
   return {"step", "time_s", "chaser_x_m", "chaser_y_m", "chaser_z_m", "chaser_vx_mps", "chaser_vy_mps",
           "chaser_vz_mps", "target_x_m", "target_y_m", "target_z_m", "target_qw", "target_qx", "target_qy",
           "target_qz", "p_C_T_x_m", "p_C_T_y_m", "p_C_T_z_m", "action", "reward", "in_view", "error_m",
-          "collision", "lost_steps"};
+          "collision", "lost_steps", "push_x_N", "push_y_N", "push_z_N"};
 }
 }  // namespace
 
@@ -24,7 +24,8 @@ void TrajectoryLog::write(const StepResult& r, int action) {
                   csv_number(target.q_I_B.y()), csv_number(target.q_I_B.z()), csv_number(i.p_C_T.x()),
                   csv_number(i.p_C_T.y()), csv_number(i.p_C_T.z()), std::to_string(action), csv_number(r.reward),
                   i.in_view ? "1" : "0", csv_number(i.error_m), i.collision ? "1" : "0",
-                  std::to_string(i.lost_steps)});
+                  std::to_string(i.lost_steps), csv_number(i.push_I_N.x()), csv_number(i.push_I_N.y()),
+                  csv_number(i.push_I_N.z())});
 }
 
 }  // namespace avt

@@ -40,6 +40,7 @@ add_library(avt_studio
   panels/layout.cpp
   panels/panel_window.cpp
   panels/view_projector.cpp
+  panels/target_drag.cpp
   panels/edit_fields.cpp
   panels/controls_panel.cpp
   panels/status_bar.cpp

@@ -97,6 +97,8 @@ void Environment::reset_physics(std::uint64_t seed) {
   state_.noise_factor = 1;
   state_.delay_s = 0;
   state_.collision = false;
+  state_.push_I_N.setZero();
+  pending_push_I_N_.clear();
 }
 
 const StepResult& Environment::reset(std::uint64_t seed) {
@@ -128,6 +130,10 @@ void Environment::step_physics(const ChaserCommand& command) {
     actuation.value_I /= e.control_period_s;  // the servo covers the step in one nominal period
     actuation.active_s = e.control_period_s;
   }
+  // A user's push lasts this one step.
+  actuation.target_force_I_N = std::move(pending_push_I_N_);
+  pending_push_I_N_.clear();
+  state_.push_I_N = actuation.target_force_I_N.empty() ? Eigen::Vector3d::Zero() : actuation.target_force_I_N[0];
   // A delayed step runs longer under the same (stale) command.
   const double duration = e.control_period_s + draw.delay_s;
   state_.collision = world.advance(actuation, duration, e.control_period_s / e.substeps);
@@ -136,6 +142,12 @@ void Environment::step_physics(const ChaserCommand& command) {
   state_.last_command = command;
   state_.step += 1;
   state_.time_s += duration;
+}
+
+void Environment::push_target(std::size_t i, const Eigen::Vector3d& force_I_N) {
+  if (i >= scene().targets.size()) return;
+  pending_push_I_N_.resize(scene().targets.size(), Eigen::Vector3d::Zero());
+  pending_push_I_N_[i] = force_I_N;
 }
 
 const StepResult& Environment::step(const ChaserCommand& command) {
@@ -264,6 +276,7 @@ void Environment::fill_info() {
   info.error_m = (info.p_C_T - scene.episode.r_star_m).norm();
   info.collision = state_.collision;
   info.noise_factor = state_.noise_factor;
+  info.push_I_N = state_.push_I_N;
   info.delay_s = state_.delay_s;
   info.mask = camera_images_.mask;
   info.lost_steps = state_.ending.lost_steps();

@@ -39,6 +39,11 @@ class Environment {
   // count, ending count and generator go on. For studies that place targets on a grid.
   const StepResult& place_target(std::size_t i, const Eigen::Vector3d& p_C_T_m, const Eigen::Quaterniond& q_C_T);
 
+  // Pushes target i with `force_I_N` (N in I, through its centre of mass) during the next
+  // step only, as a user's hand would (the studio's Ctrl+drag). The step's info reports the
+  // push on the tracked target; a later step without a new push has none.
+  void push_target(std::size_t i, const Eigen::Vector3d& force_I_N);
+
   // The same step split in three for batch renderers (engine/env/vector_env.h), which draw
   // the cameras of many environments into one target with one read-back: step_physics (or
   // reset_physics), then camera_view() drawn by the caller, then finish_step (finish_reset)
@@ -89,6 +94,7 @@ class Environment {
   cv::Mat blurred_rgb_;           // CV_8UC3, observation buffer when blur is on
   cv::Mat blurred_depth_m_;       // CV_32FC1, m, observation buffer when blur is on
   StepResult result_;
+  std::vector<Eigen::Vector3d> pending_push_I_N_;  // N in I per target, for the next step only
 };
 
 }  // namespace avt

@@ -23,6 +23,7 @@ struct EpisodeState {
   double noise_factor = 1;     // unitless, actuator factor drawn in the last step
   double delay_s = 0;          // s, extra period drawn in the last step
   bool collision = false;      // the chaser touched a target in the last step
+  Eigen::Vector3d push_I_N = Eigen::Vector3d::Zero();  // N in I, the user's push on the tracked target in the last step
 };
 
 }  // namespace avt

@@ -26,6 +26,7 @@ struct StepInfo {
   int lost_steps = 0;             // steps, consecutive lost count of the delayed ending
   double noise_factor = 1;        // unitless actuator factor drawn this step
   double delay_s = 0;             // s, extra period drawn this step
+  Eigen::Vector3d push_I_N = Eigen::Vector3d::Zero();  // N in I, user's push on the tracked target during the step (studio)
   cv::Mat mask;                   // CV_8UC1, 1 on the tracked target, other ids elsewhere
   cv::Rect bbox;                  // px, bounding box of the tracked target's mask (empty if unseen)
   BodyState chaser;               // chaser state in I

@@ -183,6 +183,12 @@ void World::rebuild(const PhysicsState& state) {
 }
 
 void World::apply_actuation(const Actuation& actuation, double elapsed_s) {
+  // Pushes first: Bullet clears every body's forces after each substep.
+  for (std::size_t i = 0; i < actuation.target_force_I_N.size() && i < bullet_->targets.size(); ++i)
+    if (!actuation.target_force_I_N[i].isZero()) {
+      bullet_->targets[i]->activate(true);
+      bullet_->targets[i]->applyCentralForce(bt(actuation.target_force_I_N[i]));
+    }
   btRigidBody& chaser = *bullet_->chaser;
   switch (actuation.mode) {
     case ActuatorMode::Force:

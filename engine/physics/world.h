@@ -20,6 +20,10 @@ struct Actuation {
   ActuatorMode mode = ActuatorMode::Force;
   Eigen::Vector3d value_I = Eigen::Vector3d::Zero();  // N (force) or m/s (velocity, position)
   double active_s = 0;  // s the position servo moves before it holds; ignored otherwise
+  // N in I, through each target's centre of mass for the whole period: a user's push (the
+  // studio's Ctrl+drag, as MuJoCo's simulate perturbs bodies). Empty, or shorter than the
+  // targets: no push on the rest.
+  std::vector<Eigen::Vector3d> target_force_I_N;
 };
 
 // A target's compiled physical model. The target frame T has the mesh axes and its origin

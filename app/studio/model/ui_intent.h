@@ -91,9 +91,16 @@ struct Redo {};
 struct JumpToEdit {
   int index = 0;  // into UiModel::history().entries()
 };
-// Moves the tracked target to p_C_T now (a click on a Q-map cell).
+// Moves a target to p_C_T now, in the running episode (a click on a Q-map cell, a drag in
+// the observer); not a scene edit.
 struct PlaceTarget {
   Eigen::Vector3d p_C_T_m = Eigen::Vector3d(0, 0, 5);  // m
+  int index = 0;
+};
+// Pushes a running target with a force while the observer's Ctrl+drag holds it (zero: let go).
+struct PushTarget {
+  int index = 0;
+  Eigen::Vector3d force_I_N = Eigen::Vector3d::Zero();  // N in I
 };
 
 }  // namespace avt::ui
@@ -105,6 +112,7 @@ using UiIntent = std::variant<ui::EditScene, ui::SelectTarget, ui::TogglePlay, u
                               ui::SetOrbit, ui::SetView, ui::ToggleHelp, ui::LoadScene, ui::SaveScene,
                               ui::TakeScreenshot, ui::RecordWindow, ui::RecordCamera, ui::ExportTrajectory,
                               ui::Quit, ui::ToggleStudy, ui::SweepQmap, ui::RunMotionStudy, ui::CancelStudy,
-                              ui::DumpStudy, ui::PlaceTarget, ui::Undo, ui::Redo, ui::JumpToEdit>;
+                              ui::DumpStudy, ui::PlaceTarget, ui::Undo, ui::Redo, ui::JumpToEdit,
+                              ui::PushTarget>;
 
 }  // namespace avt

@@ -213,7 +213,9 @@ void UiModel::on(const ui::CancelStudy&, UiEffects& e) { e.cancel_study = true; 
 
 void UiModel::on(const ui::DumpStudy& i, UiEffects& e) { e.study_dump = i.folder.empty() ? output_dir_ : i.folder; }
 
-void UiModel::on(const ui::PlaceTarget& i, UiEffects& e) { e.sim.push_back(sim::PlaceTarget{i.p_C_T_m}); }
+void UiModel::on(const ui::PlaceTarget& i, UiEffects& e) { e.sim.push_back(sim::PlaceTarget{i.index, i.p_C_T_m}); }
+
+void UiModel::on(const ui::PushTarget& i, UiEffects& e) { e.sim.push_back(sim::PushTarget{i.index, i.force_I_N}); }
 
 void UiModel::on(const ui::Undo&, UiEffects&) {
   if (!history_.can_undo()) return set_message("nothing to undo", false);

@@ -112,6 +112,7 @@ class UiModel {
   void on(const ui::Undo& i, UiEffects& e);
   void on(const ui::Redo& i, UiEffects& e);
   void on(const ui::JumpToEdit& i, UiEffects& e);
+  void on(const ui::PushTarget& i, UiEffects& e);
 
   void set_draft(const SceneSpec& scene);
   // set_draft for an edit the history records (label: describe_edit's when empty).

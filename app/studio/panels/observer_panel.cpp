@@ -102,12 +102,57 @@ void ObserverPanel::draw(const PanelContext& ctx, const PanelRect& rect) {
   draw_overlays(ctx, origin, scale);
 }
 
+int ObserverPanel::target_under(const SimSnapshot& s, ImVec2 mouse, ImVec2 origin, float scale) {
+  if (s.observer_mask.empty()) return -1;
+  const int u = static_cast<int>((mouse.x - origin.x) / scale);
+  const int v = static_cast<int>((mouse.y - origin.y) / scale);
+  if (u < 0 || v < 0 || u >= s.observer_mask.cols || v >= s.observer_mask.rows) return -1;
+  return target_index_of_mask_id(s.observer_mask.at<std::uint8_t>(v, u), s.target_count);
+}
+
+void ObserverPanel::mark_targets(const PanelContext& ctx, const ViewProjector& view) {
+  constexpr float kSpotPx = 6;  // px, half the side of a target's spot
+  for (std::size_t i = 0; i < ctx.snapshot.info.targets.size(); ++i)
+    if (const auto p = view.point(ctx.snapshot.info.targets[i].p_I_m))
+      ctx.widgets.mark_rect("observer/target-" + std::to_string(i),
+                            WidgetRect{p->x - kSpotPx, p->y - kSpotPx, 2 * kSpotPx, 2 * kSpotPx});
+}
+
 void ObserverPanel::handle_mouse(const PanelContext& ctx, ImVec2 origin, float scale) {
   const ImGuiIO& io = ImGui::GetIO();
   const SimSnapshot& s = ctx.snapshot;
+  const ViewProjector view(s.T_I_O, s.observer, origin, scale);
+  mark_targets(ctx, view);
   OrbitCamera orbit = ctx.model.orbit();
   bool moved = false;
-  if (ImGui::IsItemActivated()) dragged_px_ = 0;
+  if (ImGui::IsItemActivated()) {
+    dragged_px_ = 0;
+    // A press on a target grabs it: left moves (Ctrl: pushes), right sets its velocity.
+    const int index = target_under(s, io.MousePos, origin, scale);
+    if (index >= 0 && index < static_cast<int>(s.info.targets.size())) {
+      using Kind = TargetDrag::Kind;
+      const Kind kind = io.MouseDown[ImGuiMouseButton_Left] ? (io.KeyCtrl ? Kind::Push : Kind::Move)
+                        : io.MouseDown[ImGuiMouseButton_Right] ? Kind::Velocity
+                                                               : Kind::None;
+      if (kind != Kind::None)
+        target_drag_.begin(kind, index, s.info.targets[static_cast<std::size_t>(index)].p_I_m, view, io.MousePos);
+    }
+  }
+  if (target_drag_.active()) {
+    if (ImGui::IsItemActive()) {
+      dragged_px_ += std::fabs(io.MouseDelta.x) + std::fabs(io.MouseDelta.y);
+      target_drag_.update(ctx, view, io.MousePos, io.KeyShift);
+    }
+    if (ImGui::IsItemDeactivated()) {
+      target_drag_.end(ctx, dragged_px_ >= kClickTolerancePx);
+      // A press without a drag still selects the target, as below.
+      if (dragged_px_ < kClickTolerancePx) {
+        const int index = target_under(s, io.MousePos, origin, scale);
+        if (index >= 0) ctx.emit(ui::SelectTarget{index});
+      }
+    }
+    return;
+  }
   if (ImGui::IsItemActive()) {
     dragged_px_ += std::fabs(io.MouseDelta.x) + std::fabs(io.MouseDelta.y);
     if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) {
@@ -128,14 +173,9 @@ void ObserverPanel::handle_mouse(const PanelContext& ctx, ImVec2 origin, float s
   if (moved) ctx.emit(ui::SetOrbit{orbit});
 
   // A left click that did not drag picks the target under the mouse in the id mask.
-  if (ImGui::IsItemDeactivated() && dragged_px_ < kClickTolerancePx && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
-      !s.observer_mask.empty()) {
-    const int u = static_cast<int>((io.MousePos.x - origin.x) / scale);
-    const int v = static_cast<int>((io.MousePos.y - origin.y) / scale);
-    if (u >= 0 && v >= 0 && u < s.observer_mask.cols && v < s.observer_mask.rows) {
-      const int index = target_index_of_mask_id(s.observer_mask.at<std::uint8_t>(v, u), s.target_count);
-      if (index >= 0) ctx.emit(ui::SelectTarget{index});
-    }
+  if (ImGui::IsItemDeactivated() && dragged_px_ < kClickTolerancePx && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+    const int index = target_under(s, io.MousePos, origin, scale);
+    if (index >= 0) ctx.emit(ui::SelectTarget{index});
   }
 }
 
@@ -150,6 +190,14 @@ void ObserverPanel::draw_overlays(const PanelContext& ctx, ImVec2 origin, float 
   if (view.trajectories) {
     draw_path(list, projector, s.series.chaser_I_m, kChaserPathColour);
     draw_path(list, projector, s.series.target_I_m, kTargetPathColour);
+  }
+  target_drag_.draw(list, projector, s);
+  // The push on the tracked target in the last step, in the telemetry's words.
+  if (!s.info.push_I_N.isZero()) {
+    char push[64];
+    std::snprintf(push, sizeof push, "push (%.0f, %.0f, %.0f) N", s.info.push_I_N.x(), s.info.push_I_N.y(),
+                  s.info.push_I_N.z());
+    list.AddText(ImVec2(origin.x + 8, origin.y + 8), IM_COL32(255, 90, 70, 255), push);
   }
   // The selected target, labelled at its centre.
   const int selected = ctx.model.selection();

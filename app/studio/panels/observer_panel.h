@@ -1,9 +1,11 @@
 #pragma once
 // The observer's 3D view: the engine's render of chaser and targets from the orbit camera,
 // with the chaser camera's view frustum, this episode's paths, r*, and I's axes drawn over it.
-// Left drag orbits, right or middle drag pans, the wheel zooms, a click selects a target.
+// Left drag orbits, right or middle drag pans, the wheel zooms, a click selects a target; on a
+// target, drags move it, set its initial velocity or push it (panels/target_drag.h).
 #include "app/studio/panels/layout.h"
 #include "app/studio/panels/panel_context.h"
+#include "app/studio/panels/target_drag.h"
 
 namespace avt {
 
@@ -15,8 +17,13 @@ class ObserverPanel {
   // Mouse over the image: orbit, pan, zoom, or pick on a click without drag.
   void handle_mouse(const PanelContext& ctx, ImVec2 image_origin, float scale);
   void draw_overlays(const PanelContext& ctx, ImVec2 image_origin, float scale) const;
+  // The target under screen position `mouse` in the id mask, -1 for none.
+  static int target_under(const SimSnapshot& s, ImVec2 mouse, ImVec2 origin, float scale);
+  // Each target's centre as a named spot, "observer/target-I", for scripts.
+  static void mark_targets(const PanelContext& ctx, const ViewProjector& view);
 
   float dragged_px_ = 0;  // px moved since the button went down (a click moves < 3 px)
+  TargetDrag target_drag_;
 };
 
 }  // namespace avt

@@ -14,6 +14,11 @@ ImVec2 ViewProjector::to_screen(const Eigen::Vector3d& p_V) const {
   return pixel(uv.x(), uv.y());
 }
 
+Eigen::Vector3d ViewProjector::unproject(ImVec2 screen, double depth_m) const {
+  const double u = (screen.x - origin_.x) / scale_, v = (screen.y - origin_.y) / scale_;
+  return T_V_I_.inverse() * k_.back_project(u, v, depth_m);
+}
+
 std::optional<ImVec2> ViewProjector::point(const Eigen::Vector3d& p_I) const {
   const Eigen::Vector3d p_V = T_V_I_ * p_I;
   if (p_V.z() <= k_.near_m) return std::nullopt;

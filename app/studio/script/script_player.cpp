@@ -73,7 +73,7 @@ bool ScriptPlayer::run(const ScriptAction& a, ImGuiIO& io, FrameInput& input, co
                        const ScriptSync& sync) {
   using Kind = ScriptAction::Kind;
   // Widget actions start by hovering their widget for a frame, as a hand on a mouse would.
-  const bool on_widget = a.kind == Kind::Click || a.kind == Kind::Drag || a.kind == Kind::Scroll;
+  const bool on_widget = a.kind == Kind::Click || a.kind == Kind::Drag || a.kind == Kind::Press || a.kind == Kind::Scroll;
   if (on_widget && !hover(a, widgets)) {
     ++phase_;
     return false;
@@ -125,6 +125,20 @@ bool ScriptPlayer::run(const ScriptAction& a, ImGuiIO& io, FrameInput& input, co
       // Release where the drag ended; the next action starts a frame later.
       mouse_down_[a.button] = false;
       return step > a.frames + 1;
+    case Kind::Press:
+      // Down on the widget, and held through the actions that follow until a release.
+      mouse_down_[a.button] = true;
+      return step >= 1;
+    case Kind::Move:
+      if (step < a.frames) {
+        mouse_.x += a.dx_px / a.frames;
+        mouse_.y += a.dy_px / a.frames;
+        return false;
+      }
+      return true;
+    case Kind::Release:
+      for (bool& down : mouse_down_) down = false;
+      return step >= 1;
     case Kind::Scroll:
       io.MouseWheel += a.wheel_steps;
       return true;

@@ -9,7 +9,7 @@ namespace avt {
 namespace {
 
 constexpr const char* kActionKeys =
-    "wait_frames, sync, click, key, key_down, key_up, type, drag, scroll, screenshot, quit";
+    "wait_frames, sync, click, key, key_down, key_up, type, drag, press, move, release, scroll, screenshot, quit";
 
 int read_key(JsonReader& in, const char* field) {
   std::string name;
@@ -58,6 +58,23 @@ ScriptAction read_action(JsonReader& in, const std::string& path) {
     a.frames = 10;
     in.integer("frames", a.frames, 1, 10000);
     in.choice<int>("button", a.button, {{"left", 0}, {"right", 1}, {"middle", 2}});
+  } else if (in.has("press")) {
+    a.kind = Kind::Press;
+    in.string("press", a.widget);
+    in.choice<int>("button", a.button, {{"left", 0}, {"right", 1}, {"middle", 2}});
+  } else if (in.has("move")) {
+    a.kind = Kind::Move;
+    in.boolean("move", flag);
+    double dx = 0, dy = 0;
+    in.number("dx_px", dx, -10000, 10000);
+    in.number("dy_px", dy, -10000, 10000);
+    a.dx_px = static_cast<float>(dx);
+    a.dy_px = static_cast<float>(dy);
+    a.frames = 10;
+    in.integer("frames", a.frames, 1, 10000);
+  } else if (in.has("release")) {
+    a.kind = Kind::Release;
+    in.boolean("release", flag);
   } else if (in.has("scroll")) {
     a.kind = Kind::Scroll;
     in.string("scroll", a.widget);
@@ -79,7 +96,7 @@ ScriptAction read_action(JsonReader& in, const std::string& path) {
     in.boolean("ctrl", a.ctrl);
     in.boolean("shift", a.shift);
   }
-  if (a.kind == Kind::Click || a.kind == Kind::Drag) {
+  if (a.kind == Kind::Click || a.kind == Kind::Drag || a.kind == Kind::Press) {
     double at_x = 0.5, at_y = 0.5;
     in.number("at_x", at_x, 0, 1);
     in.number("at_y", at_y, 0, 1);

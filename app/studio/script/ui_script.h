@@ -6,6 +6,9 @@
 //                {"wait_frames": 20}, {"key_up": "w"}, {"click": "editor/scene-path"},
 //                {"type": "scenes/examples/default.json"}, {"sync": true},
 //                {"screenshot": "studio.png"}]}
+// A drag in parts, so that other actions (keys, steps) happen while the button is held:
+//   {"press": "observer/target-0", "ctrl": true}, {"move": true, "dx_px": 30, "frames": 5},
+//   {"key": "right", "repeat": 5}, {"release": true}
 // A click or drag may say where on its widget ("at_x", "at_y": shares of its width and height,
 // 0.5 each by default) and hold a modifier ("ctrl": true, "shift": true).
 #include <filesystem>
@@ -15,7 +18,7 @@
 namespace avt {
 
 struct ScriptAction {
-  enum class Kind { WaitFrames, Sync, Click, Key, KeyDown, KeyUp, Type, Drag, Scroll, Screenshot, Quit };
+  enum class Kind { WaitFrames, Sync, Click, Key, KeyDown, KeyUp, Type, Drag, Press, Move, Release, Scroll, Screenshot, Quit };
   Kind kind = Kind::WaitFrames;
   int frames = 1;          // frames: to wait, or over which a drag moves
   std::string widget;      // click, drag, scroll: the widget's script name

@@ -52,10 +52,18 @@ struct CameraVideo {
 struct ExportTrajectory {
   std::filesystem::path path;
 };
-// Sets the tracked target (target 0) at p_C_T in the current camera frame
-// (Environment::place_target), keeping its attitude: the Study panel's click on a Q-map cell.
+// Sets target `index` at p_C_T in the current camera frame (Environment::place_target),
+// keeping its attitude: the Study panel's click on a Q-map cell, a drag in the observer.
 struct PlaceTarget {
+  int index = 0;
   Eigen::Vector3d p_C_T_m = Eigen::Vector3d(0, 0, 5);  // m
+};
+
+// Pushes target `index` with a force on every step from now on (Environment::push_target),
+// until a push of zero: the observer's Ctrl+drag, as MuJoCo's simulate perturbs a body.
+struct PushTarget {
+  int index = 0;
+  Eigen::Vector3d force_I_N = Eigen::Vector3d::Zero();  // N in I
 };
 
 }  // namespace avt::sim
@@ -64,6 +72,6 @@ namespace avt {
 
 using SimCommand = std::variant<sim::Play, sim::Step, sim::Reset, sim::Speed, sim::SwitchAgent, sim::TeleopKey,
                                 sim::TeleopButton, sim::ReleaseTeleop, sim::Observer, sim::CameraVideo,
-                                sim::ExportTrajectory, sim::PlaceTarget>;
+                                sim::ExportTrajectory, sim::PlaceTarget, sim::PushTarget>;
 
 }  // namespace avt

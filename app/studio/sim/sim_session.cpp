@@ -119,19 +119,30 @@ void SimSession::on(const sim::ExportTrajectory& c) {
 
 void SimSession::on(const sim::PlaceTarget& c) {
   // The agent carries on from the new frame, as if the target had jumped there.
-  const Eigen::Quaterniond q_C_T = env_->last().info.q_C_T;
-  const StepResult& result = env_->place_target(0, c.p_C_T_m, q_C_T);
+  const std::vector<BodyState>& targets = env_->last().info.targets;
+  if (c.index < 0 || c.index >= static_cast<int>(targets.size())) return;
+  // Its attitude in the camera frame now: q_C_T = q_C_I q_I_T.
+  const Eigen::Quaterniond q_C_T =
+      Eigen::Quaterniond(env_->T_I_C().rotation()).conjugate() * targets[static_cast<std::size_t>(c.index)].q_I_B;
+  const StepResult& result = env_->place_target(static_cast<std::size_t>(c.index), c.p_C_T_m, q_C_T.normalized());
   record(result, -1);
   char text[96];
-  std::snprintf(text, sizeof text, "target placed at (%.2f, %.2f, %.2f) m in C", c.p_C_T_m.x(), c.p_C_T_m.y(),
-                c.p_C_T_m.z());
+  std::snprintf(text, sizeof text, "target %d placed at (%.2f, %.2f, %.2f) m in C", c.index, c.p_C_T_m.x(),
+                c.p_C_T_m.y(), c.p_C_T_m.z());
   post(false, text);
+}
+
+void SimSession::on(const sim::PushTarget& c) {
+  if (c.index < 0 || c.index >= static_cast<int>(env_->scene().targets.size())) return;
+  push_I_N_.resize(env_->scene().targets.size(), Eigen::Vector3d::Zero());
+  push_I_N_[static_cast<std::size_t>(c.index)] = c.force_I_N;
 }
 
 void SimSession::rebuild(const SceneSpec& scene) {
   // Only one environment may live at a time on this thread: GL objects are deleted in
   // whichever OSMesa context is current, so the old world goes before the new one is built.
   const SceneSpec previous = env_->scene();
+  push_I_N_.clear();  // a new world: no hand on its targets
   env_.reset();
   try {
     env_ = std::make_unique<Environment>(scene);
@@ -169,6 +180,8 @@ void SimSession::step() {
   const ChaserCommand command = decide(*agent_, env_->last());
   const int decision_step = env_->last().observation.step;
   const std::vector<double> q_values = agent_->telemetry().q_values;  // of this decision
+  for (std::size_t i = 0; i < push_I_N_.size(); ++i)
+    if (!push_I_N_[i].isZero()) env_->push_target(i, push_I_N_[i]);
   const StepResult& result = env_->step(command);
   q_history_.record(decision_step, discrete_action_of(command), result.info.error_m, q_values);
   last_action_ = command.action;

@@ -61,6 +61,7 @@ class SimSession {
   void on(const sim::CameraVideo& c);
   void on(const sim::ExportTrajectory& c);
   void on(const sim::PlaceTarget& c);
+  void on(const sim::PushTarget& c);
 
   void rebuild(const SceneSpec& scene);
   void start_episode(std::uint64_t seed);
@@ -84,6 +85,7 @@ class SimSession {
   OrbitCamera orbit_;
   EpisodeHistory history_;
   QHistory q_history_;
+  std::vector<Eigen::Vector3d> push_I_N_;  // N in I per target, applied on every step while held
   ActionStatistics episode_actions_;                        // this episode, whichever agent chose
   std::map<std::string, ActionStatistics> session_actions_; // since the session began, per agent spec
   SessionStats stats_;

@@ -21,6 +21,8 @@ class WidgetRegistry {
   void end_frame();
   // Records ImGui's last item under `name` (call right after the widget), if it is visible.
   void mark(const std::string& name);
+  // Records a spot that is not an ImGui item (a target drawn in the observer view).
+  void mark_rect(const std::string& name, const WidgetRect& rect) { current_[name] = rect; }
   // Where `name` was drawn in the last complete frame.
   std::optional<WidgetRect> find(const std::string& name) const;
   const std::map<std::string, WidgetRect>& widgets() const { return previous_; }

@@ -5,6 +5,8 @@
 // is not installed (scripts/setup.sh installs both).
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -229,6 +231,47 @@ TEST_F(StudioWindow, KeysAndClicksFromXdotoolDriveTheStudio) {
 
 namespace avt {
 namespace {
+
+TEST_F(StudioWindow, ARealMouseDragMovesATargetAndCtrlZPutsItBack) {
+  testing::ChildProcess studio = start_studio("studio");
+  ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["frame"].get<long>() > 10; }, 60)) << studio.err();
+  const std::string window = focus_window();
+  ASSERT_FALSE(window.empty());
+  // Follow off, so the view stays where it is while the target moves.
+  ASSERT_TRUE(click_widget(window, "observer/follow"));
+  ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["widgets"].contains("observer/target-0"); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const nlohmann::json before = status();
+  const nlohmann::json spot = before["widgets"]["observer/target-0"];
+  const int x = static_cast<int>(spot[0].get<double>() + spot[2].get<double>() / 2);
+  const int y = static_cast<int>(spot[1].get<double>() + spot[3].get<double>() / 2);
+  // Press on the target, move 50 px right in small steps, release.
+  xdotool({"mousemove", "--window", window, std::to_string(x), std::to_string(y)});
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  xdotool({"mousedown", "1"});
+  for (int dx = 5; dx <= 50; dx += 5) {
+    xdotool({"mousemove", "--window", window, std::to_string(x + dx), std::to_string(y)});
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  }
+  xdotool({"mouseup", "1"});
+  // One edit: the target's start is fixed where it was dropped, and the live target is there.
+  ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["ui"]["history"]["labels"].size() == 2; }))
+      << "the drag made no edit";
+  const auto p_C_T = [](const nlohmann::json& s) {
+    const nlohmann::json& p = s["ui"]["draft"]["targets"][0]["initial"]["p_C_T_m"];
+    return Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  };
+  const nlohmann::json after = status();
+  EXPECT_GT((p_C_T(after) - p_C_T(before)).norm(), 0.2);
+  EXPECT_FALSE(after["ui"]["draft"]["targets"][0]["initial"]["random"].get<bool>());
+  // Ctrl+Z: the start as it was.
+  xdotool({"key", "ctrl+z"});
+  ASSERT_TRUE(wait_for([](const nlohmann::json& s) { return s["ui"]["history"]["current"] == 0; }))
+      << "Ctrl+Z did not undo";
+  EXPECT_LT((p_C_T(status()) - p_C_T(before)).norm(), 1e-9);
+  studio.signal(SIGINT);
+  EXPECT_EQ(studio.wait(30), 130);
+}
 
 // No lost edits: a studio killed with SIGKILL leaves its unsaved edits in the recovery file,
 // and the next one offers them; Restore brings them back into the editor, Discard drops them.
