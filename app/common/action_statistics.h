@@ -30,6 +30,8 @@ class ActionStatistics {
   void record(const StepResult& step, int action);
 
   long count(EpisodePhase phase, int action) const { return counts_[index(phase)][action]; }
+  // Adds `n` decisions of `action` in `phase` (statistics summed from stored counts).
+  void add(EpisodePhase phase, int action, long n) { counts_[index(phase)][action] += n; }
   long phase_steps(EpisodePhase phase) const;
   long action_steps(int action) const;  // over all phases
   long steps() const;                   // binned decisions, all phases

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "app/report/action_histogram_plot.h"
 #include "app/report/gnuplot.h"
 #include "engine/io/atomic_file.h"
 
@@ -86,6 +87,13 @@ void write_eval_plots(const EvalResult& result, const std::filesystem::path& out
   plot_trajectories(result, out / "trajectories.png");
   plot_ael_by_target(result, out / "ael_by_target.png");
   if (!result.frame_strip.empty()) write_frame_strip(result, out / "frames.png");
+  for (const auto& [target, actions] : actions_by_target(result.rows))
+    if (actions.steps() > 0)
+      plot_action_histogram(actions, "Actions of " + result.agent_name + " on " + target + " (" +
+                                         std::to_string(actions.steps()) + " decisions)",
+                            out / action_histogram_file(target));
 }
+
+std::string action_histogram_file(const std::string& target) { return "actions_" + target + ".png"; }
 
 }  // namespace avt

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "app/eval/eval_plots.h"
 #include "app/eval/paper_reference.h"
 #include "engine/io/atomic_file.h"
 #include "engine/scene/scene_json.h"
@@ -16,6 +17,34 @@ nlohmann::json aggregate_json(const Aggregate& a) {
           {"aer", a.aer},                   {"ael_std", a.ael_std},
           {"aer_std", a.aer_std},           {"decisions_per_s", a.decisions_per_s},
           {"env_steps_per_s", a.env_steps_per_s}, {"truncated_share", a.truncated_share}};
+}
+
+// Per target: the decisions of each phase, the most chosen action and its share, and the
+// histogram that eval_plots drew (results without action counts get a note instead).
+void write_actions_section(std::ostringstream& md, const std::vector<EpisodeRow>& rows) {
+  md << "\n## Actions per target\n\nDecisions per episode phase (approach: in view, not yet within "
+     << ActionStatistics::kTrackingToleranceM << " m of r*; tracking: after that; lost: out of view), as `avt run`'s "
+        "actions.csv counts them.\n\n| target | decisions | approach | tracking | lost | most chosen (share) |\n"
+        "|---|---|---|---|---|---|\n";
+  const std::map<std::string, ActionStatistics> by_target = actions_by_target(rows);
+  bool any = false;
+  for (const auto& [target, s] : by_target) {
+    if (s.steps() == 0) continue;
+    any = true;
+    int most = 0;
+    for (int a = 1; a < kActionCount; ++a)
+      if (s.action_steps(a) > s.action_steps(most)) most = a;
+    md << "| " << target << " | " << s.steps() << " | " << s.phase_steps(EpisodePhase::Approach) << " | "
+       << s.phase_steps(EpisodePhase::Tracking) << " | " << s.phase_steps(EpisodePhase::Lost) << " | " << most << " ("
+       << markdown_number(100 * s.share(most), 1) << " %) |\n";
+  }
+  if (!any) {
+    md << "\n(These results were written without action counts.)\n";
+    return;
+  }
+  md << "\n";
+  for (const auto& [target, s] : by_target)
+    if (s.steps() > 0) md << "![actions on " << target << "](" << action_histogram_file(target) << ")\n\n";
 }
 
 nlohmann::json per_target_json(const std::vector<EpisodeRow>& rows) {
@@ -116,6 +145,7 @@ void write_eval_report(const EvalResult& r, const std::filesystem::path& path) {
   for (const auto& [target, a] : aggregate_by_target(r.rows))
     md << "| " << target << " | " << a.episodes << " | " << markdown_number(a.ael) << " | " << markdown_number(a.aer)
        << " | " << markdown_number(a.truncated_share) << " | " << collisions[target] << " |\n";
+  write_actions_section(md, r.rows);
   md << "\n## Figures\n\n![tracking error](tracking_error.png)\n\n![trajectories](trajectories.png)\n\n"
         "![AEL per target](ael_by_target.png)\n\n![frames of the first episode](frames.png)\n";
   write_file_atomically(path, md.str());

@@ -48,11 +48,21 @@ std::vector<std::string> traces_header() {
 }
 
 // One results.csv line's cells as an episode; nullopt when they do not form one.
+// results.csv: ten columns of the episode, then (since the action statistics) the count of
+// each action in each phase; files of ten columns are read with zero counts.
+constexpr std::size_t kEpisodeColumns = 10;
+constexpr std::size_t kActionColumns = static_cast<std::size_t>(kPhaseCount * kActionCount);
+
 std::optional<EpisodeRow> parse_result_cells(const std::vector<std::string>& cells) {
-  if (cells.size() != 10) return std::nullopt;  // results_header()'s columns
+  if (cells.size() != kEpisodeColumns && cells.size() != kEpisodeColumns + kActionColumns) return std::nullopt;
   try {
-    return EpisodeRow{cells[0], std::stoi(cells[1]), std::stoull(cells[2]), std::stoi(cells[3]), std::stod(cells[4]),
-                      std::stod(cells[5]), std::stod(cells[6]), cells[7] == "1", cells[8] == "1", std::stoi(cells[9])};
+    EpisodeRow row{cells[0], std::stoi(cells[1]), std::stoull(cells[2]), std::stoi(cells[3]), std::stod(cells[4]),
+                   std::stod(cells[5]), std::stod(cells[6]), cells[7] == "1", cells[8] == "1", std::stoi(cells[9]), {}};
+    if (cells.size() > kEpisodeColumns)
+      for (int p = 0; p < kPhaseCount; ++p)
+        for (int a = 0; a < kActionCount; ++a)
+          row.action_counts[p][a] = std::stoi(cells[kEpisodeColumns + static_cast<std::size_t>(p * kActionCount + a)]);
+    return row;
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -113,14 +123,22 @@ long episode_unit(const EvalOptions& o, std::size_t target_index, int repeat) {
 namespace {
 
 std::vector<std::string> results_header() {
-  return {"target", "repeat", "seed", "length", "return", "decisions_per_s", "env_steps_per_s",
-          "terminated", "truncated", "collisions"};
+  std::vector<std::string> header = {"target", "repeat", "seed", "length", "return", "decisions_per_s",
+                                     "env_steps_per_s", "terminated", "truncated", "collisions"};
+  for (int p = 0; p < kPhaseCount; ++p)
+    for (int a = 0; a < kActionCount; ++a)
+      header.push_back(std::string(to_string(static_cast<EpisodePhase>(p))) + "_a" + std::to_string(a));
+  return header;
 }
 
 std::vector<std::string> results_cells(const EpisodeRow& r) {
-  return {r.target, std::to_string(r.repeat), std::to_string(r.seed), std::to_string(r.length),
-          csv_number(r.episode_return), csv_number(r.decisions_per_s), csv_number(r.env_steps_per_s),
-          r.terminated ? "1" : "0", r.truncated ? "1" : "0", std::to_string(r.collisions)};
+  std::vector<std::string> cells = {r.target, std::to_string(r.repeat), std::to_string(r.seed), std::to_string(r.length),
+                                    csv_number(r.episode_return), csv_number(r.decisions_per_s),
+                                    csv_number(r.env_steps_per_s), r.terminated ? "1" : "0", r.truncated ? "1" : "0",
+                                    std::to_string(r.collisions)};
+  for (const auto& phase : r.action_counts)
+    for (int n : phase) cells.push_back(std::to_string(n));
+  return cells;
 }
 
 // The chaser camera frame with the agent's box (green) and the true box (red), for the strip.
@@ -150,7 +168,7 @@ std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path) {
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
     const std::vector<std::string> cells = csv_cells(line);
-    if (cells.size() != results_header().size())
+    if (cells.size() != kEpisodeColumns && cells.size() != kEpisodeColumns + kActionColumns)
       throw InputError(path.string(), "line " + std::to_string(number), "has " + std::to_string(cells.size()) + " cells");
     const std::optional<EpisodeRow> row = parse_result_cells(cells);
     if (!row) throw InputError(path.string(), "line " + std::to_string(number), "holds a cell that is not a number");
@@ -286,7 +304,12 @@ EvalResult run_evaluation(EvalOptions o, Agent& agent_ref) {
       trace.label = targets[t] + " #" + std::to_string(repeat);
       std::vector<cv::Mat> strip_candidates;
       cv::Mat video_frame;
-      const auto observe = [&](const StepResult& r, const ChaserCommand*) {
+      ActionStatistics actions;  // this episode's decisions, per phase
+      const auto observe = [&](const StepResult& r, const ChaserCommand* command) {
+        if (command)
+          actions.record(r, command->action);
+        else
+          actions.start_episode(r);
         if (traced) {
           trace.time_s.push_back(r.observation.time_s);
           trace.error_m.push_back(r.info.error_m);
@@ -304,7 +327,10 @@ EvalResult run_evaluation(EvalOptions o, Agent& agent_ref) {
       if (video) video->close();
       if (stats.interrupted) break;  // an unfinished episode is not a result
       EpisodeRow row{targets[t], repeat, seed, stats.length, stats.episode_return, stats.decisions_per_s(),
-                     stats.env_steps_per_s(), stats.terminated, stats.truncated, stats.collisions};
+                     stats.env_steps_per_s(), stats.terminated, stats.truncated, stats.collisions, {}};
+      for (int p = 0; p < kPhaseCount; ++p)
+        for (int a = 0; a < kActionCount; ++a)
+          row.action_counts[p][a] = static_cast<int>(actions.count(static_cast<EpisodePhase>(p), a));
       results.write_row(results_cells(row));
       result.rows.push_back(row);
       if (traced) result.traces.push_back(std::move(trace));

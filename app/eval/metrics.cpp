@@ -43,4 +43,14 @@ std::map<std::string, Aggregate> aggregate_by_target(const std::vector<EpisodeRo
   return result;
 }
 
+std::map<std::string, ActionStatistics> actions_by_target(const std::vector<EpisodeRow>& rows) {
+  std::map<std::string, ActionStatistics> by_target;
+  for (const EpisodeRow& r : rows) {
+    ActionStatistics& s = by_target[r.target];
+    for (int p = 0; p < kPhaseCount; ++p)
+      for (int a = 0; a < kActionCount; ++a) s.add(static_cast<EpisodePhase>(p), a, r.action_counts[p][a]);
+  }
+  return by_target;
+}
+
 }  // namespace avt

@@ -1,8 +1,11 @@
 #pragma once
 // AEL, AER and speeds (paper §II-C): means over the evaluated episodes.
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "app/common/action_statistics.h"
 
 namespace avt {
 
@@ -18,6 +21,9 @@ struct EpisodeRow {
   bool terminated = false;       // lost for more than W steps
   bool truncated = false;        // reached max_steps
   int collisions = 0;            // steps with chaser-target contact
+  // Discrete actions chosen, per episode phase (approach, tracking, lost) as
+  // app/common/action_statistics.h counts them; all zero in results written before they were.
+  std::array<std::array<int, kActionCount>, kPhaseCount> action_counts{};
 };
 
 struct Aggregate {
@@ -32,6 +38,8 @@ struct Aggregate {
 };
 
 Aggregate aggregate(const std::vector<EpisodeRow>& rows);
+// The action statistics of these episodes (their counts summed), per target name.
+std::map<std::string, ActionStatistics> actions_by_target(const std::vector<EpisodeRow>& rows);
 // The same, per target name.
 std::map<std::string, Aggregate> aggregate_by_target(const std::vector<EpisodeRow>& rows);
 

@@ -10,7 +10,12 @@
 #include <sstream>
 #include <string>
 
+#include "app/eval/evaluation.h"
+
 namespace {
+
+using avt::EpisodeRow;
+using avt::read_results_csv;
 
 namespace fs = std::filesystem;
 
@@ -47,6 +52,29 @@ TEST(EvalCommand, QuickRunProducesEveryFile) {
 // A continuous action space: a scripted agent steps 0.1 m per step towards a still target 5 m
 // ahead (u_z = 0.2 of the 0.5 m position step). The error after step k is 0.1 k m, always in
 // view, so the return of 20 steps is sum(1 - 0.1 k) = 20 - 21 = -1 (paper Eq. 13-15).
+TEST(EvalCommand, ReportHasEachTargetsActionHistogramAndEveryDecisionIsCounted) {
+  const fs::path dir = avt::testing::fresh_dir("eval_actions");
+  ASSERT_EQ(avt::testing::run_avt("eval --agent random --actuator force --targets asteroid_05,capsule_03 --repeats 2 "
+                                  "--max-steps 30 --out " + (dir / "out").string(),
+                                  dir / "log.txt"),
+            0)
+      << avt::testing::read_text(dir / "log.txt");
+  const std::string report = avt::testing::read_text(dir / "out" / "report.md");
+  EXPECT_NE(report.find("## Actions per target"), std::string::npos);
+  for (const char* target : {"asteroid_05", "capsule_03"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / ("actions_" + std::string(target) + ".png"))) << target;
+    EXPECT_NE(report.find("(actions_" + std::string(target) + ".png)"), std::string::npos) << target;
+  }
+  // Each episode's counts, over the three phases, add up to its steps: one decision each.
+  for (const EpisodeRow& row : read_results_csv(dir / "out" / "results.csv")) {
+    int decisions = 0;
+    for (const auto& phase : row.action_counts)
+      for (int n : phase) decisions += n;
+    EXPECT_EQ(decisions, row.length) << row.target << " #" << row.repeat;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(EvalCommand, AScriptedContinuousAgentEarnsTheAnalyticReturn) {
   const fs::path dir = fresh_dir("continuous");
   std::ofstream(dir / "scene.json") << R"({"chaser": {"actuator": "position", "action_space": "continuous"},

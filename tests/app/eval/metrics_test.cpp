@@ -60,6 +60,11 @@ TEST(Protocol, ResultsCsvReadsBackItsRows) {
   EXPECT_TRUE(rows[0].truncated);
   EXPECT_FALSE(rows[0].terminated);
   EXPECT_EQ(rows[0].collisions, 3);
+  // Rows written since the action statistics carry 33 counts: approach, tracking, lost x 11.
+  std::string counts;
+  for (int k = 0; k < 33; ++k) counts += "," + std::to_string(k == 11 + 5 ? 7 : 0);
+  std::ofstream(csv) << "header\nrocket_03,1,2001,1000,-12.5,612.25,1400,0,1,3" << counts << "\n";
+  EXPECT_EQ(read_results_csv(csv)[0].action_counts[1][5], 7);  // tracking, action 5
   // A short or non-numeric line names the file and the line.
   std::ofstream(csv) << "header\nrocket_03,1,x,1000,-12.5,612.25,1400,0,1,3\n";
   try {

@@ -29,8 +29,17 @@ void expect_same_evaluation(const fs::path& merged, const fs::path& plain) {
   EXPECT_EQ(untimed_rows(merged / "results.csv"), untimed_rows(plain / "results.csv"));
   EXPECT_EQ(untimed(read_json(merged / "summary.json")), untimed(read_json(plain / "summary.json")));
   EXPECT_EQ(read_text(merged / "traces.csv"), read_text(plain / "traces.csv"));
-  for (const char* file : {"report.md", "tracking_error.png", "trajectories.png", "ael_by_target.png", "frames.png"})
+  for (const char* file : {"report.md", "tracking_error.png", "trajectories.png", "ael_by_target.png", "frames.png",
+                           "actions_asteroid_05.png", "actions_capsule_03.png"})
     EXPECT_TRUE(fs::exists(merged / file)) << file;
+  // The per-target action statistics come from the rows' counts, so merging keeps them.
+  const auto actions_section = [](const fs::path& report) {
+    const std::string md = read_text(report);
+    const std::size_t from = md.find("## Actions per target"), to = md.find("## Figures");
+    return from == std::string::npos ? std::string() : md.substr(from, to - from);
+  };
+  EXPECT_FALSE(actions_section(plain / "report.md").empty());
+  EXPECT_EQ(actions_section(merged / "report.md"), actions_section(plain / "report.md"));
 }
 
 TEST(EvalShards, MergedShardsEqualTheUnshardedRun) {
@@ -67,7 +76,7 @@ TEST(EvalShards, ResumeKeepsTheEpisodesAKilledRunFinished) {
   // The three plotted episodes rerun; the fourth is kept.
   EXPECT_NE(read_text(dir / "second.txt").find("kept 1 finished episode"), std::string::npos)
       << read_text(dir / "second.txt");
-  EXPECT_EQ(untimed_rows(out / "results.csv"), complete);
+  EXPECT_EQ(untimed_rows(out / "results.csv"), complete);  // action counts included
   EXPECT_FALSE(fs::exists(out / "results.part.csv"));
 }
 
