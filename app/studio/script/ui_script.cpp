@@ -19,6 +19,21 @@ int read_key(JsonReader& in, const char* field) {
   return *key;
 }
 
+// A drag's or move's motion: (dx, dy) px over `frames` frames (10 unless said).
+void read_motion(JsonReader& in, ScriptAction& a) {
+  double dx = 0, dy = 0;
+  in.number("dx_px", dx, -10000, 10000);
+  in.number("dy_px", dy, -10000, 10000);
+  a.dx_px = static_cast<float>(dx);
+  a.dy_px = static_cast<float>(dy);
+  a.frames = 10;
+  in.integer("frames", a.frames, 1, 10000);
+}
+
+void read_button(JsonReader& in, ScriptAction& a) {
+  in.choice<int>("button", a.button, {{"left", 0}, {"right", 1}, {"middle", 2}});
+}
+
 // One action object: exactly one action key, plus that action's options.
 ScriptAction read_action(JsonReader& in, const std::string& path) {
   ScriptAction a;
@@ -50,28 +65,16 @@ ScriptAction read_action(JsonReader& in, const std::string& path) {
   } else if (in.has("drag")) {
     a.kind = Kind::Drag;
     in.string("drag", a.widget);
-    double dx = 0, dy = 0;
-    in.number("dx_px", dx, -10000, 10000);
-    in.number("dy_px", dy, -10000, 10000);
-    a.dx_px = static_cast<float>(dx);
-    a.dy_px = static_cast<float>(dy);
-    a.frames = 10;
-    in.integer("frames", a.frames, 1, 10000);
-    in.choice<int>("button", a.button, {{"left", 0}, {"right", 1}, {"middle", 2}});
+    read_motion(in, a);
+    read_button(in, a);
   } else if (in.has("press")) {
     a.kind = Kind::Press;
     in.string("press", a.widget);
-    in.choice<int>("button", a.button, {{"left", 0}, {"right", 1}, {"middle", 2}});
+    read_button(in, a);
   } else if (in.has("move")) {
     a.kind = Kind::Move;
     in.boolean("move", flag);
-    double dx = 0, dy = 0;
-    in.number("dx_px", dx, -10000, 10000);
-    in.number("dy_px", dy, -10000, 10000);
-    a.dx_px = static_cast<float>(dx);
-    a.dy_px = static_cast<float>(dy);
-    a.frames = 10;
-    in.integer("frames", a.frames, 1, 10000);
+    read_motion(in, a);
   } else if (in.has("release")) {
     a.kind = Kind::Release;
     in.boolean("release", flag);

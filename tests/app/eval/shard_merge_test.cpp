@@ -29,8 +29,7 @@ void expect_same_evaluation(const fs::path& merged, const fs::path& plain) {
   EXPECT_EQ(untimed_rows(merged / "results.csv"), untimed_rows(plain / "results.csv"));
   EXPECT_EQ(untimed(read_json(merged / "summary.json")), untimed(read_json(plain / "summary.json")));
   EXPECT_EQ(read_text(merged / "traces.csv"), read_text(plain / "traces.csv"));
-  for (const char* file : {"report.md", "tracking_error.png", "trajectories.png", "ael_by_target.png", "frames.png",
-                           "actions_asteroid_05.png", "actions_capsule_03.png"})
+  for (const char* file : {"report.md", "tracking_error.png", "trajectories.png", "ael_by_target.png", "frames.png"})
     EXPECT_TRUE(fs::exists(merged / file)) << file;
   // The per-target action statistics come from the rows' counts, so merging keeps them.
   const auto actions_section = [](const fs::path& report) {
@@ -53,6 +52,8 @@ TEST(EvalShards, MergedShardsEqualTheUnshardedRun) {
   EXPECT_EQ(untimed_rows(dir / "sharded/shards/2-of-2/results.csv").size(), 4u);
   ASSERT_EQ(run(kEval + (dir / "sharded").string() + " --merge", dir / "merge.txt"), 0) << read_text(dir / "merge.txt");
   expect_same_evaluation(dir / "sharded", dir / "plain");
+  for (const char* file : {"actions_asteroid_05.png", "actions_capsule_03.png"})
+    EXPECT_TRUE(fs::exists(dir / "sharded" / file)) << file;
   const nlohmann::json summary = read_json(dir / "sharded/summary.json");
   ASSERT_EQ(summary["shards"].size(), 2u);
   EXPECT_EQ(summary["shards"][0]["episodes"], 3);
