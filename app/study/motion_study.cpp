@@ -133,8 +133,7 @@ nlohmann::json motion_summary_json(const MotionStudyResult& r, const MotionStudy
 std::vector<std::string> motion_study_targets(const MotionStudyOptions& o, const SceneSpec& base) {
   if (o.targets != "scene") return target_models(o.targets);
   if (base.targets.empty()) throw InputError("command line", "--targets", "the scene has no target");
-  const TargetSpec& t = base.targets[0];
-  return {t.model.empty() ? std::filesystem::path(t.mesh_path).stem().string() : t.model};
+  return {target_name(base.targets[0])};
 }
 
 MotionStudyResult compute_motion_study(MotionStudyOptions o, SceneSpec base, const StudyProgress& progress) {

@@ -132,7 +132,7 @@ SpatialQmap compute_spatial_qmap(Environment& env, Agent& agent, const std::stri
   if (request.grid_step_m <= 0) throw InputError("command line", "--grid-step", "must be positive");
   const TargetSpec& t = env.scene().targets.at(0);
   SpatialQmap map;
-  map.target = t.model.empty() ? std::filesystem::path(t.mesh_path).stem().string() : t.model;
+  map.target = target_name(t);
   map.agent_name = agent.name();
   map.request = request;
   const double w = request.half_width_m, step = request.grid_step_m;

@@ -30,6 +30,10 @@ std::vector<std::string> target_models(const std::string& choice) {
   return names;
 }
 
+std::string target_name(const TargetSpec& t) {
+  return t.model.empty() ? std::filesystem::path(t.mesh_path).stem().string() : t.model;
+}
+
 SceneSpec scene_with_model(const SceneSpec& base, const std::string& model) {
   SceneSpec scene = base;
   scene.name = base.name + "_" + model;

@@ -15,6 +15,9 @@ std::vector<SceneSpec> training_scenes(const TrainOptions& options);
 // Library model names for train | eval | all | single:NAME | NAME,NAME (InputError otherwise).
 std::vector<std::string> target_models(const std::string& choice);
 
+// The name a target goes by in file names and reports: its library model, or its mesh's stem.
+std::string target_name(const TargetSpec& target);
+
 // The base scene with library model `model` as its only target.
 SceneSpec scene_with_model(const SceneSpec& base, const std::string& model);
 

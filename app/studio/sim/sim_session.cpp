@@ -179,11 +179,11 @@ void SimSession::step() {
   }
   const ChaserCommand command = decide(*agent_, env_->last());
   const int decision_step = env_->last().observation.step;
-  const std::vector<double> q_values = agent_->telemetry().q_values;  // of this decision
   for (std::size_t i = 0; i < push_I_N_.size(); ++i)
     if (!push_I_N_[i].isZero()) env_->push_target(i, push_I_N_[i]);
   const StepResult& result = env_->step(command);
-  q_history_.record(decision_step, discrete_action_of(command), result.info.error_m, q_values);
+  // The telemetry is still this decision's: only act() changes it.
+  q_history_.record(decision_step, discrete_action_of(command), result.info.error_m, agent_->telemetry().q_values);
   last_action_ = command.action;
   episode_return_ += result.reward;
   episode_actions_.record(result, command.action);

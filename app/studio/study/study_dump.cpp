@@ -1,6 +1,7 @@
 #include "app/studio/study/study_dump.h"
 
 #include "app/report/action_histogram_plot.h"
+#include "app/train/training_scene.h"
 #include "engine/io/atomic_file.h"
 
 namespace avt {
@@ -10,8 +11,7 @@ std::vector<std::string> dump_study(const StudyResults& results, const SimSnapsh
   create_output_folder(folder);
   std::vector<std::string> written;
   if (!snapshot.q_history.empty() && !running.targets.empty()) {
-    const TargetSpec& t = running.targets[0];
-    const std::string target = t.model.empty() ? std::filesystem::path(t.mesh_path).stem().string() : t.model;
+    const std::string target = target_name(running.targets[0]);
     write_qmap_episode(snapshot.q_history, snapshot.agent_name, target, folder);
     written.insert(written.end(), {qmap_episode_csv_name(target), qmap_episode_png_name(target)});
   }
