@@ -10,6 +10,8 @@ harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(scene_json action_script ui_script checkpoint mesh_import)
 scratch=${FUZZ_SCRATCH:-$(mktemp -d /tmp/avt_fuzz.XXXXXX)}
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+# The sanitizer runtime's own TLS bug, as in scripts/sanitize.sh.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-intercept_tls_get_addr=0}"
 for h in "${harnesses[@]}"; do
   mkdir -p "$scratch/$h"
   log="$scratch/$h.log"

@@ -13,7 +13,15 @@ CC=clang CXX=clang++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAV
   -DAVT_BUILD_ASSET_GENERATOR=OFF > "$dir.configure.log" || { cat "$dir.configure.log"; exit 1; }
 # Third-party code is not ours to fix; each suppression in this file says why it is there.
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_odr_violation=0"
+# intercept_tls_get_addr=0 works around a bug of the sanitizer runtime itself (clang 14's, as
+# up to LLVM 16): its __tls_get_addr interceptor takes a dynamic TLS block that happens to start
+# 16 bytes past a page boundary for a pre-2.25 glibc header and reads two words before it as
+# the block's bounds, so LeakSanitizer's stop-the-world tracer dies at exit with "Tracer caught
+# signal 11" (google/sanitizers#1353, the Mudlet#9809 analysis). It hit `avt train` children,
+# whose LibTorch threads use dynamic TLS, now and then. It cannot hide a leak: without the
+# interceptor, dynamic TLS blocks are no longer roots of the leak check, which could only add
+# reports.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_odr_violation=0:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 if [ "$scope" = build-only ]; then
   cmake --build "$dir" -j"$jobs" --target avt_fuzzers

@@ -14,7 +14,7 @@ packages=(
 # The tests also drive the studio's window (Xvfb, xdotool) and a real single-node Slurm, and
 # build the sanitizer and fuzzer tree with clang (its ASan, UBSan and libFuzzer runtimes).
 if [ "${1:-}" != "--demo" ]; then
-  packages+=(xvfb xdotool slurm-wlm munge python3-pytest clang libclang-rt-14-dev)
+  packages+=(xvfb xdotool slurm-wlm munge python3-pytest python3-torch clang libclang-rt-14-dev)
 fi
 # Only call apt when something is missing, so repeated runs are instant.
 missing=()

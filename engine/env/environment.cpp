@@ -55,6 +55,10 @@ struct Environment::Scratch {
         observer_target(w.observer_intrinsics().width_px, w.observer_intrinsics().height_px) {}
 };
 
+cv::Rect Environment::full_frame() const {
+  return {0, 0, world_->intrinsics().width_px, world_->intrinsics().height_px};
+}
+
 Environment::Environment(const SceneSpec& scene) : Environment(CompiledWorld::compile(scene)) {}
 
 Environment::Environment(std::shared_ptr<const CompiledWorld> world)
@@ -104,10 +108,10 @@ void Environment::reset_physics(std::uint64_t seed) {
 const StepResult& Environment::reset(std::uint64_t seed) {
   reset_physics(seed);
   render_camera();
-  return finish_reset();
+  return finish_rendered_reset();
 }
 
-const StepResult& Environment::finish_reset() {
+const StepResult& Environment::finish_rendered_reset() {
   blur_observation(true);
   fill_info();
   fill_outcome();
@@ -153,10 +157,10 @@ void Environment::push_target(std::size_t i, const Eigen::Vector3d& force_I_N) {
 const StepResult& Environment::step(const ChaserCommand& command) {
   step_physics(command);
   render_camera();
-  return finish_step();
+  return finish_rendered_step();
 }
 
-const StepResult& Environment::finish_step() {
+const StepResult& Environment::finish_rendered_step() {
   blur_observation(false);
   fill_info();
   state_.ending.update(result_.info.in_view, result_.info.error_m);
@@ -164,22 +168,26 @@ const StepResult& Environment::finish_step() {
   return result_;
 }
 
-// The batch renderer's images are tiles of a larger read-back: copied into this
-// environment's own continuous buffers, so the observation does not alias the batch.
-const StepResult& Environment::finish_step(const CameraImages& camera) {
-  adopt_camera(camera);
-  return finish_step();
+// The converted images land in this environment's own continuous buffers, so the observation
+// never aliases a batch's staging buffers.
+const StepResult& Environment::finish_step() {
+  scratch_->camera_target.convert(world_->intrinsics(), full_frame(), camera_images_);
+  return finish_rendered_step();
 }
 
-const StepResult& Environment::finish_reset(const CameraImages& camera) {
-  adopt_camera(camera);
-  return finish_reset();
+const StepResult& Environment::finish_reset() {
+  scratch_->camera_target.convert(world_->intrinsics(), full_frame(), camera_images_);
+  return finish_rendered_reset();
 }
 
-void Environment::adopt_camera(const CameraImages& camera) {
-  camera.rgb.copyTo(camera_images_.rgb);
-  camera.depth_m.copyTo(camera_images_.depth_m);
-  camera.mask.copyTo(camera_images_.mask);
+const StepResult& Environment::finish_step(const RenderTarget& target, const cv::Rect& tile_px) {
+  target.convert(world_->intrinsics(), tile_px, camera_images_);
+  return finish_rendered_step();
+}
+
+const StepResult& Environment::finish_reset(const RenderTarget& target, const cv::Rect& tile_px) {
+  target.convert(world_->intrinsics(), tile_px, camera_images_);
+  return finish_rendered_reset();
 }
 
 EpisodeState Environment::snapshot() const {
@@ -231,12 +239,17 @@ void Environment::camera_view(std::vector<DrawItem>& items, Lighting& lighting) 
   lighting.sun_direction_C = T_C_I.linear() * kSunDirection_I;
 }
 
-void Environment::render_camera() {
+void Environment::draw_camera() {
   Scratch& k = *scratch_;
   Lighting lighting;
   camera_view(k.draw_items, lighting);
   world_->gpu().renderer.draw(k.camera_target, world_->intrinsics(), k.draw_items, lighting);
-  k.camera_target.read_back(world_->intrinsics(), camera_images_);
+  k.camera_target.read_pixels();
+}
+
+void Environment::render_camera() {
+  draw_camera();
+  scratch_->camera_target.convert(world_->intrinsics(), full_frame(), camera_images_);
 }
 
 void Environment::blur_observation(bool first_frame) {

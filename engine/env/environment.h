@@ -20,7 +20,7 @@ class Environment {
  public:
   // Compiles a world of its own. Throws InputError on bad targets.
   explicit Environment(const SceneSpec& scene);
-  // Shares a compiled world with other environments (all on one thread: one GL context).
+  // Shares a compiled world with other environments (rendering on one thread: one GL context).
   explicit Environment(std::shared_ptr<const CompiledWorld> world);
   ~Environment();
 
@@ -44,16 +44,22 @@ class Environment {
   // push on the tracked target; a later step without a new push has none.
   void push_target(std::size_t i, const Eigen::Vector3d& force_I_N);
 
-  // The same step split in three for batch renderers (engine/env/vector_env.h), which draw
-  // the cameras of many environments into one target with one read-back: step_physics (or
-  // reset_physics), then camera_view() drawn by the caller, then finish_step (finish_reset)
-  // with the images. step() and reset() are exactly that with this environment's own target.
+  // The same step split in three for vector environments: step_physics (or reset_physics) on
+  // any thread; then the camera on the GL context's thread; then finish_step (finish_reset)
+  // on any thread. Together they are exactly step() (reset()). The camera is either
+  //   - this environment's own: draw_camera(), then finish_step() / finish_reset(); or
+  //   - a tile of a batch (engine/env/vector_env.h), which draws the cameras of many
+  //     environments into one target with one read-back: camera_view() drawn by the caller
+  //     and read back, then finish_step(target, tile) / finish_reset(target, tile).
   void step_physics(const ChaserCommand& command);
   void reset_physics(std::uint64_t seed);
+  void draw_camera();
+  const StepResult& finish_step();
+  const StepResult& finish_reset();
   // What the camera sees now: the draw list (meshes of the compiled world) and its lighting.
   void camera_view(std::vector<DrawItem>& items, Lighting& lighting) const;
-  const StepResult& finish_step(const CameraImages& camera);
-  const StepResult& finish_reset(const CameraImages& camera);
+  const StepResult& finish_step(const RenderTarget& target, const cv::Rect& tile_px);
+  const StepResult& finish_reset(const RenderTarget& target, const cv::Rect& tile_px);
 
   // Third-person view of chaser and targets for videos and the studio.
   const CameraImages& render_observer();
@@ -74,10 +80,10 @@ class Environment {
 
  private:
   struct Scratch;  // this environment's Bullet dynamics and render targets, rebuilt from state
-  void render_camera();
-  const StepResult& finish_step();   // after a step's render, into camera_images_
-  const StepResult& finish_reset();  // after a reset's render
-  void adopt_camera(const CameraImages& camera);  // a batch tile into this environment's buffers
+  void render_camera();  // draw_camera() and its conversion into camera_images_
+  cv::Rect full_frame() const;  // px, the whole camera image
+  const StepResult& finish_rendered_step();   // once camera_images_ hold this step's frame
+  const StepResult& finish_rendered_reset();
   // Blur is the mean of the last frames; the first frame of an episode seeds the history.
   void blur_observation(bool first_frame);
   void blur_observation_views();  // points the observation at the blurred or raw images

@@ -1,6 +1,9 @@
 #include "engine/env/vector_env.h"
 
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <opencv2/core/utility.hpp>
 #include <stdexcept>
 
 #include "engine/env/gpu_world.h"
@@ -17,18 +20,36 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+// Runs body(i) for i in [0, n) on OpenCV's thread pool. Each call touches only environment i
+// (its Bullet world, state and buffers), so the result is the same whatever the thread count;
+// GL stays on the calling thread. The first exception is rethrown here.
+template <class Body>
+void for_each_env(int n, const Body& body) {
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i) {
+      try {
+        body(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  });
+  if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
 
 std::uint64_t VectorEnv::episode_seed(std::uint64_t seed, int env, std::uint64_t episode) {
   return splitmix64(splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(env)) ^ episode);
 }
 
-// One framebuffer of cols x rows camera tiles, and the images one read-back fills.
+// One framebuffer of cols x rows camera tiles, read back once per step.
 struct VectorEnv::Batch {
   int cols = 1;
   RenderTarget target;
-  CameraImages images;  // the whole framebuffer
-  CameraImages tile;    // views into `images` for one environment
   std::vector<std::vector<DrawItem>> items;
   std::vector<TiledView> views;
 
@@ -66,26 +87,41 @@ void VectorEnv::render_batch(const std::vector<bool>& was_reset) {
     b.views[i].y_px = tile.y;
   }
   world_->gpu().renderer.draw_tiles(b.target, k, b.views);
-  b.target.read_back(k, b.images);
-  for (int i = 0; i < size(); ++i) {
-    const cv::Rect tile = b.tile_rect(i, k);
-    b.tile.rgb = b.images.rgb(tile);
-    b.tile.depth_m = b.images.depth_m(tile);
-    b.tile.mask = b.images.mask(tile);
-    if (was_reset[i]) envs_[i]->finish_reset(b.tile);
-    else envs_[i]->finish_step(b.tile);
+  b.target.read_pixels();
+  for_each_env(size(), [&](int i) {
+    if (was_reset[i]) envs_[i]->finish_reset(b.target, b.tile_rect(i, k));
+    else envs_[i]->finish_step(b.target, b.tile_rect(i, k));
+  });
+}
+
+// Physics and the work after the read-back run in parallel; the cameras are drawn on this
+// thread, in the one GL context.
+void VectorEnv::advance(const std::vector<bool>& was_reset, const std::vector<std::uint64_t>& seeds,
+                        const std::vector<ChaserCommand>* commands) {
+  for_each_env(size(), [&](int i) {
+    if (was_reset[i]) envs_[i]->reset_physics(seeds[i]);
+    else envs_[i]->step_physics((*commands)[i]);
+  });
+  if (batch_) {
+    render_batch(was_reset);
+    return;
   }
+  for (int i = 0; i < size(); ++i) envs_[i]->draw_camera();
+  for_each_env(size(), [&](int i) {
+    if (was_reset[i]) envs_[i]->finish_reset();
+    else envs_[i]->finish_step();
+  });
 }
 
 void VectorEnv::reset(std::uint64_t seed) {
   seed_ = seed;
+  std::vector<std::uint64_t> seeds(envs_.size());
   for (int i = 0; i < size(); ++i) {
-    if (batch_) envs_[i]->reset_physics(episode_seed(seed, i, 0));
-    else envs_[i]->reset(episode_seed(seed, i, 0));
+    seeds[i] = episode_seed(seed, i, 0);
     episodes_[i] = 1;
     ended_[i] = false;
   }
-  if (batch_) render_batch(std::vector<bool>(envs_.size(), true));
+  advance(std::vector<bool>(envs_.size(), true), seeds, nullptr);
 }
 
 void VectorEnv::step(const std::vector<ChaserCommand>& commands) {
@@ -93,16 +129,12 @@ void VectorEnv::step(const std::vector<ChaserCommand>& commands) {
     throw std::invalid_argument("step needs " + std::to_string(size()) + " commands, got " +
                                 std::to_string(commands.size()));
   std::vector<bool> was_reset(envs_.size(), false);
+  std::vector<std::uint64_t> seeds(envs_.size(), 0);
   for (int i = 0; i < size(); ++i) {
     was_reset[i] = ended_[i];
-    const std::uint64_t seed = ended_[i] ? episode_seed(seed_, i, episodes_[i]++) : 0;
-    if (batch_) {
-      was_reset[i] ? envs_[i]->reset_physics(seed) : envs_[i]->step_physics(commands[i]);
-    } else {
-      was_reset[i] ? void(envs_[i]->reset(seed)) : void(envs_[i]->step(commands[i]));
-    }
+    if (was_reset[i]) seeds[i] = episode_seed(seed_, i, episodes_[i]++);
   }
-  if (batch_) render_batch(was_reset);
+  advance(was_reset, seeds, &commands);
   for (int i = 0; i < size(); ++i) ended_[i] = !was_reset[i] && (result(i).terminated || result(i).truncated);
 }
 

@@ -4,7 +4,9 @@
 // truncated, the next step() resets i instead of stepping it (its command is ignored) and
 // reports the first observation of the new episode with reward 0, neither terminated nor
 // truncated. Episode seeds follow from the reset seed alone, so a run is the same whatever
-// the caller's thread count.
+// the caller's thread count, and whatever OpenCV's (cv::setNumThreads): the physics and the
+// work after each read-back run on OpenCV's thread pool, one environment per task, and only
+// the drawing stays on the calling thread, in the compiled world's one GL context.
 //
 // The batch renderer (batch_render = true) draws the N cameras of one step into tiles of one
 // framebuffer in the compiled world's GL context and reads it back once; each environment
@@ -43,6 +45,10 @@ class VectorEnv {
 
  private:
   struct Batch;  // the tiled framebuffer and its read-back images
+  // Resets environment i (was_reset[i], with seeds[i]) or steps it with (*commands)[i], then
+  // renders and finishes every one.
+  void advance(const std::vector<bool>& was_reset, const std::vector<std::uint64_t>& seeds,
+               const std::vector<ChaserCommand>* commands);
   // Renders every environment's camera in one pass and finishes its step or reset.
   void render_batch(const std::vector<bool>& was_reset);
 

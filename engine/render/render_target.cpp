@@ -1,5 +1,6 @@
 #include "engine/render/render_target.h"
 
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "engine/render/gl_object.h"
@@ -52,24 +53,38 @@ void RenderTarget::bind() const {
 }
 
 void RenderTarget::read_back(const Intrinsics& k, CameraImages& out) {
+  read_pixels();
+  convert(k, cv::Rect(0, 0, width_, height_), out);
+}
+
+void RenderTarget::read_pixels() {
   bind();
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // The projection puts image row 0 at GL row 0, so no vertical flip is needed.
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data);
   glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, window_depth_.data);
-  out.rgb.create(height_, width_, CV_8UC3);
-  out.mask.create(height_, width_, CV_8UC1);
-  out.depth_m.create(height_, width_, CV_32FC1);
-  const int to_rgb[] = {0, 0, 1, 1, 2, 2};
-  cv::mixChannels(&rgba_, 1, &out.rgb, 1, to_rgb, 3);
-  const int to_mask[] = {3, 0};
-  cv::mixChannels(&rgba_, 1, &out.mask, 1, to_mask, 1);
-  // Invert the perspective depth mapping: z = 2fn / ((f + n) - (2d - 1)(f - n)).
+}
+
+void RenderTarget::convert(const Intrinsics& k, const cv::Rect& tile_px, CameraImages& out) const {
+  const cv::Mat rgba = rgba_(tile_px), window_depth = window_depth_(tile_px);
+  out.rgb.create(tile_px.height, tile_px.width, CV_8UC3);
+  out.mask.create(tile_px.height, tile_px.width, CV_8UC1);
+  out.depth_m.create(tile_px.height, tile_px.width, CV_32FC1);
+  // cvtColor's dropping of alpha is SIMD; mixChannels is a scalar loop per channel pair.
+  cv::cvtColor(rgba, out.rgb, cv::COLOR_RGBA2RGB);
+  cv::extractChannel(rgba, out.mask, 3);
+  // Invert the perspective depth mapping: z = 2fn / ((f + n) - (2d - 1)(f - n)); the sky
+  // (d = 1) reads 0. The quotient is taken for every pixel (at d = 1 it is f, finite) and then
+  // selected; this file is built with -fno-trapping-math (engine/CMakeLists.txt), so the
+  // compiler may select without a branch and vectorises the loop. The bits are unchanged.
   const float n = static_cast<float>(k.near_m), f = static_cast<float>(k.far_m);
-  const float* d = window_depth_.ptr<float>();
-  float* z = out.depth_m.ptr<float>();
-  for (int i = 0, count = width_ * height_; i < count; ++i) {
-    z[i] = d[i] >= 1.0f ? 0.0f : 2.0f * f * n / ((f + n) - (2.0f * d[i] - 1.0f) * (f - n));
+  for (int row = 0; row < tile_px.height; ++row) {
+    const float* d = window_depth.ptr<float>(row);
+    float* z = out.depth_m.ptr<float>(row);
+    for (int i = 0; i < tile_px.width; ++i) {
+      const float metric = 2.0f * f * n / ((f + n) - (2.0f * d[i] - 1.0f) * (f - n));
+      z[i] = d[i] >= 1.0f ? 0.0f : metric;
+    }
   }
 }
 

@@ -19,6 +19,11 @@ class RenderTarget {
   void bind() const;
   // Reads colour, id and depth, converting window depth to metric depth for these clips.
   void read_back(const Intrinsics& intrinsics, CameraImages& out);
+  // The same in two halves, so that a batch of tiles converts in parallel: read_pixels copies
+  // the framebuffer into the staging buffers (GL: the context's thread), and convert turns the
+  // rect `tile_px` of them into camera images (no GL: any thread; tiles may not overlap `out`).
+  void read_pixels();
+  void convert(const Intrinsics& intrinsics, const cv::Rect& tile_px, CameraImages& out) const;
   int width_px() const { return width_; }
   int height_px() const { return height_; }
 

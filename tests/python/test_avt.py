@@ -269,6 +269,27 @@ class ExampleTest(unittest.TestCase):
         servo, rand = float(rows["python depth servo"][1]), float(rows["random"][1])
         self.assertGreater(servo, rand, result.stdout)
 
+    def test_the_torch_dqn_example_learns_and_beats_random(self):
+        # A short run of the PyTorch DQN: its training return rises, and its greedy policy beats
+        # random on the same fresh episode seeds (step counts, not time: no speed dependence).
+        import json
+        import subprocess
+        import tempfile
+        example = os.path.join(ROOT, "examples", "python", "dqn_torch.py")
+        with tempfile.TemporaryDirectory() as folder:
+            out = os.path.join(folder, "summary.json")
+            result = subprocess.run([sys.executable, example, "--steps", "1500", "--log-every", "500",
+                                     "--out", out], capture_output=True, text=True, timeout=900)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("env steps/s", result.stdout)
+            self.assertIn("left", result.stdout)
+            with open(out) as f:
+                summary = json.load(f)
+        self.assertEqual(summary["env_steps"], 6000)
+        self.assertGreater(summary["last_quarter_mean_return"], summary["first_quarter_mean_return"] + 100,
+                           result.stdout)
+        self.assertGreater(summary["greedy_eval_mean"], summary["random_eval_mean"] + 150, result.stdout)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
 
 #include "engine/env/action_set.h"
 #include "tests/engine/test_scenes.h"
@@ -123,6 +124,36 @@ TEST(VectorEnv, PerEnvironmentRenderingIsExactlyASingleEnvironment) {
     vec.step(push);
     for (auto& single : singles) single->step(push[0]);
   }
+}
+
+// Physics and the post-render work run on OpenCV's thread pool: one thread and two give the
+// same bits, images included, in both rendering modes, through autoresets.
+TEST(VectorEnv, TheThreadCountChangesNothing) {
+  SceneSpec scene = short_scene();
+  scene.targets[0].initial.w_T_degps = {20, 30, 10};
+  const int threads_before = cv::getNumThreads();
+  for (const bool batch : {false, true}) {
+    std::vector<std::vector<double>> runs;
+    for (const int threads : {1, 2}) {
+      cv::setNumThreads(threads);
+      VectorEnv vec(scene, 6, batch);
+      vec.reset(11);
+      std::vector<double> values;
+      for (int step = 0; step < 9; ++step) {
+        std::vector<ChaserCommand> commands;
+        for (int i = 0; i < 6; ++i) commands.push_back(command_from_action((step + i) % 11, scene.chaser));
+        vec.step(commands);
+        for (int i = 0; i < 6; ++i) {
+          const StepResult& r = vec.result(i);
+          values.insert(values.end(), {r.info.p_C_T.x(), r.info.p_C_T.y(), r.info.p_C_T.z(), r.reward,
+                                       cv::sum(r.observation.rgb)[0], cv::sum(r.observation.depth_m)[0]});
+        }
+      }
+      runs.push_back(values);
+    }
+    EXPECT_EQ(runs[0], runs[1]) << (batch ? "batch renderer" : "one render per environment");
+  }
+  cv::setNumThreads(threads_before);
 }
 
 }  // namespace
