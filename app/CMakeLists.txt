@@ -86,11 +86,17 @@ avt_app_library(avt_cli
     cli/vector_bench.cpp
     cli/soak_bench.cpp
     cli/scene_command.cpp
-  LIBS avt_train avt_studio CLI11::CLI11)
+    cli/studio_launcher.cpp
+  LIBS avt_train avt_studio_sim CLI11::CLI11)
 
-# `avt studio` (app/studio has its own list): the only library that links GLFW and ImGui.
+# app/studio has its own list: avt_studio_sim (headless: the simulation thread and session,
+# which the soak bench also drives) and avt_studio, the only library that links GLFW and
+# ImGui, with its executable avt-studio.
 add_subdirectory(studio)
 
+# avt: every headless command; `avt studio` execs avt-studio (cli/studio_launcher.h), so avt
+# itself links neither GLFW nor ImGui.
 add_executable(avt cli/main.cpp)
 target_compile_options(avt PRIVATE ${AVT_WARNINGS})
-target_link_libraries(avt PRIVATE avt_cli avt_experiment avt_studio)
+target_link_libraries(avt PRIVATE avt_cli avt_experiment)
+add_dependencies(avt avt-studio)

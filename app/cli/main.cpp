@@ -5,14 +5,15 @@
 #include "app/cli/bench_command.h"
 #include "app/cli/run_command.h"
 #include "app/cli/scene_command.h"
+#include "app/cli/studio_launcher.h"
 #include "app/eval/eval_command.h"
 #include "app/experiment/experiment.h"
 #include "app/study/study_command.h"
 #include "app/train/train_command.h"
-#include "app/studio/studio_command.h"
 #include "engine/io/input_error.h"
 
 int main(int argc, char** argv) {
+  if (const int studio_failed = avt::launch_studio_if_asked(argc, argv); studio_failed >= 0) return studio_failed;
   CLI::App app{"AVT Studio: active visual tracking of non-cooperative space objects"};
   app.require_subcommand(1);
   avt::RunOptions run;
@@ -22,7 +23,6 @@ int main(int argc, char** argv) {
   avt::ExperimentOptions experiment;
   avt::TrainOptions train;
   avt::StudyOptions study;
-  avt::StudioOptions studio;
   avt::add_run_command(app, run);
   avt::add_bench_command(app, bench);
   avt::add_scene_command(app, scene);
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   avt::add_experiment_command(app, experiment);
   avt::add_train_command(app, train);
   avt::add_study_command(app, study);
-  avt::add_studio_command(app, studio);
+  avt::add_studio_launcher(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -49,7 +49,6 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("experiment")) return avt::experiment_command(experiment);
     if (app.got_subcommand("train")) return avt::train_command(train);
     if (app.got_subcommand("study")) return avt::study_command(app, study);
-    if (app.got_subcommand("studio")) return avt::studio_command(studio);
   } catch (const avt::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return avt::kExitBadInput;

@@ -19,20 +19,24 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double single_rate(const SceneSpec& scene, int steps) {
+// Each rate is measured after `warmup` unmeasured steps (batches): a new world's first draws
+// pay llvmpipe's shader compilation, which is not a per-step cost.
+double single_rate(const SceneSpec& scene, int steps, int warmup) {
   Environment env(scene);
   env.reset(1);
   const ChaserCommand idle = command_from_action(0, scene.chaser);
+  for (int i = 0; i < warmup; ++i) env.step(idle);
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < steps; ++i) env.step(idle);
   return steps / seconds_since(start);
 }
 
 // Environment steps per second over all N environments.
-double vector_rate(const SceneSpec& scene, int n, bool batch, int steps) {
+double vector_rate(const SceneSpec& scene, int n, bool batch, int steps, int warmup) {
   VectorEnv vec(scene, n, batch);
   vec.reset(1);
   const std::vector<ChaserCommand> idle(static_cast<std::size_t>(n), command_from_action(0, scene.chaser));
+  for (int i = 0; i < warmup; ++i) vec.step(idle);
   const int batches = std::max(10, steps / n);
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < batches; ++i) vec.step(idle);
@@ -56,9 +60,9 @@ int bench_vector(const BenchOptions& o) {
     std::vector<double> single, per_env, batched;
     // Interleaved, so a load change on the shared machine hits all three alike.
     for (int round = 0; round < kRounds; ++round) {
-      single.push_back(single_rate(scene, o.steps));
-      per_env.push_back(vector_rate(scene, n, false, o.steps));
-      batched.push_back(vector_rate(scene, n, true, o.steps));
+      single.push_back(single_rate(scene, o.steps, o.warmup));
+      per_env.push_back(vector_rate(scene, n, false, o.steps, o.warmup));
+      batched.push_back(vector_rate(scene, n, true, o.steps, o.warmup));
     }
     const double s = median(single), v = median(per_env), b = median(batched);
     rows.push_back({{"n", n}, {"single_steps_per_s", s}, {"vector_steps_per_s", v}, {"batched_steps_per_s", b},

@@ -5,8 +5,25 @@ find_package(glfw3 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
-add_library(avt_studio
+# The headless part: the simulation thread and session, with what they use.
+add_library(avt_studio_sim
   rate_meter.cpp
+  model/orbit_camera.cpp
+  sim/session_stats.cpp
+  sim/q_history.cpp
+  sim/episode_history.cpp
+  sim/step_pacer.cpp
+  sim/depth_colormap.cpp
+  sim/sim_session.cpp
+  sim/sim_thread.cpp
+  sim/thread_priority.cpp
+  sim/thumbnail_worker.cpp
+)
+target_include_directories(avt_studio_sim PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_options(avt_studio_sim PRIVATE ${AVT_WARNINGS})
+target_link_libraries(avt_studio_sim PUBLIC avt_study PRIVATE Threads::Threads)
+
+add_library(avt_studio
   world_textures.cpp
   studio_app.cpp
   studio_command.cpp
@@ -19,21 +36,11 @@ add_library(avt_studio
   platform/window_platform.cpp
   platform/offscreen_platform.cpp
   input/keyboard_shortcuts.cpp
-  model/orbit_camera.cpp
   model/scene_edits.cpp
   model/edit_history.cpp
   model/agent_choices.cpp
   model/ui_model.cpp
   model/scene_recovery.cpp
-  sim/session_stats.cpp
-  sim/q_history.cpp
-  sim/episode_history.cpp
-  sim/step_pacer.cpp
-  sim/depth_colormap.cpp
-  sim/sim_session.cpp
-  sim/sim_thread.cpp
-  sim/thread_priority.cpp
-  sim/thumbnail_worker.cpp
   widgets/widget_registry.cpp
   widgets/named_widgets.cpp
   widgets/flow_layout.cpp
@@ -76,5 +83,10 @@ target_compile_options(avt_studio PRIVATE ${AVT_WARNINGS})
 # for thumbnails; GLFW: the window. Neither libGL nor libOpenGL is linked: a window's GL comes
 # from glfwGetProcAddress at run time.
 target_link_libraries(avt_studio
-  PUBLIC avt_study PkgConfig::IMGUI
+  PUBLIC avt_studio_sim PkgConfig::IMGUI
   PRIVATE glfw PkgConfig::OSMESA Threads::Threads)
+
+# `avt studio` runs this executable (app/cli/studio_launcher.h).
+add_executable(avt-studio studio_main.cpp)
+target_compile_options(avt-studio PRIVATE ${AVT_WARNINGS})
+target_link_libraries(avt-studio PRIVATE avt_studio CLI11::CLI11)
