@@ -20,6 +20,7 @@ add_library(avt_engine
   render/gl_context.cpp
   render/gpu_mesh.cpp
   render/render_target.cpp
+  render/depth_conversion.cpp
   render/renderer.cpp
   env/action_set.cpp
   env/reward.cpp
@@ -32,8 +33,8 @@ add_library(avt_engine
 target_include_directories(avt_engine PUBLIC ${CMAKE_SOURCE_DIR})
 # The read-back's depth conversion is a select between two IEEE results; without the promise
 # that no code reads floating-point exception flags, GCC keeps it a branch and does not
-# vectorise it. The values are the same either way.
-set_source_files_properties(render/render_target.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# vectorise it. The values are the same either way (tests/engine/render/depth_conversion_test.cpp).
+set_source_files_properties(render/depth_conversion.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 target_compile_options(avt_engine PRIVATE ${AVT_WARNINGS})
 target_compile_definitions(avt_engine PRIVATE AVT_DEFAULT_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
 target_include_directories(avt_engine SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})

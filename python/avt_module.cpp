@@ -151,8 +151,8 @@ class PyEnv {
 // N environments on one compiled world, for avt.VectorEnv.
 class PyVectorEnv {
  public:
-  PyVectorEnv(const std::string& scene_path, int num_envs, const std::string& overrides_json)
-      : vec_(std::make_unique<VectorEnv>(scene_with_overrides(scene_path, overrides_json), num_envs)) {}
+  PyVectorEnv(const std::string& scene_path, int num_envs, const std::string& overrides_json, bool batch_render)
+      : vec_(std::make_unique<VectorEnv>(scene_with_overrides(scene_path, overrides_json), num_envs, batch_render)) {}
 
   py::tuple reset(std::uint64_t seed) {
     {
@@ -258,8 +258,8 @@ PYBIND11_MODULE(_avt, m) {
       .def("render", &avt::PyEnv::render)
       .def("spec", &avt::PyEnv::spec);
   py::class_<avt::PyVectorEnv>(m, "VectorEnv")
-      .def(py::init<const std::string&, int, const std::string&>(), py::arg("scene_path"), py::arg("num_envs"),
-           py::arg("overrides_json") = "{}")
+      .def(py::init<const std::string&, int, const std::string&, bool>(), py::arg("scene_path"), py::arg("num_envs"),
+           py::arg("overrides_json") = "{}", py::arg("batch_render") = false)
       .def("reset", &avt::PyVectorEnv::reset, py::arg("seed"))
       .def("step", &avt::PyVectorEnv::step, py::arg("actions"))
       .def("size", &avt::PyVectorEnv::size)

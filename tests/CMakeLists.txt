@@ -51,6 +51,7 @@ avt_test_module(engine_tests engine
     engine/physics/world_test.cpp
     engine/render/intrinsics_test.cpp
     engine/render/camera_render_test.cpp
+    engine/render/depth_conversion_test.cpp
     engine/env/reward_test.cpp
     engine/env/perturbation_test.cpp
     engine/env/environment_test.cpp

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "engine/render/depth_conversion.h"
 #include "engine/render/gl_object.h"
 
 namespace avt {
@@ -73,19 +74,9 @@ void RenderTarget::convert(const Intrinsics& k, const cv::Rect& tile_px, CameraI
   // cvtColor's dropping of alpha is SIMD; mixChannels is a scalar loop per channel pair.
   cv::cvtColor(rgba, out.rgb, cv::COLOR_RGBA2RGB);
   cv::extractChannel(rgba, out.mask, 3);
-  // Invert the perspective depth mapping: z = 2fn / ((f + n) - (2d - 1)(f - n)); the sky
-  // (d = 1) reads 0. The quotient is taken for every pixel (at d = 1 it is f, finite) and then
-  // selected; this file is built with -fno-trapping-math (engine/CMakeLists.txt), so the
-  // compiler may select without a branch and vectorises the loop. The bits are unchanged.
   const float n = static_cast<float>(k.near_m), f = static_cast<float>(k.far_m);
-  for (int row = 0; row < tile_px.height; ++row) {
-    const float* d = window_depth.ptr<float>(row);
-    float* z = out.depth_m.ptr<float>(row);
-    for (int i = 0; i < tile_px.width; ++i) {
-      const float metric = 2.0f * f * n / ((f + n) - (2.0f * d[i] - 1.0f) * (f - n));
-      z[i] = d[i] >= 1.0f ? 0.0f : metric;
-    }
-  }
+  for (int row = 0; row < tile_px.height; ++row)
+    window_to_metric_depth(window_depth.ptr<float>(row), out.depth_m.ptr<float>(row), tile_px.width, n, f);
 }
 
 }  // namespace avt

@@ -121,14 +121,21 @@ class VectorEnv(_SeededCore):
     Gymnasium 1.x's next-step mode: after env i ends, the next step() resets it, ignores its
     action and returns its first observation with reward 0, terminated and truncated False.
     Episode seeds derive from the reset seed alone (avt._avt.episode_seed), so a run is the
-    same whatever the thread count."""
+    same whatever the thread count.
+
+    batch_render=True draws the N cameras into tiles of one framebuffer with one read-back:
+    faster for large N (README, "Vector environments"), with the same physics, rewards and
+    masks, but colours may differ by one level from a single environment's."""
 
     metadata = {"autoreset_mode": "next_step", "render_modes": []}
 
-    def __init__(self, scene_path, num_envs, **overrides):
+    def __init__(self, scene_path, num_envs, batch_render=False, **overrides):
         if not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive int (got {num_envs!r})")
-        self._core = _avt.VectorEnv(os.fspath(scene_path), int(num_envs), _overrides_json(overrides))
+        if not isinstance(batch_render, bool):
+            raise TypeError(f"batch_render must be a bool (got {batch_render!r})")
+        self._core = _avt.VectorEnv(os.fspath(scene_path), int(num_envs), _overrides_json(overrides),
+                                    batch_render)
         self.num_envs = int(num_envs)
         self.spec_info = self._core.spec()
         self.single_observation_space, self.single_action_space = _spaces_for(self.spec_info)

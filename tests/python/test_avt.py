@@ -170,6 +170,23 @@ class VectorEnvTest(unittest.TestCase):
             single_obs = [r[0] for r in results]
             np.testing.assert_array_equal(rewards, [r[1] for r in results])
 
+    def test_the_batch_renderer_gives_the_same_physics_and_rewards(self):
+        # One tiled framebuffer for the four cameras: the ground truth and rewards are exactly
+        # the per-environment ones, the colours within one level, the depth within a millimetre.
+        tiled, separate = avt.VectorEnv(SCENE, 4, batch_render=True), avt.VectorEnv(SCENE, 4)
+        a, info_a = tiled.reset(seed=5)
+        b, info_b = separate.reset(seed=5)
+        for actions in ([1, 2, 3, 4], [0, 5, 6, 7], [8, 9, 10, 0]):
+            np.testing.assert_array_equal(info_a["p_C_T"], info_b["p_C_T"])
+            self.assertLessEqual(np.abs(a["rgb"].astype(int) - b["rgb"].astype(int)).max(), 1)
+            self.assertLessEqual(np.abs(a["depth"] - b["depth"]).max(), 1e-3)
+            self.assertGreater((a["depth"] > 0).sum(), 100)
+            a, reward_a, _, _, info_a = tiled.step(actions)
+            b, reward_b, _, _, info_b = separate.step(actions)
+            np.testing.assert_array_equal(reward_a, reward_b)
+        with self.assertRaises(TypeError):
+            avt.VectorEnv(SCENE, 2, batch_render="yes")
+
     def test_same_seed_same_batch_and_bad_actions(self):
         a, b = avt.VectorEnv(SCENE, 2), avt.VectorEnv(SCENE, 2)
         a.reset(seed=4)
