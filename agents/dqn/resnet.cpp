@@ -58,10 +58,19 @@ ResNetImpl::ResNetImpl(const NetworkSpec& spec, const std::vector<int>& blocks, 
     }
   register_module("stages", stages);
   head = register_module("head", torch::nn::Linear(in, spec.actions));
+  use_channels_last();
+}
+
+void ResNetImpl::use_channels_last() {
+  torch::NoGradGuard no_grad;
+  for (torch::Tensor& p : parameters())
+    if (p.dim() == 4) p.set_data(p.contiguous(at::MemoryFormat::ChannelsLast));
 }
 
 torch::Tensor ResNetImpl::forward(torch::Tensor x) {
-  x = stages->forward(stem->forward(x));
+  // One parameter tells: loading replaces all of them in the file's layout.
+  if (!stem[0]->as<torch::nn::Conv2d>()->weight.is_contiguous(at::MemoryFormat::ChannelsLast)) use_channels_last();
+  x = stages->forward(stem->forward(x.contiguous(at::MemoryFormat::ChannelsLast)));
   return head(torch::adaptive_avg_pool2d(x, {1, 1}).flatten(1));
 }
 
