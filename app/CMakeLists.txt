@@ -22,7 +22,8 @@ avt_app_library(avt_app_common
     common/trajectory_log.cpp
     common/episode_runner.cpp
     common/action_statistics.cpp
-  LIBS avt_agents)
+    common/command_line.cpp
+  LIBS avt_agents CLI11::CLI11)
 
 # app/report: plots through gnuplot; the action histogram draws app/common's action statistics.
 avt_app_library(avt_report SOURCES report/gnuplot.cpp report/action_histogram_plot.cpp LIBS avt_app_common)

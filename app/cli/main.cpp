@@ -1,11 +1,11 @@
 // avt: the AVT Studio command line. Bad input -> message + exit 2; runtime failure -> exit 1.
 #include <CLI/CLI.hpp>
-#include <cstdio>
 
 #include "app/cli/bench_command.h"
 #include "app/cli/run_command.h"
 #include "app/cli/scene_command.h"
 #include "app/cli/studio_launcher.h"
+#include "app/common/command_line.h"
 #include "app/eval/eval_command.h"
 #include "app/experiment/experiment.h"
 #include "app/study/study_command.h"
@@ -31,17 +31,7 @@ int main(int argc, char** argv) {
   avt::add_train_command(app, train);
   avt::add_study_command(app, study);
   avt::add_studio_launcher(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return avt::kExitBadInput;
-  }
-  try {
+  return avt::run_command_line(app, argc, argv, [&] {
     if (app.got_subcommand("run")) return avt::run_command(run);
     if (app.got_subcommand("bench")) return avt::bench_command(bench);
     if (app.got_subcommand("scene")) return avt::scene_validate_command(scene);
@@ -49,12 +39,6 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("experiment")) return avt::experiment_command(experiment);
     if (app.got_subcommand("train")) return avt::train_command(train);
     if (app.got_subcommand("study")) return avt::study_command(app, study);
-  } catch (const avt::InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return avt::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "runtime error: %s\n", e.what());
     return avt::kExitRuntimeFailure;
-  }
-  return avt::kExitRuntimeFailure;
+  });
 }

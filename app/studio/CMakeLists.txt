@@ -6,7 +6,7 @@ find_package(Threads REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 # The headless part: the simulation thread and session, with what they use.
-add_library(avt_studio_sim
+avt_app_library(avt_studio_sim SOURCES
   rate_meter.cpp
   model/orbit_camera.cpp
   sim/session_stats.cpp
@@ -18,10 +18,8 @@ add_library(avt_studio_sim
   sim/sim_thread.cpp
   sim/thread_priority.cpp
   sim/thumbnail_worker.cpp
-)
-target_include_directories(avt_studio_sim PUBLIC ${CMAKE_SOURCE_DIR})
-target_compile_options(avt_studio_sim PRIVATE ${AVT_WARNINGS})
-target_link_libraries(avt_studio_sim PUBLIC avt_study PRIVATE Threads::Threads)
+  LIBS avt_study)
+target_link_libraries(avt_studio_sim PRIVATE Threads::Threads)
 
 add_library(avt_studio
   world_textures.cpp
