@@ -96,8 +96,8 @@ avt_app_library(avt_cli
 add_subdirectory(studio)
 
 # avt: every headless command; `avt studio` execs avt-studio (cli/studio_launcher.h), so avt
-# itself links neither GLFW nor ImGui.
+# itself links neither GLFW nor ImGui. The default build makes both; `make demo` builds avt
+# alone, without the studio's sources.
 add_executable(avt cli/main.cpp)
 target_compile_options(avt PRIVATE ${AVT_WARNINGS})
 target_link_libraries(avt PRIVATE avt_cli avt_experiment)
-add_dependencies(avt avt-studio)
