@@ -122,10 +122,17 @@ add_test(NAME AppLayers.IncludeGraphHasNoCycle COMMAND bash ${CMAKE_SOURCE_DIR}/
 set_tests_properties(AppLayers.IncludeGraphHasNoCycle PROPERTIES LABELS app TIMEOUT 60)
 
 # A real single-node Slurm (slurm-wlm, munge) started by the test itself.
+# The local Slurm test runs the Table 2 quick protocol twice (sharded, then whole): about 7 min
+# here, and over 30 min under the sanitizers (it timed out at 1800 s there), so its bound
+# grows with theirs.
+set(AVT_SLOW_TIMEOUT_S 1800)
+if(AVT_SANITIZE OR AVT_FUZZ)
+  set(AVT_SLOW_TIMEOUT_S 7200)
+endif()
 avt_test_module(slow_tests slow
   SOURCES app/experiment/slurm_experiment_test.cpp
   LIBS nlohmann_json::nlohmann_json
-  TIMEOUT 1800)
+  TIMEOUT ${AVT_SLOW_TIMEOUT_S})
 add_dependencies(slow_tests avt)
 
 # The studio: tests/app/studio mirrors app/studio.
