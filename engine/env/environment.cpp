@@ -170,15 +170,9 @@ const StepResult& Environment::finish_rendered_step() {
 
 // The converted images land in this environment's own continuous buffers, so the observation
 // never aliases a batch's staging buffers.
-const StepResult& Environment::finish_step() {
-  scratch_->camera_target.convert(world_->intrinsics(), full_frame(), camera_images_);
-  return finish_rendered_step();
-}
+const StepResult& Environment::finish_step() { return finish_step(scratch_->camera_target, full_frame()); }
 
-const StepResult& Environment::finish_reset() {
-  scratch_->camera_target.convert(world_->intrinsics(), full_frame(), camera_images_);
-  return finish_rendered_reset();
-}
+const StepResult& Environment::finish_reset() { return finish_reset(scratch_->camera_target, full_frame()); }
 
 const StepResult& Environment::finish_step(const RenderTarget& target, const cv::Rect& tile_px) {
   target.convert(world_->intrinsics(), tile_px, camera_images_);

@@ -128,14 +128,15 @@ void VectorEnv::step(const std::vector<ChaserCommand>& commands) {
   if (static_cast<int>(commands.size()) != size())
     throw std::invalid_argument("step needs " + std::to_string(size()) + " commands, got " +
                                 std::to_string(commands.size()));
-  std::vector<bool> was_reset(envs_.size(), false);
-  std::vector<std::uint64_t> seeds(envs_.size(), 0);
+  // Reused every step: no per-step allocation.
+  was_reset_.assign(envs_.size(), false);
+  seeds_.assign(envs_.size(), 0);
   for (int i = 0; i < size(); ++i) {
-    was_reset[i] = ended_[i];
-    if (was_reset[i]) seeds[i] = episode_seed(seed_, i, episodes_[i]++);
+    was_reset_[i] = ended_[i];
+    if (was_reset_[i]) seeds_[i] = episode_seed(seed_, i, episodes_[i]++);
   }
-  advance(was_reset, seeds, &commands);
-  for (int i = 0; i < size(); ++i) ended_[i] = !was_reset[i] && (result(i).terminated || result(i).truncated);
+  advance(was_reset_, seeds_, &commands);
+  for (int i = 0; i < size(); ++i) ended_[i] = !was_reset_[i] && (result(i).terminated || result(i).truncated);
 }
 
 }  // namespace avt

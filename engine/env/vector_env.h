@@ -57,6 +57,8 @@ class VectorEnv {
   std::vector<std::unique_ptr<Environment>> envs_;
   std::vector<std::uint64_t> episodes_;  // episodes started per environment
   std::vector<bool> ended_;              // ended in the last step: reset at the next one
+  std::vector<bool> was_reset_;          // this step resets environment i (step's scratch)
+  std::vector<std::uint64_t> seeds_;     // its episode seed when it does (step's scratch)
   std::uint64_t seed_ = 0;
 };
 
