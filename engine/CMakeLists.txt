@@ -42,4 +42,7 @@ target_include_directories(avt_engine SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(avt_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc
-  PRIVATE ${BULLET_LIBRARIES} assimp::assimp PkgConfig::OSMESA PkgConfig::STB ${CMAKE_DL_LIBS})
+  PRIVATE ${BULLET_LIBRARIES} assimp::assimp PkgConfig::STB ${CMAKE_DL_LIBS})
+# OSMesa is not linked: engine/render/gl_context.cpp opens it on the first GL context (gl.h says
+# why). Its headers are still needed.
+target_include_directories(avt_engine PRIVATE ${OSMESA_INCLUDE_DIRS})

@@ -67,6 +67,12 @@ avt_test_module(engine_tests engine
     engine/public_headers_test.cpp
   LIBS avt_engine assimp::assimp opencv_videoio)
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# OSMesa is opened on the first GL context, never linked (engine/render/gl.h): no engine object
+# may reference a gl* or OSMesa* symbol, and the headless `avt` binary must not need the library.
+add_test(NAME Engine.GlIsOpenedNotLinked
+  COMMAND ${CMAKE_COMMAND} -E env bash -c
+    "! nm -A -u $<TARGET_FILE:avt_engine> | grep -E ' U (gl[A-Z]|OSMesa)' && ! readelf -d $<TARGET_FILE:avt> | grep -E 'NEEDED.*(OSMesa|LLVM|libGL)'")
+set_tests_properties(Engine.GlIsOpenedNotLinked PROPERTIES LABELS engine TIMEOUT 60)
 
 # The committed library is exactly what the deterministic generator writes.
 if(TARGET avt_asset_generator)
@@ -152,11 +158,10 @@ avt_test_module(studio_tests studio
   LIBS avt_studio opencv_imgcodecs)
 add_dependencies(studio_tests avt)
 # The UI draws only through looked-up GL entry points (app/studio/gl/ui_gl.h): no studio object
-# may reference a gl* symbol, except the thumbnail worker, which drives the engine's renderer on
-# its own OSMesa thread.
+# may reference a gl* symbol.
 add_test(NAME Studio.UiCodeReferencesNoGlSymbolDirectly
   COMMAND ${CMAKE_COMMAND} -E env bash -c
-    "! nm -A -u $<TARGET_FILE:avt_studio> | grep -v 'thumbnail_worker\\.cpp\\.o' | grep -E ' U gl[A-Z]'")
+    "! nm -A -u $<TARGET_FILE:avt_studio> | grep -E ' U gl[A-Z]'")
 set_tests_properties(Studio.UiCodeReferencesNoGlSymbolDirectly PROPERTIES LABELS studio TIMEOUT 60)
 
 if(TARGET _avt)

@@ -1,6 +1,6 @@
 # avt_studio: the Dear ImGui studio (docs/studio.md). The only library that links GLFW and
 # ImGui; its UI draws through GL entry points looked up at run time (gl/ui_gl.h), never
-# through the gl* symbols libOSMesa exports for the engine.
+# through the gl* symbols libOSMesa exports.
 find_package(glfw3 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -77,8 +77,8 @@ add_library(avt_studio
 )
 target_include_directories(avt_studio PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(avt_studio PRIVATE ${AVT_WARNINGS})
-# OSMesa: the offscreen UI context (platform/offscreen_platform.cpp) and the engine's renderer
-# for thumbnails; GLFW: the window. Neither libGL nor libOpenGL is linked: a window's GL comes
+# OSMesa: the offscreen UI context (platform/offscreen_platform.cpp; the engine opens the same
+# library for its renderer, engine/render/gl.h); GLFW: the window. Neither libGL nor libOpenGL is linked: a window's GL comes
 # from glfwGetProcAddress at run time.
 target_link_libraries(avt_studio
   PUBLIC avt_studio_sim PkgConfig::IMGUI

@@ -27,12 +27,12 @@ class GlObject {
   GLuint name_ = 0;
 };
 
-inline void delete_buffer(GLuint n) { glDeleteBuffers(1, &n); }
-inline void delete_vertex_array(GLuint n) { glDeleteVertexArrays(1, &n); }
-inline void delete_texture(GLuint n) { glDeleteTextures(1, &n); }
-inline void delete_framebuffer(GLuint n) { glDeleteFramebuffers(1, &n); }
-inline void delete_renderbuffer(GLuint n) { glDeleteRenderbuffers(1, &n); }
-inline void delete_program(GLuint n) { glDeleteProgram(n); }
+inline void delete_buffer(GLuint n) { gl().DeleteBuffers(1, &n); }
+inline void delete_vertex_array(GLuint n) { gl().DeleteVertexArrays(1, &n); }
+inline void delete_texture(GLuint n) { gl().DeleteTextures(1, &n); }
+inline void delete_framebuffer(GLuint n) { gl().DeleteFramebuffers(1, &n); }
+inline void delete_renderbuffer(GLuint n) { gl().DeleteRenderbuffers(1, &n); }
+inline void delete_program(GLuint n) { gl().DeleteProgram(n); }
 
 using GlBuffer = GlObject<delete_buffer>;
 using GlVertexArray = GlObject<delete_vertex_array>;

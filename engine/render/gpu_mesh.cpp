@@ -24,10 +24,10 @@ GLuint generate(void (*gen)(GLsizei, GLuint*)) {
 }  // namespace
 
 GpuMesh::GpuMesh(const MeshData& mesh)
-    : vertex_array_(generate(glGenVertexArrays)),
-      vertices_(generate(glGenBuffers)),
-      indices_(generate(glGenBuffers)),
-      texture_(generate(glGenTextures)),
+    : vertex_array_(generate(gl().GenVertexArrays)),
+      vertices_(generate(gl().GenBuffers)),
+      indices_(generate(gl().GenBuffers)),
+      texture_(generate(gl().GenTextures)),
       index_count_(static_cast<GLsizei>(mesh.indices.size())) {
   std::vector<Vertex> interleaved(mesh.positions.size());
   for (std::size_t i = 0; i < interleaved.size(); ++i) {
@@ -40,44 +40,44 @@ GpuMesh::GpuMesh(const MeshData& mesh)
     v.uv[0] = mesh.uvs[i][0];
     v.uv[1] = mesh.uvs[i][1];
   }
-  glBindVertexArray(vertex_array_.get());
-  glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
-  glBufferData(GL_ARRAY_BUFFER, interleaved.size() * sizeof(Vertex), interleaved.data(), GL_STATIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(std::uint32_t), mesh.indices.data(),
+  gl().BindVertexArray(vertex_array_.get());
+  gl().BindBuffer(GL_ARRAY_BUFFER, vertices_.get());
+  gl().BufferData(GL_ARRAY_BUFFER, interleaved.size() * sizeof(Vertex), interleaved.data(), GL_STATIC_DRAW);
+  gl().BindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
+  gl().BufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(std::uint32_t), mesh.indices.data(),
                GL_STATIC_DRAW);
   // Attribute locations match the shader in renderer.cpp.
   const std::array<std::pair<int, std::size_t>, 4> attributes = {{
       {3, offsetof(Vertex, position)}, {3, offsetof(Vertex, normal)},
       {2, offsetof(Vertex, uv)}, {3, offsetof(Vertex, color)}}};
   for (GLuint location = 0; location < attributes.size(); ++location) {
-    glEnableVertexAttribArray(location);
-    glVertexAttribPointer(location, attributes[location].first, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+    gl().EnableVertexAttribArray(location);
+    gl().VertexAttribPointer(location, attributes[location].first, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<const void*>(attributes[location].second));
   }
-  glBindVertexArray(0);
+  gl().BindVertexArray(0);
 
   // A mesh without texture samples a single white texel, so one shader serves all.
-  glBindTexture(GL_TEXTURE_2D, texture_.get());
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl().BindTexture(GL_TEXTURE_2D, texture_.get());
+  gl().PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const unsigned char white[3] = {255, 255, 255};
   const bool textured = !mesh.texture.empty();
   cv::Mat flipped;
   if (textured) cv::flip(mesh.texture, flipped, 0);  // image rows run top-down, GL's bottom-up
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, textured ? flipped.cols : 1, textured ? flipped.rows : 1, 0,
+  gl().TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, textured ? flipped.cols : 1, textured ? flipped.rows : 1, 0,
                GL_RGB, GL_UNSIGNED_BYTE, textured ? flipped.data : white);
-  glGenerateMipmap(GL_TEXTURE_2D);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  gl().GenerateMipmap(GL_TEXTURE_2D);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
 }
 
 void GpuMesh::draw() const {
-  glBindVertexArray(vertex_array_.get());
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, texture_.get());
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  gl().BindVertexArray(vertex_array_.get());
+  gl().ActiveTexture(GL_TEXTURE0);
+  gl().BindTexture(GL_TEXTURE_2D, texture_.get());
+  gl().DrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
 }
 
 }  // namespace avt

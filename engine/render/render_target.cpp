@@ -11,12 +11,12 @@ namespace avt {
 namespace {
 GLuint generate_framebuffer() {
   GLuint name = 0;
-  glGenFramebuffers(1, &name);
+  gl().GenFramebuffers(1, &name);
   return name;
 }
 GLuint generate_renderbuffer() {
   GLuint name = 0;
-  glGenRenderbuffers(1, &name);
+  gl().GenRenderbuffers(1, &name);
   return name;
 }
 }  // namespace
@@ -37,20 +37,20 @@ RenderTarget::RenderTarget(int width_px, int height_px)
       gl_(std::make_unique<Gl>()),
       rgba_(height_px, width_px, CV_8UC4),
       window_depth_(height_px, width_px, CV_32FC1) {
-  glBindRenderbuffer(GL_RENDERBUFFER, gl_->color.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
-  glBindRenderbuffer(GL_RENDERBUFFER, gl_->depth.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width_, height_);
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_->framebuffer.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->color.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, gl_->depth.get());
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+  gl().BindRenderbuffer(GL_RENDERBUFFER, gl_->color.get());
+  gl().RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+  gl().BindRenderbuffer(GL_RENDERBUFFER, gl_->depth.get());
+  gl().RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width_, height_);
+  gl().BindFramebuffer(GL_FRAMEBUFFER, gl_->framebuffer.get());
+  gl().FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->color.get());
+  gl().FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, gl_->depth.get());
+  if (gl().CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("offscreen framebuffer is incomplete");
 }
 
 void RenderTarget::bind() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_->framebuffer.get());
-  glViewport(0, 0, width_, height_);
+  gl().BindFramebuffer(GL_FRAMEBUFFER, gl_->framebuffer.get());
+  gl().Viewport(0, 0, width_, height_);
 }
 
 void RenderTarget::read_back(const Intrinsics& k, CameraImages& out) {
@@ -60,10 +60,10 @@ void RenderTarget::read_back(const Intrinsics& k, CameraImages& out) {
 
 void RenderTarget::read_pixels() {
   bind();
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl().PixelStorei(GL_PACK_ALIGNMENT, 1);
   // The projection puts image row 0 at GL row 0, so no vertical flip is needed.
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data);
-  glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, window_depth_.data);
+  gl().ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data);
+  gl().ReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, window_depth_.data);
 }
 
 void RenderTarget::convert(const Intrinsics& k, const cv::Rect& tile_px, CameraImages& out) const {

@@ -45,15 +45,15 @@ void main() {
 )";
 
 GLuint compile(GLenum kind, const char* source) {
-  const GLuint shader = glCreateShader(kind);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
+  const GLuint shader = gl().CreateShader(kind);
+  gl().ShaderSource(shader, 1, &source, nullptr);
+  gl().CompileShader(shader);
   GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  gl().GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (!ok) {
     char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
+    gl().GetShaderInfoLog(shader, sizeof log, nullptr, log);
+    gl().DeleteShader(shader);
     throw std::runtime_error(std::string("shader compile failed: ") + log);
   }
   return shader;
@@ -62,14 +62,14 @@ GLuint compile(GLenum kind, const char* source) {
 GLuint link_program() {
   const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexShader);
   const GLuint fragment = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vertex);
-  glAttachShader(program, fragment);
-  glLinkProgram(program);
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
+  const GLuint program = gl().CreateProgram();
+  gl().AttachShader(program, vertex);
+  gl().AttachShader(program, fragment);
+  gl().LinkProgram(program);
+  gl().DeleteShader(vertex);
+  gl().DeleteShader(fragment);
   GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  gl().GetProgramiv(program, GL_LINK_STATUS, &ok);
   if (!ok) throw std::runtime_error("shader link failed");
   return program;
 }
@@ -92,16 +92,16 @@ Eigen::Matrix4f projection_from_intrinsics(const Intrinsics& k) {
 
 struct Renderer::Program {
   GlProgram program{link_program()};
-  GLint mvp_location = glGetUniformLocation(program.get(), "mvp");
-  GLint normal_matrix_location = glGetUniformLocation(program.get(), "normal_matrix");
-  GLint sun_location = glGetUniformLocation(program.get(), "sun_C");
-  GLint ambient_location = glGetUniformLocation(program.get(), "ambient");
-  GLint id_location = glGetUniformLocation(program.get(), "object_id");
+  GLint mvp_location = gl().GetUniformLocation(program.get(), "mvp");
+  GLint normal_matrix_location = gl().GetUniformLocation(program.get(), "normal_matrix");
+  GLint sun_location = gl().GetUniformLocation(program.get(), "sun_C");
+  GLint ambient_location = gl().GetUniformLocation(program.get(), "ambient");
+  GLint id_location = gl().GetUniformLocation(program.get(), "object_id");
 };
 
 Renderer::Renderer() : program_(std::make_unique<Program>()) {
-  glUseProgram(program_->program.get());
-  glUniform1i(glGetUniformLocation(program_->program.get(), "diffuse"), 0);
+  gl().UseProgram(program_->program.get());
+  gl().Uniform1i(gl().GetUniformLocation(program_->program.get(), "diffuse"), 0);
 }
 
 // Meshes and the program go before the context (reverse member order).
@@ -123,7 +123,7 @@ void Renderer::draw_tiles(RenderTarget& target, const Intrinsics& k, const std::
   begin_frame(target);
   for (const TiledView& view : views) {
     // The projection puts image row 0 at GL row 0, so a tile's GL y is its image row.
-    glViewport(view.x_px, view.y_px, k.width_px, k.height_px);
+    gl().Viewport(view.x_px, view.y_px, k.width_px, k.height_px);
     draw_items(k, *view.items, view.lighting);
   }
 }
@@ -131,26 +131,26 @@ void Renderer::draw_tiles(RenderTarget& target, const Intrinsics& k, const std::
 void Renderer::begin_frame(RenderTarget& target) {
   context_.make_current();
   target.bind();
-  glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
+  gl().ClearColor(0, 0, 0, 0);
+  gl().Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl().Enable(GL_DEPTH_TEST);
   // The y-down projection mirrors the image, so outward counter-clockwise faces arrive clockwise.
-  glEnable(GL_CULL_FACE);
-  glFrontFace(GL_CW);
-  glUseProgram(program_->program.get());
+  gl().Enable(GL_CULL_FACE);
+  gl().FrontFace(GL_CW);
+  gl().UseProgram(program_->program.get());
 }
 
 void Renderer::draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting) {
   const Eigen::Vector3f sun = lighting.sun_direction_C.normalized().cast<float>();
-  glUniform3fv(program_->sun_location, 1, sun.data());
-  glUniform1f(program_->ambient_location, static_cast<float>(lighting.ambient));
+  gl().Uniform3fv(program_->sun_location, 1, sun.data());
+  gl().Uniform1f(program_->ambient_location, static_cast<float>(lighting.ambient));
   const Eigen::Matrix4f projection = projection_from_intrinsics(k);
   for (const DrawItem& item : items) {
     const Eigen::Matrix4f mvp = projection * item.T_C_M.matrix().cast<float>();
     const Eigen::Matrix3f normal_matrix = item.T_C_M.linear().cast<float>();
-    glUniformMatrix4fv(program_->mvp_location, 1, GL_FALSE, mvp.data());  // Eigen is column-major like GL
-    glUniformMatrix3fv(program_->normal_matrix_location, 1, GL_FALSE, normal_matrix.data());
-    glUniform1f(program_->id_location, item.id / 255.0f);
+    gl().UniformMatrix4fv(program_->mvp_location, 1, GL_FALSE, mvp.data());  // Eigen is column-major like GL
+    gl().UniformMatrix3fv(program_->normal_matrix_location, 1, GL_FALSE, normal_matrix.data());
+    gl().Uniform1f(program_->id_location, item.id / 255.0f);
     item.mesh->draw();
   }
 }

@@ -2,14 +2,15 @@
 // The OpenGL entry points the studio's UI drawing uses, as a table of function pointers
 // resolved from whichever context draws the UI: the GLFW window (GLX) or OSMesa (offscreen).
 //
-// Why a table and not the global gl* symbols: avt_engine links libOSMesa, which exports every
-// gl* symbol itself (engine/render/gl.h), so a plain glClear() anywhere in this process binds
-// at link time to OSMesa's entry points. Those are right for the simulation thread's OSMesa
-// context and wrong in principle for a window's GLX context (they only happen to reach it
-// because Mesa's libGLX and libOSMesa share libglapi's per-thread dispatch; another driver
-// behind GLVND would not). So UI code gets every GL function from the context provider:
+// Why a table and not the global gl* symbols: libOSMesa exports every gl* symbol itself, and
+// the studio links it for its offscreen UI context, so a plain glClear() anywhere in the studio
+// would bind at link time to OSMesa's entry points. Those are right for an OSMesa context and
+// wrong in principle for a window's GLX context (they only happen to reach it because Mesa's
+// libGLX and libOSMesa share libglapi's per-thread dispatch; another driver behind GLVND would
+// not). So UI code gets every GL function from the context provider:
 // glfwGetProcAddress (-> glXGetProcAddressARB of libGL.so.1) in a window, OSMesaGetProcAddress
-// offscreen, and the same drawing code then drives either context.
+// offscreen, and the same drawing code then drives either context. (The engine's renderer has
+// its own table, engine/render/gl.h.)
 //
 // Rules for app/studio: never include engine/render/gl.h, never call a gl* function directly
 // (tests/app/studio checks the studio library for undefined gl* symbols).
