@@ -28,6 +28,7 @@ add_library(avt_engine
   env/initial_state.cpp
   env/compiled_world.cpp
   env/environment.cpp
+  env/step.cpp
   env/vector_env.cpp
 )
 target_include_directories(avt_engine PUBLIC ${CMAKE_SOURCE_DIR})

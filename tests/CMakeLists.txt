@@ -56,6 +56,7 @@ avt_test_module(engine_tests engine
     engine/env/perturbation_test.cpp
     engine/env/environment_test.cpp
     engine/env/episode_state_test.cpp
+    engine/env/step_test.cpp
     engine/env/vector_env_test.cpp
     engine/io/target_library_test.cpp
     engine/io/mesh_loader_test.cpp

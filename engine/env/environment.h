@@ -2,7 +2,8 @@
 // The environment contract of paper §II: reset(seed), step(command) -> observation, reward,
 // terminated, truncated, info. Three tiers, as in MuJoCo's spec -> model -> data:
 //   SceneSpec (the file) -> CompiledWorld (built once, shareable) -> EpisodeState (a value).
-// An Environment steps one EpisodeState on one CompiledWorld. Rendering follows physics;
+// An Environment steps one EpisodeState on one CompiledWorld (engine/env/step.h has the same
+// step as a free function of the two). Rendering follows physics;
 // physics never renders. This header pulls in no GL or Bullet header.
 #include <memory>
 
