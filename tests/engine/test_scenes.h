@@ -32,4 +32,16 @@ inline SceneSpec random_box_scene() {
   return scene;
 }
 
+// Every perturbation on and a tumbling, drifting box: all of an episode's state is in play
+// (snapshot and free-step tests).
+inline SceneSpec perturbed_box_scene() {
+  SceneSpec scene = box_scene({0.4, -0.3, 6}, {10, 20, 30}, {15, 40, 20});
+  scene.targets[0].initial.v_C_T_mps = {0.05, -0.02, 0.03};
+  scene.targets[0].tumble = true;
+  scene.perturbations.actuator_noise = true;
+  scene.perturbations.time_delay = true;
+  scene.perturbations.blur_level = 2;
+  return scene;
+}
+
 }  // namespace avt::testing

@@ -12,17 +12,6 @@
 namespace avt {
 namespace {
 
-// Every perturbation on and a tumbling, drifting box: all of the episode state is in play.
-SceneSpec perturbed_scene() {
-  SceneSpec scene = testing::box_scene({0.4, -0.3, 6}, {10, 20, 30}, {15, 40, 20});
-  scene.targets[0].initial.v_C_T_mps = {0.05, -0.02, 0.03};
-  scene.targets[0].tumble = true;
-  scene.perturbations.actuator_noise = true;
-  scene.perturbations.time_delay = true;
-  scene.perturbations.blur_level = 2;
-  return scene;
-}
-
 std::vector<ChaserCommand> random_commands(const ChaserSpec& chaser, int count, unsigned seed) {
   std::mt19937 rng(seed);
   std::vector<ChaserCommand> commands;
@@ -57,7 +46,7 @@ std::vector<std::vector<unsigned char>> run_on(Environment& env, const std::vect
 }
 
 TEST(EpisodeState, RestoringASnapshotContinuesBitForBit) {
-  const SceneSpec scene = perturbed_scene();
+  const SceneSpec scene = testing::perturbed_box_scene();
   Environment env(scene);
   env.reset(7);
   for (const ChaserCommand& c : random_commands(scene.chaser, 25, 1)) env.step(c);
@@ -76,7 +65,7 @@ TEST(EpisodeState, RestoringASnapshotContinuesBitForBit) {
 }
 
 TEST(EpisodeState, AnotherEnvironmentOnTheSameWorldContinuesTheSame) {
-  const SceneSpec scene = perturbed_scene();
+  const SceneSpec scene = testing::perturbed_box_scene();
   Environment a(scene);
   Environment b(a.compiled_world());
   a.reset(3);
@@ -87,7 +76,7 @@ TEST(EpisodeState, AnotherEnvironmentOnTheSameWorldContinuesTheSame) {
 }
 
 TEST(EpisodeState, SharingAWorldLeavesEachEpisodeItsOwn) {
-  const SceneSpec scene = perturbed_scene();
+  const SceneSpec scene = testing::perturbed_box_scene();
   Environment alone(scene);
   Environment a(scene);
   Environment b(a.compiled_world());

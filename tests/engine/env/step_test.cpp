@@ -11,17 +11,6 @@
 namespace avt {
 namespace {
 
-// Every perturbation on and a tumbling, drifting box: all of the episode state is in play.
-SceneSpec perturbed_scene() {
-  SceneSpec scene = testing::box_scene({0.4, -0.3, 6}, {10, 20, 30}, {15, 40, 20});
-  scene.targets[0].initial.v_C_T_mps = {0.05, -0.02, 0.03};
-  scene.targets[0].tumble = true;
-  scene.perturbations.actuator_noise = true;
-  scene.perturbations.time_delay = true;
-  scene.perturbations.blur_level = 2;
-  return scene;
-}
-
 // What a step gave: ground truth, outcome and a checksum of the observed images.
 struct StepBits {
   double x, y, z, qw, reward, noise, delay, rgb_sum, depth_sum;
@@ -36,7 +25,7 @@ StepBits bits(const StepResult& r) {
 }
 
 TEST(FreeStep, FollowsEnvironmentStepBitForBit) {
-  const SceneSpec scene = perturbed_scene();
+  const SceneSpec scene = testing::perturbed_box_scene();
   Environment env(scene);
   std::mt19937 rng(3);
   std::vector<ChaserCommand> commands;
@@ -56,7 +45,7 @@ TEST(FreeStep, FollowsEnvironmentStepBitForBit) {
 }
 
 TEST(FreeStep, OneStateBranchesIntoIndependentContinuations) {
-  const SceneSpec scene = perturbed_scene();
+  const SceneSpec scene = testing::perturbed_box_scene();
   Environment env(scene);
   const auto world = env.compiled_world();
   const EpisodeState root = reset_state(world, 5);
