@@ -21,7 +21,7 @@ measure() {
     END { m = int((n + 1) / 2); printf "%-62s median %.2f s, %d MB   (runs:%s)\n", label, wall[m], rss[m] / 1024, all }'
 }
 echo "# scripts/startup_times.sh $runs on $(nproc) cores, load $(cut -d' ' -f1 /proc/loadavg) at the start, $(date -u +%FT%TZ)"
-echo "# $("$avt" --help > /dev/null && readelf -d "$avt" | grep -c NEEDED) direct and $(ldd "$avt" | wc -l) loaded shared libraries"
+echo "# $(readelf -d "$avt" | grep -c NEEDED) direct and $(ldd "$avt" | wc -l) loaded shared libraries"
 measure "avt --help" "$avt" --help
 measure "avt scene validate scenes/examples/default.json" "$avt" scene validate scenes/examples/default.json
 measure "avt run default.json --agent oracle --steps 1000 --no-video" \

@@ -7,8 +7,8 @@
 // it once, when their first environment compiles its world.
 //
 // Rule: engine code calls gl().Name(...) (never a bare gl* function: nothing may bind to
-// libOSMesa at link time; tests/engine/render checks the engine library for undefined gl*
-// symbols). The prototypes below are only used through decltype.
+// libOSMesa at link time; the ctest Engine.GlIsOpenedNotLinked checks the engine library for
+// undefined gl* and OSMesa* symbols). The prototypes below are only used through decltype.
 #ifndef GL_GLEXT_PROTOTYPES
 #define GL_GLEXT_PROTOTYPES 1
 #endif
