@@ -122,6 +122,7 @@ avt_test_module(app_tests app
     app/eval/shard_merge_test.cpp
     app/train/train_command_test.cpp
     app/train/training_pieces_test.cpp
+    app/train/training_jobs_test.cpp
     app/study/study_command_test.cpp
   LIBS avt_train nlohmann_json::nlohmann_json opencv_imgcodecs)
 add_dependencies(app_tests avt)

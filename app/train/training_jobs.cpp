@@ -16,21 +16,21 @@ constexpr int kQuickInitialExperiences = 2000;
 constexpr int kQuickMaxSteps = 300;
 constexpr int kQuickEvalEvery = 0;  // the experiment's own evaluation follows
 
-// Episodes a finished job reached (0 when it never finished).
-int finished_episodes(const TrainingJob& job) {
-  const std::filesystem::path summary = std::filesystem::path(job.options.out) / "summary.json";
-  if (!std::filesystem::exists(summary)) return 0;
-  try {
-    const nlohmann::json s = nlohmann::json::parse(std::ifstream(summary));
-    return s.at("interrupted").get<bool>() ? 0 : s.at("episodes_done").get<int>();
-  } catch (const std::exception&) {
-    return 0;
-  }
-}
-
 }  // namespace
 
-bool training_finished(const TrainingJob& job) { return finished_episodes(job) >= job.options.episodes; }
+// A run ends at its episode count or, with a wall budget, when the budget stops it; a killed
+// run's summary says "interrupted" and it resumes instead.
+bool training_finished(const TrainingJob& job) {
+  const std::filesystem::path summary = std::filesystem::path(job.options.out) / "summary.json";
+  if (!std::filesystem::exists(summary)) return false;
+  try {
+    const nlohmann::json s = nlohmann::json::parse(std::ifstream(summary));
+    if (s.at("interrupted").get<bool>()) return false;
+    return s.at("episodes_done").get<int>() >= job.options.episodes || s.value("stopped_by_wall_budget", false);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
 
 std::vector<TrainingJob> read_training_jobs(JsonReader& experiment, const std::filesystem::path& out, bool quick) {
   std::vector<TrainingJob> jobs;
@@ -46,6 +46,9 @@ std::vector<TrainingJob> read_training_jobs(JsonReader& experiment, const std::f
     in.string("reward", t.reward);
     in.integer("episodes", t.episodes, 1, 1000000);
     in.integer("quick_episodes", quick_episodes, 1, 1000000);
+    in.integer("eps_decay", t.epsilon_decay_episodes, 0, 1000000);
+    in.number("wall_budget_min", t.wall_budget_min, 0, 1e6);
+    in.integer("threads", t.threads, 0, 64);
     in.unsigned_integer("seed", t.seed);
     in.reject_unknown_keys();
     if (job.id.empty()) in.fail("id", "needs a name (agents refer to it as dqn:@ID)");
@@ -54,6 +57,7 @@ std::vector<TrainingJob> read_training_jobs(JsonReader& experiment, const std::f
       t.initial_experiences = kQuickInitialExperiences;
       t.max_steps = kQuickMaxSteps;
       t.eval_every = kQuickEvalEvery;
+      t.wall_budget_min = 0;  // a quick job is bounded by its episodes
     }
     t.out = (out / ("train_" + job.id)).string();
     t.quiet = true;

@@ -17,11 +17,13 @@ struct TrainingJob {
 };
 
 // The optional "train" array of an experiment file: objects with "id" and any of "net",
-// "input", "targets", "reward", "episodes", "quick_episodes", "seed". --quick uses
-// quick_episodes, a 2,000-experience warm-up and 300-step episodes.
+// "input", "targets", "reward", "episodes", "quick_episodes", "eps_decay", "wall_budget_min"
+// (min), "threads", "seed", as `avt train` takes them. --quick uses quick_episodes, a
+// 2,000-experience warm-up, 300-step episodes and no wall budget.
 std::vector<TrainingJob> read_training_jobs(JsonReader& experiment, const std::filesystem::path& out, bool quick);
 
-// Whether the job's model is trained to its episode count (its summary.json says so).
+// Whether the job's model is trained: its summary.json says it reached its episode count or
+// its wall budget, and was not interrupted.
 bool training_finished(const TrainingJob& job);
 
 // Trains every job not yet finished; false when interrupted.
