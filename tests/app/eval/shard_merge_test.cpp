@@ -221,3 +221,18 @@ TEST(ExperimentSlurm, DryRunPrintsADependencyOrderedPlan) {
 }
 
 }  // namespace
+
+// Every committed experiment file reads and plans, trainings included, so a key the readers
+// reject (a recipe field, say) fails here and not hours into a cluster run.
+TEST(ExperimentFiles, EveryCommittedExperimentPlans) {
+  const fs::path dir = fresh_dir("every");
+  int planned = 0;
+  for (const auto& entry : fs::directory_iterator("scenes/experiments")) {
+    const std::string name = entry.path().stem().string();
+    if (entry.path().extension() != ".json" || name == "base") continue;
+    const fs::path log = dir / (name + ".txt");
+    EXPECT_EQ(run("experiment " + name + " --slurm --dry-run --out " + (dir / name).string(), log), 0) << read_text(log);
+    ++planned;
+  }
+  EXPECT_GE(planned, 5);
+}
