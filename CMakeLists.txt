@@ -44,6 +44,19 @@ if(AVT_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Unity builds: each first-party library compiles as a few files that each include up to 8 of
+# its sources, so Eigen, OpenCV, nlohmann::json and CLI11 are parsed once per batch instead of
+# once per source. It roughly halves the CPU time of `make demo`'s build (README, "Two commands";
+# GCC's precompiled headers were measured and were slower). Tests are not batched. The
+# sanitizer build (scripts/sanitize.sh) sets AVT_UNITY=OFF, so CI still compiles every source
+# on its own, with only the headers it includes.
+option(AVT_UNITY "Compile first-party libraries as unity batches" ON)
+function(avt_unity_build target)
+  if(AVT_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON)
+  endif()
+endfunction()
+
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Bullet REQUIRED)
 find_package(assimp REQUIRED)

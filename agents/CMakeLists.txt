@@ -20,6 +20,7 @@ add_library(avt_agents
 )
 target_include_directories(avt_agents PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(avt_agents PRIVATE ${AVT_WARNINGS})
+avt_unity_build(avt_agents)
 # The PBVS trackers use OpenCV's tracking module (KCF, CSRT, legacy MOSSE; it brings the video
 # module, home of MIL), which is in ${OpenCV_LIBS}; named here because the agents call it directly.
 target_link_libraries(avt_agents PUBLIC avt_engine PRIVATE opencv_tracking opencv_video)
@@ -57,6 +58,7 @@ add_library(avt_torch SHARED
   dqn/torch_module_impl.cpp
 )
 target_compile_options(avt_torch PRIVATE ${AVT_WARNINGS})
+avt_unity_build(avt_torch)
 # clang 14 with libstdc++ 12 cannot compile LibTorch's headers as C++20 (its constexpr
 # std::vector needs c10::IValue complete where LibTorch has only declared it): under clang
 # (the sanitizer build) the LibTorch code is C++17, which it is written in.

@@ -10,6 +10,7 @@ function(avt_app_library name)
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${AVT_WARNINGS})
   target_link_libraries(${name} PUBLIC ${arg_LIBS})
+  avt_unity_build(${name})
 endfunction()
 
 # app/common: what every command shares: the interrupt flag, progress lines, the trajectory

@@ -37,6 +37,7 @@ target_include_directories(avt_engine PUBLIC ${CMAKE_SOURCE_DIR})
 # vectorise it. The values are the same either way (tests/engine/render/depth_conversion_test.cpp).
 set_source_files_properties(render/depth_conversion.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 target_compile_options(avt_engine PRIVATE ${AVT_WARNINGS})
+avt_unity_build(avt_engine)
 target_compile_definitions(avt_engine PRIVATE AVT_DEFAULT_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
 target_include_directories(avt_engine SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
 # OpenCV's core and imgproc only: image files go through stb (engine/io/image_file.h).

@@ -10,7 +10,7 @@ scope=${1:-all}
 dir=${SANITIZE_BUILD_DIR:-build-sanitize}
 jobs=${JOBS:-$(nproc)}
 CC=clang CXX=clang++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAVT_FUZZ=ON -DAVT_WERROR=ON \
-  -DAVT_BUILD_ASSET_GENERATOR=OFF > "$dir.configure.log" || { cat "$dir.configure.log"; exit 1; }
+  -DAVT_BUILD_ASSET_GENERATOR=OFF -DAVT_UNITY=OFF > "$dir.configure.log" || { cat "$dir.configure.log"; exit 1; }
 # Third-party code is not ours to fix; each suppression in this file says why it is there.
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 # intercept_tls_get_addr=0 works around a bug of the sanitizer runtime itself (clang 14's, as

@@ -18,15 +18,11 @@
 
 namespace avt {
 
-namespace {
-
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n == 0 ? 0 : (n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2);
 }
-
-}  // namespace
 
 SceneSpec bench_scene(const std::string& model) {
   SceneSpec scene;

@@ -3,6 +3,7 @@
 // 256x256 (physics, render and read-back together, simulation on one thread).
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "engine/scene/scene_spec.h"
 
@@ -22,6 +23,10 @@ struct BenchOptions {
 // The paper's default scene with library model `model` held at r*, slowly spinning, so every
 // measured frame renders the whole model.
 SceneSpec bench_scene(const std::string& model);
+
+// The median of a bench's repeated figures (the mean of the middle two for an even count; 0
+// for none): these machines are shared and noisy, so benches quote medians.
+double median(std::vector<double> values);
 
 void add_bench_command(CLI::App& app, BenchOptions& options);
 int bench_command(const BenchOptions& options);

@@ -60,11 +60,6 @@ Rate vector_rate(const SceneSpec& scene, int n, bool batch, int steps, int warmu
   return Rate(start, static_cast<double>(batches) * n);
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int bench_vector(const BenchOptions& o) {

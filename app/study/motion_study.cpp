@@ -22,7 +22,7 @@ namespace avt {
 namespace {
 
 constexpr int kQuickTargets = 2;
-constexpr int kQuickSteps = 20;
+constexpr int kQuickPatternSteps = 20;
 
 // The scene of one cell: the target at r* (fixed attitude, no spin) moving in `pattern`.
 // `model` empty: the base scene's own first target (a library model or a user mesh).
@@ -137,7 +137,7 @@ std::vector<std::string> motion_study_targets(const MotionStudyOptions& o, const
 }
 
 MotionStudyResult compute_motion_study(MotionStudyOptions o, SceneSpec base, const StudyProgress& progress) {
-  if (o.quick) o.steps = std::min(o.steps, kQuickSteps);
+  if (o.quick) o.steps = std::min(o.steps, kQuickPatternSteps);
   base.chaser.actuator = parse_actuator(o.actuator, "command line", "--actuator");
   std::vector<std::string> targets = motion_study_targets(o, base);
   if (o.quick && targets.size() > kQuickTargets) targets.resize(kQuickTargets);

@@ -22,7 +22,7 @@ namespace avt {
 
 namespace {
 
-constexpr int kQuickSteps = 60;
+constexpr int kQuickEpisodeSteps = 60;
 constexpr double kQuickGridStepM = 1.0;
 constexpr int kNeverLost = 1000000000;  // steps: grid cells may lie outside the view on purpose
 
@@ -218,7 +218,7 @@ void run_qmap_study(QmapStudyOptions o) {
   std::vector<std::string> targets = target_models(o.targets);
   if (o.quick) {
     targets.resize(1);
-    o.steps = std::min(o.steps, kQuickSteps);
+    o.steps = std::min(o.steps, kQuickEpisodeSteps);
     o.grid_step_m = kQuickGridStepM;
     o.depths_m = {3, 5, 7};
   }
