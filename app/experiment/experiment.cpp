@@ -13,6 +13,7 @@
 #include "app/experiment/slurm_plan.h"
 #include "app/eval/eval_report.h"
 #include "app/study/motion_study.h"
+#include "app/train/trainer.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/input_error.h"
 
@@ -27,6 +28,8 @@ std::optional<nlohmann::json> finished_summary(const EvalOptions& eval) {
   try {
     nlohmann::json summary = nlohmann::json::parse(std::ifstream(path));
     if (summary.at("interrupted").get<bool>() || summary.at("repeats").get<int>() != eval.repeats) return std::nullopt;
+    // Another model in the same row (a retrained job, a changed selection) is a new row.
+    if (summary.value("agent", eval.agent) != eval.agent) return std::nullopt;
     // An older summary averaged per-episode speeds; its episodes give the current figures.
     if (!summary.contains("speed_weighting") && summary.contains("overall")) {
       rescore_summary(summary, read_results_csv(std::filesystem::path(eval.out) / "results.csv"));
@@ -76,7 +79,7 @@ void require_trainings(const Experiment& experiment, const std::vector<const Exp
     const TrainingJob& job = training_job(experiment, row->training, "agent");
     const std::size_t index = static_cast<std::size_t>(&job - experiment.training.data());
     if (training_finished(job) || (runs_own_trainings && shard.owns(static_cast<long>(index)))) continue;
-    throw InputError(job.options.out, "model.avtdqn",
+    throw InputError(job.options.out, kFinalModelFile,
                      "row \"" + row->label + "\" needs training \"" + job.id + "\", which has not finished: run it first (`--train-job " +
                          job.id + "`, which shard " + std::to_string(index % shard.count + 1) + "/" +
                          std::to_string(shard.count) + " runs), or use --slurm, which orders the jobs");

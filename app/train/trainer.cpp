@@ -28,8 +28,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr const char* kCheckpointFile = "checkpoint.avtdqn";
-constexpr const char* kModelFile = "model.avtdqn";
-constexpr const char* kSelectedFile = "model_selected.avtdqn";  // best validation snapshot
 constexpr std::uint64_t kTrainingSeedOffset = 100000;  // episode seeds apart from avt eval's
 constexpr std::uint64_t kWarmupSeedOffset = 600000;
 
@@ -109,7 +107,7 @@ TrainResult train_dqn(const TrainOptions& o) {
   torch_module().configure_threads(o.threads);
   const std::filesystem::path out(o.out);
   const std::filesystem::path checkpoint = out / kCheckpointFile;
-  const std::filesystem::path model = out / kModelFile;
+  const std::filesystem::path model = out / kFinalModelFile;
   if (o.resume && !std::filesystem::exists(checkpoint))
     throw InputError(checkpoint.string(), "--resume", "no checkpoint to resume from");
 
@@ -200,7 +198,7 @@ TrainResult train_dqn(const TrainOptions& o) {
       log.write_eval(episode, validation, wall_s());
       if (best.is_null() || better_validation(validation, Aggregate{0, best.at("ael"), best.at("aer")})) {
         best = {{"episode", episode}, {"ael", validation.ael}, {"aer", validation.aer}, {"wall_s", wall_s()}};
-        copy_file_atomically(snapshot, out / kSelectedFile);
+        copy_file_atomically(snapshot, out / kSelectedModelFile);
         write_file_atomically(out / "selection.json",
                               nlohmann::json{{"selected", best},
                                              {"rule", "highest validation AEL, then AER, on training targets with "
@@ -238,9 +236,9 @@ TrainResult train_dqn(const TrainOptions& o) {
   result.model = model;
   // The held-out protocol, once, on the model chosen by validation alone.
   nlohmann::json held_out = nullptr;
-  if (o.test_selected && !result.interrupted && std::filesystem::exists(out / kSelectedFile)) {
-    const Aggregate test = evaluate_held_out_once(o, out / kSelectedFile, out / "heldout");
-    held_out = {{"model", (out / kSelectedFile).string()}, {"ael", test.ael}, {"aer", test.aer},
+  if (o.test_selected && !result.interrupted && std::filesystem::exists(out / kSelectedModelFile)) {
+    const Aggregate test = evaluate_held_out_once(o, out / kSelectedModelFile, out / "heldout");
+    held_out = {{"model", (out / kSelectedModelFile).string()}, {"ael", test.ael}, {"aer", test.aer},
                 {"episodes", test.episodes}, {"report", (out / "heldout" / "report.md").string()}};
   }
   const double run_s = std::chrono::duration<double>(Clock::now() - t0).count();

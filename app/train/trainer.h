@@ -18,6 +18,10 @@
 
 namespace avt {
 
+// The run folder's two model files (above).
+inline constexpr const char* kFinalModelFile = "model.avtdqn";
+inline constexpr const char* kSelectedModelFile = "model_selected.avtdqn";
+
 struct TrainResult {
   int episodes_done = 0;        // training episodes finished, earlier runs included
   long env_steps = 0;           // environment steps, warm-up included

@@ -1,6 +1,7 @@
 #pragma once
 // Trainings an experiment needs before it can evaluate (paper Tables 5 and 6): each job is an
-// `avt train` run in OUT/train_ID, and a run's agent "dqn:@ID" means that job's model. A job
+// `avt train` run in OUT/train_ID, and a run's agent "dqn:@ID" means the model that job chose
+// on validation, by the rule that chose the shipped model. A job
 // that already finished is reused; one that was interrupted resumes from its checkpoint.
 #include <filesystem>
 #include <string>
@@ -29,7 +30,8 @@ bool training_finished(const TrainingJob& job);
 // Trains every job not yet finished; false when interrupted.
 bool run_training_jobs(const std::vector<TrainingJob>& jobs);
 
-// "dqn:@ID" -> "dqn:OUT/train_ID/model.avtdqn"; other specs unchanged. InputError naming
+// "dqn:@ID" -> "dqn:OUT/train_ID/model_selected.avtdqn" (model.avtdqn for a job that never
+// validates, as --quick's do); other specs unchanged. InputError naming
 // `file` for an unknown ID.
 std::string resolve_trained_agent(const std::string& spec, const std::vector<TrainingJob>& jobs, const std::string& file);
 

@@ -55,6 +55,16 @@ TEST(TrainingJobs, ABadKeyNamesTheFileAndField) {
   }
 }
 
+// A trained row is the model its job selected on validation, as the shipped model was; a quick
+// job never validates, so its row is the final model.
+TEST(TrainingJobs, ATrainedRowIsTheValidationSelectedModel) {
+  const std::vector<TrainingJob> full = jobs_of(kShippedRecipe), quick = jobs_of(kShippedRecipe, true);
+  EXPECT_EQ(resolve_trained_agent("dqn:@single", full, "t.json"), "dqn:out/x/train_single/model_selected.avtdqn");
+  EXPECT_EQ(resolve_trained_agent("dqn:@single", quick, "t.json"), "dqn:out/x/train_single/model.avtdqn");
+  EXPECT_EQ(resolve_trained_agent("pbvs:kcf", full, "t.json"), "pbvs:kcf");
+  EXPECT_THROW(resolve_trained_agent("dqn:@other", full, "t.json"), InputError);
+}
+
 // The summary a run leaves behind decides whether the experiment reuses it or resumes it.
 TEST(TrainingJobs, FinishedByEpisodesOrByBudgetButNotWhenInterrupted) {
   const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / "training_jobs_test";
