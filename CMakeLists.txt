@@ -44,8 +44,9 @@ if(AVT_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# Unity builds: each first-party library compiles as a few files that each include up to 8 of
-# its sources, so Eigen, OpenCV, nlohmann::json and CLI11 are parsed once per batch instead of
+# Unity builds: the engine, agent, LibTorch-module and app libraries (not the studio's UI
+# library, whose sources define GLFW macros) each compile as a few files that include up to 8 of
+# their sources, so Eigen, OpenCV, nlohmann::json and CLI11 are parsed once per batch instead of
 # once per source. It roughly halves the CPU time of `make demo`'s build (README, "Two commands";
 # GCC's precompiled headers were measured and were slower). Tests are not batched. The
 # sanitizer build (scripts/sanitize.sh) sets AVT_UNITY=OFF, so CI still compiles every source

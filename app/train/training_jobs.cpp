@@ -86,12 +86,13 @@ std::string resolve_trained_agent(const std::string& spec, const std::vector<Tra
   const std::string prefix = "dqn:@";
   if (spec.rfind(prefix, 0) != 0) return spec;
   const std::string id = spec.substr(prefix.size());
-  // The model chosen on validation, as the shipped model is; a job without validation (the
-  // quick ones) has only its final model.
+  // The model chosen on validation, as the shipped model is. A finished run with validation on
+  // always validates its last episode (trainer.cpp), so it has one; a job without validation
+  // (the quick ones) has only its final model.
   for (const TrainingJob& job : jobs) {
     if (job.id != id) continue;
-    const bool validated = job.options.eval_every > 0 && job.options.episodes >= job.options.eval_every;
-    return "dqn:" + (std::filesystem::path(job.options.out) / (validated ? kSelectedModelFile : kFinalModelFile)).string();
+    const char* model = job.options.eval_every > 0 ? kSelectedModelFile : kFinalModelFile;
+    return "dqn:" + (std::filesystem::path(job.options.out) / model).string();
   }
   throw InputError(file, "agent", "\"" + spec + "\" names no job of the experiment's \"train\" list");
 }
