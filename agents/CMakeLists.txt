@@ -23,7 +23,7 @@ target_compile_options(avt_agents PRIVATE ${AVT_WARNINGS})
 avt_unity_build(avt_agents)
 # The PBVS trackers use OpenCV's tracking module (KCF, CSRT, legacy MOSSE; it brings the video
 # module, home of MIL), which is in ${OpenCV_LIBS}; named here because the agents call it directly.
-target_link_libraries(avt_agents PUBLIC avt_engine PRIVATE opencv_tracking opencv_video)
+target_link_libraries(avt_agents PUBLIC avt_engine_cv PRIVATE opencv_tracking opencv_video)
 
 # DRLAVT (agents/dqn): the network spec, replay, file formats and the dqn:PATH agent, with
 # no LibTorch. Everything that runs a network is in the LibTorch module below.

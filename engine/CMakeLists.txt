@@ -42,9 +42,15 @@ target_compile_definitions(avt_engine PRIVATE AVT_DEFAULT_ASSET_DIR="${CMAKE_SOU
 target_include_directories(avt_engine SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
 # OpenCV's core and imgproc only: image files go through stb (engine/io/image_file.h).
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# OpenCV is private: the public headers carry engine images (engine/image/image.h). Code that
+# views them in OpenCV (engine/image/cv_image.h) links avt_engine_cv, which adds it.
 target_link_libraries(avt_engine
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc
-  PRIVATE ${BULLET_LIBRARIES} assimp::assimp PkgConfig::STB ${CMAKE_DL_LIBS})
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE opencv_core opencv_imgproc ${BULLET_LIBRARIES} assimp::assimp PkgConfig::STB ${CMAKE_DL_LIBS})
 # OSMesa is not linked: engine/render/gl_context.cpp opens it on the first GL context (gl.h says
 # why). Its headers are still needed.
 target_include_directories(avt_engine PRIVATE ${OSMESA_INCLUDE_DIRS})
+
+# The engine with its OpenCV bridge: for agents, app and tests that use OpenCV on engine images.
+add_library(avt_engine_cv INTERFACE)
+target_link_libraries(avt_engine_cv INTERFACE avt_engine opencv_core opencv_imgproc)

@@ -19,7 +19,7 @@ namespace avt {
 
 namespace {
 
-// A numpy observation dict as the engine's Observation: views, no copy (valid during act).
+// A numpy observation dict as the engine's Observation (a copy: the agent may keep frames).
 Observation observation_of(const py::dict& obs, int step) {
   const auto rgb = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(obs["rgb"]);
   const auto depth = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(obs["depth"]);
@@ -28,8 +28,10 @@ Observation observation_of(const py::dict& obs, int step) {
     throw py::value_error("obs['depth'] must be float32 H x W, the size of obs['rgb']");
   Observation o;
   const int h = static_cast<int>(rgb.shape(0)), w = static_cast<int>(rgb.shape(1));
-  o.rgb = cv::Mat(h, w, CV_8UC3, const_cast<std::uint8_t*>(rgb.data())).clone();
-  o.depth_m = cv::Mat(h, w, CV_32FC1, const_cast<float*>(depth.data())).clone();
+  o.rgb.create(w, h);
+  o.depth_m.create(w, h);
+  std::copy(rgb.data(), rgb.data() + o.rgb.value_count(), o.rgb.data());
+  std::copy(depth.data(), depth.data() + o.depth_m.value_count(), o.depth_m.data());
   o.step = step;
   return o;
 }
@@ -82,10 +84,10 @@ class CallbackAgent : public Agent {
   void reset(const AgentContext& context) override { chaser_ = context.chaser; }
   ChaserCommand act(const Observation& observation) override {
     py::gil_scoped_acquire acquire;
-    py::array_t<std::uint8_t> rgb({observation.rgb.rows, observation.rgb.cols, 3});
-    py::array_t<float> depth({observation.depth_m.rows, observation.depth_m.cols});
-    std::memcpy(rgb.mutable_data(), observation.rgb.data, observation.rgb.total() * 3);
-    std::memcpy(depth.mutable_data(), observation.depth_m.data, observation.depth_m.total() * sizeof(float));
+    py::array_t<std::uint8_t> rgb({observation.rgb.height_px(), observation.rgb.width_px(), 3});
+    py::array_t<float> depth({observation.depth_m.height_px(), observation.depth_m.width_px()});
+    copy_packed(observation.rgb, rgb.mutable_data());
+    copy_packed(observation.depth_m, depth.mutable_data());
     py::dict obs;
     obs["rgb"] = rgb;
     obs["depth"] = depth;

@@ -59,13 +59,13 @@ ChaserCommand command_of(const py::handle& action, const ChaserSpec& chaser) {
 }
 
 void copy_observation(const Observation& obs, std::uint8_t* rgb, float* depth) {
-  std::memcpy(rgb, obs.rgb.data, obs.rgb.total() * obs.rgb.elemSize());
-  std::memcpy(depth, obs.depth_m.data, obs.depth_m.total() * obs.depth_m.elemSize());
+  copy_packed(obs.rgb, rgb);
+  copy_packed(obs.depth_m, depth);
 }
 
 py::dict observation_dict(const Observation& obs) {
-  py::array_t<std::uint8_t> rgb({obs.rgb.rows, obs.rgb.cols, 3});
-  py::array_t<float> depth({obs.depth_m.rows, obs.depth_m.cols});
+  py::array_t<std::uint8_t> rgb({obs.rgb.height_px(), obs.rgb.width_px(), 3});
+  py::array_t<float> depth({obs.depth_m.height_px(), obs.depth_m.width_px()});
   copy_observation(obs, rgb.mutable_data(), depth.mutable_data());
   py::dict d;
   d["rgb"] = rgb;
@@ -125,8 +125,8 @@ class PyEnv {
       py::gil_scoped_release release;
       images = &env_->render_observer();
     }
-    py::array_t<std::uint8_t> rgb({images->rgb.rows, images->rgb.cols, 3});
-    std::memcpy(rgb.mutable_data(), images->rgb.data, images->rgb.total() * images->rgb.elemSize());
+    py::array_t<std::uint8_t> rgb({images->rgb.height_px(), images->rgb.width_px(), 3});
+    copy_packed(images->rgb, rgb.mutable_data());
     return rgb;
   }
 
@@ -195,7 +195,7 @@ class PyVectorEnv {
   py::dict observations() {
     const int n = vec_->size();
     const Observation& first = vec_->result(0).observation;
-    const int h = first.rgb.rows, w = first.rgb.cols;
+    const int h = first.rgb.height_px(), w = first.rgb.width_px();
     py::array_t<std::uint8_t> rgb({n, h, w, 3});
     py::array_t<float> depth({n, h, w});
     std::uint8_t* rgb_data = rgb.mutable_data();

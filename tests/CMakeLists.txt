@@ -29,9 +29,10 @@ function(avt_test_module name label)
 endfunction()
 
 # The public engine headers: every header but the GL internals, which only engine/*.cpp and
-# the studio's own GL code include. Generated, so a new header is checked without a listing.
+# the studio's own GL code include, and the OpenCV bridge, which only code that uses OpenCV
+# includes. Generated, so a new header is checked without a listing.
 set(AVT_ENGINE_INTERNAL_HEADERS engine/render/gl.h engine/render/gl_object.h engine/render/gpu_mesh.h
-    engine/env/gpu_world.h)
+    engine/env/gpu_world.h engine/image/cv_image.h)
 file(GLOB_RECURSE avt_engine_headers RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/*.h)
 list(REMOVE_ITEM avt_engine_headers ${AVT_ENGINE_INTERNAL_HEADERS})
 list(SORT avt_engine_headers)
@@ -65,8 +66,10 @@ avt_test_module(engine_tests engine
     engine/io/texture_path_test.cpp
     engine/io/csv_writer_test.cpp
     engine/io/video_writer_test.cpp
+    engine/image/image_test.cpp
+    engine/image/cv_image_test.cpp
     engine/public_headers_test.cpp
-  LIBS avt_engine assimp::assimp opencv_videoio)
+  LIBS avt_engine_cv assimp::assimp opencv_videoio)
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # OSMesa is opened on the first GL context, never linked (engine/render/gl.h): no engine object
 # may reference a gl* or OSMesa* symbol, and the headless `avt` binary must not need the library.
@@ -74,6 +77,15 @@ add_test(NAME Engine.GlIsOpenedNotLinked
   COMMAND ${CMAKE_COMMAND} -E env bash -c
     "! nm -A -u $<TARGET_FILE:avt_engine> | grep -E ' U (gl[A-Z]|OSMesa)' && ! readelf -d $<TARGET_FILE:avt> | grep -E 'NEEDED.*(OSMesa|LLVM|libGL)'")
 set_tests_properties(Engine.GlIsOpenedNotLinked PROPERTIES LABELS engine TIMEOUT 60)
+# A layer above can compile against every public engine header with only Eigen's include path:
+# OpenCV (/usr/include/opencv4) and Bullet (/usr/include/bullet) are not on it, so any include
+# of theirs fails to compile here.
+add_test(NAME Engine.PublicHeadersCompileWithoutOpenCvOrBullet
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${CMAKE_SOURCE_DIR}
+    "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-isystem>"
+    -include ${CMAKE_CURRENT_BINARY_DIR}/generated/public_headers.h ${CMAKE_CURRENT_SOURCE_DIR}/engine/empty_main.cpp
+  COMMAND_EXPAND_LISTS)
+set_tests_properties(Engine.PublicHeadersCompileWithoutOpenCvOrBullet PROPERTIES LABELS engine TIMEOUT 120)
 
 # The committed library is exactly what the deterministic generator writes.
 if(TARGET avt_asset_generator)

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "engine/env/action_set.h"
+#include "engine/image/cv_image.h"
 
 namespace avt {
 
@@ -45,7 +46,7 @@ ChaserCommand DiscreteOracleAgent::act(const Observation&) {
     telemetry_.q_values[action] = -error_m;  // shown as "values": the negated predicted error
     if (error_m < best_error_m - 1e-12) best = action, best_error_m = error_m;
   }
-  telemetry_.box = truth.bbox;
+  telemetry_.box = to_cv(truth.bbox);
   telemetry_.tracker_ok = true;
   telemetry_.has_estimate = true;
   telemetry_.p_C_T_estimate = truth.p_C_T;

@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "engine/image/cv_image.h"
+
 namespace avt {
 
 void OracleAgent::reset(const AgentContext& context) {
@@ -12,7 +14,7 @@ void OracleAgent::reset(const AgentContext& context) {
 
 void OracleAgent::observe_ground_truth(const StepInfo& info) {
   p_C_T_true_m_ = info.p_C_T;
-  true_box_ = info.bbox;
+  true_box_ = to_cv(info.bbox);
 }
 
 ChaserCommand OracleAgent::act(const Observation& observation) {

@@ -2,6 +2,7 @@
 
 #include "agents/pbvs/frustum_average.h"
 #include "agents/pbvs/initial_box.h"
+#include "engine/image/cv_image.h"
 
 namespace avt {
 
@@ -18,15 +19,15 @@ bool PbvsAgent::locate(const Observation& observation) {
   switch (phase_) {
     // The first box comes from depth; the tracker starts on it (and is never restarted).
     case Phase::WaitingForTarget: {
-      const std::optional<cv::Rect> box = initial_box(observation.depth_m, context_.intrinsics.far_m);
+      const std::optional<cv::Rect> box = initial_box(cv_view(observation.depth_m), context_.intrinsics.far_m);
       if (!box) return false;
-      tracker_.init(observation.rgb, *box);
+      tracker_.init(cv_view(observation.rgb), *box);
       telemetry_.box = *box;
       phase_ = Phase::Tracking;
       return true;
     }
     case Phase::Tracking:
-      if (tracker_.update(observation.rgb, telemetry_.box)) return true;
+      if (tracker_.update(cv_view(observation.rgb), telemetry_.box)) return true;
       phase_ = Phase::Lost;
       return false;
     case Phase::Lost: return false;
@@ -39,7 +40,7 @@ ChaserCommand PbvsAgent::act(const Observation& observation) {
   const bool located = locate(observation);
   telemetry_.tracker_ok = phase_ == Phase::Tracking;
   const std::optional<Eigen::Vector3d> p_C_T =
-      located ? frustum_average(observation.depth_m, cv::Rect(telemetry_.box), context_.intrinsics) : std::nullopt;
+      located ? frustum_average(cv_view(observation.depth_m), cv::Rect(telemetry_.box), context_.intrinsics) : std::nullopt;
   telemetry_.has_estimate = p_C_T.has_value();
   if (!p_C_T) return servo_.hold();
 

@@ -55,11 +55,11 @@ int run_command(const RunOptions& o) {
   std::unique_ptr<VideoWriter> video;
   if (o.video) {
     const int side = env.observer_intrinsics().height_px;
-    video = std::make_unique<VideoWriter>(out / "video.mp4", cv::Size(2 * side, side), kVideoFps);
+    video = std::make_unique<VideoWriter>(out / "video.mp4", 2 * side, side, kVideoFps);
   }
   TrajectoryLog trajectory(out / "trajectory.csv");
   ProgressLine progress("run " + scene.name, max_steps, "steps");
-  cv::Mat frame;
+  Image8u3 frame;  // BGR
   double running_return = 0;
   ActionStatistics actions;
   // Every step goes to the CSV (flushed), the action statistics and, when asked, the video.

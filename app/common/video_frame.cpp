@@ -3,19 +3,22 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "engine/image/cv_image.h"
+
 namespace avt {
 
-void compose_video_frame(const cv::Mat& camera_rgb, const cv::Mat& observer_rgb, const FrameOverlay& overlay,
-                         cv::Mat& out_bgr) {
-  const int side = observer_rgb.rows;
-  out_bgr.create(side, 2 * side, CV_8UC3);
+void compose_video_frame(const Image8u3& camera_rgb, const Image8u3& observer_rgb, const FrameOverlay& overlay,
+                         Image8u3& out_bgr_image) {
+  const int side = observer_rgb.height_px();
+  out_bgr_image.create(2 * side, side);
+  cv::Mat out_bgr = cv_view(out_bgr_image);
   cv::Mat left = out_bgr(cv::Rect(0, 0, side, side));
   cv::Mat right = out_bgr(cv::Rect(side, 0, side, side));
   // Nearest-neighbour keeps the camera's real pixels visible at the larger size.
   cv::Mat scaled;
-  cv::resize(camera_rgb, scaled, cv::Size(side, side), 0, 0, cv::INTER_NEAREST);
+  cv::resize(cv_view(camera_rgb), scaled, cv::Size(side, side), 0, 0, cv::INTER_NEAREST);
   cv::cvtColor(scaled, left, cv::COLOR_RGB2BGR);
-  cv::cvtColor(observer_rgb, right, cv::COLOR_RGB2BGR);
+  cv::cvtColor(cv_view(observer_rgb), right, cv::COLOR_RGB2BGR);
   // Crosshair at the optical centre, where r* projects.
   const cv::Point centre(side / 2, side / 2);
   const cv::Scalar cross_colour(90, 200, 90);

@@ -1,7 +1,8 @@
 #pragma once
 // One video frame: the chaser camera (left) and the observer view (right), with an overlay.
-#include <opencv2/core.hpp>
 #include <string>
+
+#include "engine/image/image.h"
 
 namespace avt {
 
@@ -13,8 +14,8 @@ struct FrameOverlay {
   std::string agent;      // agent name
 };
 
-// Both inputs RGB; the result is BGR for the video writer, reused across calls.
-void compose_video_frame(const cv::Mat& camera_rgb, const cv::Mat& observer_rgb, const FrameOverlay& overlay,
-                         cv::Mat& out_bgr);
+// Both inputs RGB; the result is BGR for the video writer, its buffer reused across calls.
+void compose_video_frame(const Image8u3& camera_rgb, const Image8u3& observer_rgb, const FrameOverlay& overlay,
+                         Image8u3& out_bgr);
 
 }  // namespace avt

@@ -7,6 +7,7 @@
 
 #include "app/report/action_histogram_plot.h"
 #include "app/report/gnuplot.h"
+#include "engine/image/cv_image.h"
 #include "engine/io/atomic_file.h"
 
 namespace avt {
@@ -76,7 +77,7 @@ void plot_ael_by_target(const EvalResult& result, const std::filesystem::path& p
 void write_frame_strip(const EvalResult& result, const std::filesystem::path& png) {
   cv::Mat strip;
   cv::hconcat(result.frame_strip, strip);
-  write_image_rgb(strip, png);
+  write_image_rgb(image_from_cv<Image8u3>(strip), png);
 }
 
 }  // namespace

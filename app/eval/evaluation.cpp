@@ -17,6 +17,7 @@
 #include "app/eval/perturbation_list.h"
 #include "app/eval/eval_plots.h"
 #include "app/eval/eval_report.h"
+#include "engine/image/cv_image.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/csv_writer.h"
 #include "engine/io/input_error.h"
@@ -143,8 +144,8 @@ std::vector<std::string> results_cells(const EpisodeRow& r) {
 
 // The chaser camera frame with the agent's box (green) and the true box (red), for the strip.
 cv::Mat annotated_frame(const StepResult& r, const AgentTelemetry& telemetry) {
-  cv::Mat frame = r.observation.rgb.clone();
-  if (!r.info.bbox.empty()) cv::rectangle(frame, r.info.bbox, cv::Scalar(230, 60, 60), 1);
+  cv::Mat frame = cv_view(r.observation.rgb).clone();
+  if (!r.info.bbox.empty()) cv::rectangle(frame, to_cv(r.info.bbox), cv::Scalar(230, 60, 60), 1);
   if (telemetry.box.area() > 0)
     cv::rectangle(frame, cv::Rect(telemetry.box), telemetry.tracker_ok ? cv::Scalar(60, 230, 60) : cv::Scalar(230, 230, 60), 2);
   cv::putText(frame, "t=" + std::to_string(r.observation.step), cv::Point(4, 14), cv::FONT_HERSHEY_SIMPLEX, 0.4,
@@ -297,13 +298,13 @@ EvalResult run_evaluation(EvalOptions o, Agent& agent_ref) {
         create_output_folder(out / "videos");
         const int side = env.observer_intrinsics().height_px;
         video = std::make_unique<VideoWriter>(
-            out / "videos" / (targets[t] + "_r" + std::to_string(repeat) + ".mp4"), cv::Size(2 * side, side), 10.0);
+            out / "videos" / (targets[t] + "_r" + std::to_string(repeat) + ".mp4"), 2 * side, side, 10.0);
       }
       EpisodeTrace trace;
       trace.episode = episode_index;
       trace.label = targets[t] + " #" + std::to_string(repeat);
       std::vector<cv::Mat> strip_candidates;
-      cv::Mat video_frame;
+      Image8u3 video_frame;  // BGR
       ActionStatistics actions;  // this episode's decisions, per phase
       const auto observe = [&](const StepResult& r, const ChaserCommand* command) {
         if (command)

@@ -3,6 +3,8 @@
 #include <cassert>
 #include <opencv2/imgproc.hpp>
 
+#include "engine/image/cv_image.h"
+
 #include "engine/env/action_set.h"
 #include "engine/env/gpu_world.h"
 #include "engine/physics/world.h"
@@ -55,7 +57,7 @@ struct Environment::Scratch {
         observer_target(w.observer_intrinsics().width_px, w.observer_intrinsics().height_px) {}
 };
 
-cv::Rect Environment::full_frame() const {
+PixelRect Environment::full_frame() const {
   return {0, 0, world_->intrinsics().width_px, world_->intrinsics().height_px};
 }
 
@@ -65,8 +67,8 @@ Environment::Environment(std::shared_ptr<const CompiledWorld> world)
     : world_(std::move(world)), scratch_(std::make_unique<Scratch>(*world_)) {
   const SceneSpec& scene = world_->scene();
   state_.ending = DelayedEnding(scene.episode);
-  state_.rgb_blur = FrameBlur(scene.perturbations.blur_level);
-  state_.depth_blur = FrameBlur(scene.perturbations.blur_level);
+  state_.rgb_blur = FrameBlur<Image8u3>(scene.perturbations.blur_level);
+  state_.depth_blur = FrameBlur<Image32f1>(scene.perturbations.blur_level);
 }
 
 Environment::~Environment() = default;
@@ -174,12 +176,12 @@ const StepResult& Environment::finish_step() { return finish_step(scratch_->came
 
 const StepResult& Environment::finish_reset() { return finish_reset(scratch_->camera_target, full_frame()); }
 
-const StepResult& Environment::finish_step(const RenderTarget& target, const cv::Rect& tile_px) {
+const StepResult& Environment::finish_step(const RenderTarget& target, const PixelRect& tile_px) {
   target.convert(world_->intrinsics(), tile_px, camera_images_);
   return finish_rendered_step();
 }
 
-const StepResult& Environment::finish_reset(const RenderTarget& target, const cv::Rect& tile_px) {
+const StepResult& Environment::finish_reset(const RenderTarget& target, const PixelRect& tile_px) {
   target.convert(world_->intrinsics(), tile_px, camera_images_);
   return finish_rendered_reset();
 }
@@ -196,8 +198,8 @@ const StepResult& Environment::restore(const EpisodeState& state) {
   render_camera();
   // The observation is the blur history's mean as it stood, not a new push.
   if (world_->scene().perturbations.blur_level > 0) {
-    state_.rgb_blur.mean(CV_8UC3, blurred_rgb_);
-    state_.depth_blur.mean(CV_32FC1, blurred_depth_m_);
+    state_.rgb_blur.mean(blurred_rgb_);
+    state_.depth_blur.mean(blurred_depth_m_);
   }
   blur_observation_views();
   fill_info();
@@ -288,10 +290,10 @@ void Environment::fill_info() {
   info.mask = camera_images_.mask;
   info.lost_steps = state_.ending.lost_steps();
   if (world.target_count() == 1) {
-    info.bbox = cv::boundingRect(camera_images_.mask);
+    info.bbox = from_cv(cv::boundingRect(cv_view(camera_images_.mask)));
   } else {
-    cv::Mat tracked = camera_images_.mask == kTrackedTargetId;
-    info.bbox = cv::boundingRect(tracked);
+    cv::Mat tracked = cv_view(camera_images_.mask) == kTrackedTargetId;
+    info.bbox = from_cv(cv::boundingRect(tracked));
   }
 }
 

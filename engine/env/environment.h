@@ -59,8 +59,8 @@ class Environment {
   const StepResult& finish_reset();
   // What the camera sees now: the draw list (meshes of the compiled world) and its lighting.
   void camera_view(std::vector<DrawItem>& items, Lighting& lighting) const;
-  const StepResult& finish_step(const RenderTarget& target, const cv::Rect& tile_px);
-  const StepResult& finish_reset(const RenderTarget& target, const cv::Rect& tile_px);
+  const StepResult& finish_step(const RenderTarget& target, const PixelRect& tile_px);
+  const StepResult& finish_reset(const RenderTarget& target, const PixelRect& tile_px);
 
   // Third-person view of chaser and targets for videos and the studio.
   const CameraImages& render_observer();
@@ -82,7 +82,7 @@ class Environment {
  private:
   struct Scratch;  // this environment's Bullet dynamics and render targets, rebuilt from state
   void render_camera();  // draw_camera() and its conversion into camera_images_
-  cv::Rect full_frame() const;  // px, the whole camera image
+  PixelRect full_frame() const;  // px, the whole camera image
   const StepResult& finish_rendered_step();   // once camera_images_ hold this step's frame
   const StepResult& finish_rendered_reset();
   // Blur is the mean of the last frames; the first frame of an episode seeds the history.
@@ -98,8 +98,8 @@ class Environment {
   EpisodeState state_;            // all but the physics, which lives in scratch_ until a snapshot
   CameraImages camera_images_;
   CameraImages observer_images_;
-  cv::Mat blurred_rgb_;           // CV_8UC3, observation buffer when blur is on
-  cv::Mat blurred_depth_m_;       // CV_32FC1, m, observation buffer when blur is on
+  Image8u3 blurred_rgb_;          // observation buffer when blur is on
+  Image32f1 blurred_depth_m_;     // m, observation buffer when blur is on
   StepResult result_;
   std::vector<Eigen::Vector3d> pending_push_I_N_;  // N in I per target, for the next step only
 };

@@ -15,8 +15,8 @@ struct EpisodeState {
   PhysicsState physics;        // chaser and targets, exactly as Bullet holds them
   std::mt19937_64 rng;         // the episode's only generator (initial state, perturbations)
   DelayedEnding ending;        // consecutive lost steps
-  FrameBlur rgb_blur;          // blur history of the camera colour (deep copies)
-  FrameBlur depth_blur;        // blur history of the camera depth
+  FrameBlur<Image8u3> rgb_blur;         // blur history of the camera colour (deep copies)
+  FrameBlur<Image32f1> depth_blur;       // blur history of the camera depth
   int step = 0;                // steps since reset
   double time_s = 0;           // s of simulated time since reset
   ChaserCommand last_command;  // the command of the last step (a delayed step runs it longer)

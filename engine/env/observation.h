@@ -1,17 +1,17 @@
 #pragma once
 // What agents see (camera only) and what they must not (ground truth, in StepInfo).
 #include <Eigen/Geometry>
-#include <opencv2/core.hpp>
 #include <vector>
 
+#include "engine/image/image.h"
 #include "engine/physics/body_state.h"
 
 namespace avt {
 
 // Views into the environment's buffers: valid until the next step() or reset().
 struct Observation {
-  cv::Mat rgb;          // CV_8UC3 H x W, RGB order (blurred when blur is on)
-  cv::Mat depth_m;      // CV_32FC1 H x W, metres along the optical axis, 0 = nothing in range
+  Image8u3 rgb;         // H x W, RGB order (blurred when blur is on)
+  Image32f1 depth_m;    // H x W, metres along the optical axis, 0 = nothing in range
   int step = 0;         // steps since reset
   double time_s = 0;    // s of simulated time since reset
 };
@@ -27,8 +27,8 @@ struct StepInfo {
   double noise_factor = 1;        // unitless actuator factor drawn this step
   double delay_s = 0;             // s, extra period drawn this step
   Eigen::Vector3d push_I_N = Eigen::Vector3d::Zero();  // N in I, user's push on the tracked target during the step (studio)
-  cv::Mat mask;                   // CV_8UC1, 1 on the tracked target, other ids elsewhere
-  cv::Rect bbox;                  // px, bounding box of the tracked target's mask (empty if unseen)
+  Image8u1 mask;                  // 1 on the tracked target, other ids elsewhere
+  PixelRect bbox;                 // px, bounding box of the tracked target's mask (empty if unseen)
   BodyState chaser;               // chaser state in I
   std::vector<BodyState> targets; // target states in I (body frame T)
 };

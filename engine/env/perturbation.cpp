@@ -1,5 +1,9 @@
 #include "engine/env/perturbation.h"
 
+#include <opencv2/core.hpp>
+
+#include "engine/image/cv_image.h"
+
 namespace avt {
 
 PerturbationDraw draw_perturbation(const PerturbationSpec& spec, std::mt19937_64& rng) {
@@ -9,42 +13,58 @@ PerturbationDraw draw_perturbation(const PerturbationSpec& spec, std::mt19937_64
   return draw;
 }
 
-FrameBlur::FrameBlur(const FrameBlur& other)
+template <class ImageT>
+FrameBlur<ImageT>::FrameBlur(const FrameBlur& other)
     : frame_count_(other.frame_count_), next_(other.next_), sum_(other.sum_.clone()) {
-  for (const cv::Mat& frame : other.history_) history_.push_back(frame.clone());
+  for (const ImageT& frame : other.history_) history_.push_back(frame.clone());
 }
 
-FrameBlur& FrameBlur::operator=(const FrameBlur& other) {
+template <class ImageT>
+FrameBlur<ImageT>& FrameBlur<ImageT>::operator=(const FrameBlur& other) {
   if (this != &other) *this = FrameBlur(other);
   return *this;
 }
 
-void FrameBlur::reset(const cv::Mat& first) {
-  history_.resize(frame_count_);
-  for (cv::Mat& frame : history_) first.copyTo(frame);
-  first.convertTo(sum_, CV_MAKETYPE(CV_32F, first.channels()), frame_count_);
+template <class ImageT>
+void FrameBlur<ImageT>::reset(const ImageT& first) {
+  history_.clear();
+  for (int i = 0; i < frame_count_; ++i) history_.push_back(first.clone());
+  sum_.create(first.width_px(), first.height_px());
+  cv::Mat sum = cv_view(sum_);
+  cv_view(first).convertTo(sum, sum.type(), frame_count_);
   next_ = 0;
 }
 
-void FrameBlur::push(const cv::Mat& frame, cv::Mat& out) {
+template <class ImageT>
+void FrameBlur<ImageT>::push(const ImageT& frame, ImageT& out) {
   if (frame_count_ == 1) {
-    frame.copyTo(out);
+    out = frame.clone();
     return;
   }
-  // Running sum: subtract the frame that leaves the window, add the new one.
-  cv::subtract(sum_, history_[next_], sum_, cv::noArray(), sum_.type());
-  cv::add(sum_, frame, sum_, cv::noArray(), sum_.type());
-  frame.copyTo(history_[next_]);
+  // Running sum: subtract the frame that leaves the window, add the new one. Every output has
+  // its final size and type, so OpenCV writes in place.
+  cv::Mat sum = cv_view(sum_), oldest = cv_view(history_[next_]);
+  const cv::Mat incoming = cv_view(frame);
+  cv::subtract(sum, oldest, sum, cv::noArray(), sum.type());
+  cv::add(sum, incoming, sum, cv::noArray(), sum.type());
+  incoming.copyTo(oldest);
   next_ = (next_ + 1) % history_.size();
-  mean(frame.type(), out);
+  mean(out);
 }
 
-void FrameBlur::mean(int type, cv::Mat& out) const {
+template <class ImageT>
+void FrameBlur<ImageT>::mean(ImageT& out) const {
   if (frame_count_ == 1) {
-    history_.empty() ? void(out.release()) : history_.front().copyTo(out);
+    out = history_.empty() ? ImageT() : history_.front().clone();
     return;
   }
-  sum_.convertTo(out, type, 1.0 / frame_count_);
+  out.create(sum_.width_px(), sum_.height_px());
+  cv::Mat mean = cv_view(out);
+  cv_view(sum_).convertTo(mean, mean.type(), 1.0 / frame_count_);
 }
+
+// The camera's two images are the only ones blurred.
+template class FrameBlur<Image8u3>;
+template class FrameBlur<Image32f1>;
 
 }  // namespace avt

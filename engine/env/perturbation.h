@@ -1,9 +1,9 @@
 #pragma once
 // The three perturbations of paper §II-B: actuator noise, time delay and image blur.
-#include <opencv2/core.hpp>
 #include <random>
 #include <vector>
 
+#include "engine/image/image.h"
 #include "engine/scene/scene_spec.h"
 
 namespace avt {
@@ -17,8 +17,10 @@ struct PerturbationDraw {
 // Draws from the episode's own generator, never a global one (determinism).
 PerturbationDraw draw_perturbation(const PerturbationSpec& spec, std::mt19937_64& rng);
 
-// Mean of the last N = level + 1 frames (level 0 passes frames through unchanged).
+// Mean of the last N = level + 1 frames (level 0 passes frames through unchanged), for the
+// camera's colour (Image8u3) and depth (Image32f1); defined for those two in perturbation.cpp.
 // Copies are deep, so a copied episode state owns its own history.
+template <class ImageT>
 class FrameBlur {
  public:
   explicit FrameBlur(int level = 0) : frame_count_(level + 1) {}
@@ -27,17 +29,18 @@ class FrameBlur {
   FrameBlur(FrameBlur&&) = default;
   FrameBlur& operator=(FrameBlur&&) = default;
   // Starts a new episode: the history is filled with `first`.
-  void reset(const cv::Mat& first);
-  // Pushes a frame and writes the average of the history to `out` (same type as frames).
-  void push(const cv::Mat& frame, cv::Mat& out);
+  void reset(const ImageT& first);
+  // Pushes a frame and writes the average of the history to `out`.
+  void push(const ImageT& frame, ImageT& out);
   // Writes the average of the history as it stands (what the last push wrote).
-  void mean(int type, cv::Mat& out) const;
+  void mean(ImageT& out) const;
 
  private:
+  using Sum = Image<float, ImageT::kChannels>;
   int frame_count_;
-  std::vector<cv::Mat> history_;  // ring buffer of the last frames
-  std::size_t next_ = 0;          // ring index to overwrite next
-  cv::Mat sum_;                   // running sum in float, so the mean costs O(pixels)
+  std::vector<ImageT> history_;  // ring buffer of the last frames, each its own copy
+  std::size_t next_ = 0;         // ring index to overwrite next
+  Sum sum_;                      // running sum in float, so the mean costs O(pixels)
 };
 
 }  // namespace avt

@@ -60,7 +60,7 @@ struct VectorEnv::Batch {
         items(static_cast<std::size_t>(n)),
         views(static_cast<std::size_t>(n)) {}
 
-  cv::Rect tile_rect(int i, const Intrinsics& k) const {
+  PixelRect tile_rect(int i, const Intrinsics& k) const {
     return {(i % cols) * k.width_px, (i / cols) * k.height_px, k.width_px, k.height_px};
   }
 };
@@ -80,7 +80,7 @@ void VectorEnv::render_batch(const std::vector<bool>& was_reset) {
   Batch& b = *batch_;
   const Intrinsics& k = world_->intrinsics();
   for (int i = 0; i < size(); ++i) {
-    const cv::Rect tile = b.tile_rect(i, k);
+    const PixelRect tile = b.tile_rect(i, k);
     envs_[i]->camera_view(b.items[i], b.views[i].lighting);
     b.views[i].items = &b.items[i];
     b.views[i].x_px = tile.x;

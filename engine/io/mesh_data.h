@@ -2,9 +2,10 @@
 // A triangle mesh in its own frame M, as loaded from disk: one vertex buffer, one texture.
 #include <Eigen/Core>
 #include <cstdint>
-#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
+
+#include "engine/image/image.h"
 
 namespace avt {
 
@@ -14,7 +15,7 @@ struct MeshData {
   std::vector<Eigen::Vector2f> uvs;        // texture coordinates, (0,0) bottom-left
   std::vector<Eigen::Vector3f> colors;     // linear RGB in [0,1]: material Kd tint
   std::vector<std::uint32_t> indices;      // 3 per triangle, counter-clockwise outside
-  cv::Mat texture;                         // CV_8UC3 RGB diffuse map, or empty (white)
+  Image8u3 texture;                        // RGB diffuse map, or empty (white)
   std::string source;                      // file it came from, for messages
   std::vector<std::string> warnings;       // what was read with a fallback (a missing texture)
 

@@ -15,8 +15,8 @@ namespace avt {
 namespace {
 
 // Decodes a texture stored inside the mesh file (glTF, FBX: a name "*N" or one of its own).
-cv::Mat embedded_texture(const aiTexture& texture, const std::string& mesh_label) {
-  cv::Mat rgb;
+Image8u3 embedded_texture(const aiTexture& texture, const std::string& mesh_label) {
+  Image8u3 rgb;
   if (texture.mHeight == 0)  // compressed (PNG, JPEG) bytes, mWidth of them
     rgb = decode_image_rgb(reinterpret_cast<const unsigned char*>(texture.pcData), texture.mWidth);
   if (rgb.empty())
@@ -27,7 +27,7 @@ cv::Mat embedded_texture(const aiTexture& texture, const std::string& mesh_label
 // Loads the first diffuse texture the materials reference (library models share one atlas).
 // A texture that is not there is a warning and a flat colour; one that is there but cannot
 // be decoded is an error.
-cv::Mat load_diffuse_texture(const aiScene& scene, const std::filesystem::path& mesh_path,
+Image8u3 load_diffuse_texture(const aiScene& scene, const std::filesystem::path& mesh_path,
                              std::vector<std::string>& warnings) {
   for (unsigned m = 0; m < scene.mNumMaterials; ++m) {
     aiString name;
@@ -40,7 +40,7 @@ cv::Mat load_diffuse_texture(const aiScene& scene, const std::filesystem::path& 
                          "\" not found; drawn in its flat material colour");
       return {};
     }
-    cv::Mat rgb = read_image_rgb(*file);
+    Image8u3 rgb = read_image_rgb(*file);
     if (rgb.empty())
       throw InputError(mesh_path.string(), "map_Kd", "cannot decode texture " + file->string());
     return rgb;

@@ -84,10 +84,10 @@ std::string encode_mesh(const MeshData& mesh) {
   w.array(mesh.uvs);
   w.array(mesh.colors);
   w.array(mesh.indices);
-  const cv::Mat texture = mesh.texture.isContinuous() ? mesh.texture : mesh.texture.clone();
-  w.count(static_cast<std::uint64_t>(texture.rows));
-  w.count(static_cast<std::uint64_t>(texture.cols));
-  w.bytes(texture.data, texture.total() * texture.elemSize());
+  const Image8u3 texture = mesh.texture.is_packed() ? mesh.texture : mesh.texture.clone();
+  w.count(static_cast<std::uint64_t>(texture.height_px()));
+  w.count(static_cast<std::uint64_t>(texture.width_px()));
+  w.bytes(texture.data(), texture.value_count());
   w.count(mesh.warnings.size());
   for (const std::string& warning : mesh.warnings) w.text(warning);
   return w.take();
@@ -124,8 +124,8 @@ std::optional<MeshImportReply> decode_mesh_reply(const std::string& bytes) {
   std::uint64_t rows = 0, cols = 0;
   if (!r.count(rows) || !r.count(cols) || rows > 1u << 16 || cols > 1u << 16) return std::nullopt;
   if (rows && cols) {
-    m.texture.create(static_cast<int>(rows), static_cast<int>(cols), CV_8UC3);
-    if (!r.bytes(m.texture.data, rows * cols * 3)) return std::nullopt;
+    m.texture.create(static_cast<int>(cols), static_cast<int>(rows));
+    if (!r.bytes(m.texture.data(), rows * cols * 3)) return std::nullopt;
   } else if (rows || cols) {
     return std::nullopt;
   }

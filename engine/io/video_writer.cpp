@@ -21,11 +21,11 @@ namespace {
 
 // ffmpeg reading raw BGR frames on stdin: x264, a keyframe every second and one fragment per
 // keyframe, each flushed to disk as it closes.
-std::vector<std::string> ffmpeg_arguments(const std::filesystem::path& out, cv::Size size, double fps) {
+std::vector<std::string> ffmpeg_arguments(const std::filesystem::path& out, int width_px, int height_px, double fps) {
   const std::string rate = std::to_string(fps);
   const std::string gop = std::to_string(std::max(1, static_cast<int>(fps + 0.5)));
   return {"ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "bgr24", "-s",
-          std::to_string(size.width) + "x" + std::to_string(size.height), "-r", rate, "-i", "pipe:0",
+          std::to_string(width_px) + "x" + std::to_string(height_px), "-r", rate, "-i", "pipe:0",
           "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", "-g", gop,
           "-movflags", "frag_keyframe+empty_moov+default_base_moof", "-flush_packets", "1", "-f", "mp4",
           out.string()};
@@ -33,8 +33,8 @@ std::vector<std::string> ffmpeg_arguments(const std::filesystem::path& out, cv::
 
 }  // namespace
 
-VideoWriter::VideoWriter(const std::filesystem::path& path, cv::Size frame_size, double fps)
-    : path_(path), size_(frame_size) {
+VideoWriter::VideoWriter(const std::filesystem::path& path, int width_px, int height_px, double fps)
+    : path_(path), width_px_(width_px), height_px_(height_px) {
   // A dead ffmpeg must surface as a write error here, not kill us with SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
   int fds[2];
@@ -49,7 +49,7 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, cv::Size frame_size,
     ::fcntl(fileno(ffmpeg_log_), F_SETFD, FD_CLOEXEC);  // ffmpeg gets it as stderr only
     posix_spawn_file_actions_adddup2(&actions, fileno(ffmpeg_log_), STDERR_FILENO);
   }
-  const std::vector<std::string> arguments = ffmpeg_arguments(partial_path(path_), frame_size, fps);
+  const std::vector<std::string> arguments = ffmpeg_arguments(partial_path(path_), width_px, height_px, fps);
   std::vector<char*> argv;
   for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -90,12 +90,12 @@ VideoWriter::~VideoWriter() {
   if (ffmpeg_log_) std::fclose(ffmpeg_log_);
 }
 
-void VideoWriter::write(const cv::Mat& bgr_frame) {
+void VideoWriter::write(const Image8u3& bgr_frame) {
   if (!pipe_) throw std::runtime_error("write after close: " + path_.string());
-  if (bgr_frame.size() != size_ || bgr_frame.type() != CV_8UC3)
-    throw std::invalid_argument("video frame must be CV_8UC3 of the writer's size");
-  const cv::Mat frame = bgr_frame.isContinuous() ? bgr_frame : bgr_frame.clone();
-  if (std::fwrite(frame.data, 1, frame.total() * 3, pipe_) != frame.total() * 3) {
+  if (bgr_frame.width_px() != width_px_ || bgr_frame.height_px() != height_px_)
+    throw std::invalid_argument("video frame must be of the writer's size");
+  const Image8u3 frame = bgr_frame.is_packed() ? bgr_frame : bgr_frame.clone();
+  if (std::fwrite(frame.data(), 1, frame.value_count(), pipe_) != frame.value_count()) {
     keep_partial_ = true;  // whatever ffmpeg made of it, this video is not whole
     throw std::runtime_error(failure("ffmpeg stopped taking frames"));
   }

@@ -9,19 +9,20 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <opencv2/core.hpp>
 #include <sys/types.h>
+
+#include "engine/image/image.h"
 
 namespace avt {
 
 class VideoWriter {
  public:
-  VideoWriter(const std::filesystem::path& path, cv::Size frame_size, double fps);
+  VideoWriter(const std::filesystem::path& path, int width_px, int height_px, double fps);
   ~VideoWriter();  // closes (finalises) the file
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  void write(const cv::Mat& bgr_frame);  // CV_8UC3 of the constructor's size
+  void write(const Image8u3& bgr_frame);  // BGR order, of the constructor's size
   void close();
   int frames_written() const { return frames_; }
 
@@ -29,7 +30,8 @@ class VideoWriter {
   std::string failure(const std::string& what) const;  // "cannot write X.part.mp4: what (disk state)"
 
   std::filesystem::path path_;
-  cv::Size size_;
+  int width_px_;
+  int height_px_;
   FILE* pipe_ = nullptr;  // ffmpeg's stdin
   FILE* ffmpeg_log_ = nullptr;  // ffmpeg's stderr: an unlinked scratch file
   pid_t ffmpeg_ = -1;

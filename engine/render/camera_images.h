@@ -1,14 +1,14 @@
 #pragma once
 // What one camera render reads back: colour, metric depth and object ids. No GL here, so
 // any layer may hold images.
-#include <opencv2/core.hpp>
+#include "engine/image/image.h"
 
 namespace avt {
 
 struct CameraImages {
-  cv::Mat rgb;      // CV_8UC3, H x W, RGB order
-  cv::Mat depth_m;  // CV_32FC1, metres along the optical axis, 0 where nothing is in range
-  cv::Mat mask;     // CV_8UC1, object id per pixel (0 = background)
+  Image8u3 rgb;      // H x W, RGB order
+  Image32f1 depth_m; // H x W, metres along the optical axis, 0 where nothing is in range
+  Image8u1 mask;     // H x W, object id per pixel (0 = background)
 };
 
 }  // namespace avt

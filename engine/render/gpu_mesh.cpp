@@ -1,7 +1,10 @@
 #include "engine/render/gpu_mesh.h"
 
 #include <array>
+#include <opencv2/core.hpp>
 #include <vector>
+
+#include "engine/image/cv_image.h"
 
 namespace avt {
 
@@ -63,7 +66,7 @@ GpuMesh::GpuMesh(const MeshData& mesh)
   const unsigned char white[3] = {255, 255, 255};
   const bool textured = !mesh.texture.empty();
   cv::Mat flipped;
-  if (textured) cv::flip(mesh.texture, flipped, 0);  // image rows run top-down, GL's bottom-up
+  if (textured) cv::flip(cv_view(mesh.texture), flipped, 0);  // image rows run top-down, GL's bottom-up
   gl().TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, textured ? flipped.cols : 1, textured ? flipped.rows : 1, 0,
                GL_RGB, GL_UNSIGNED_BYTE, textured ? flipped.data : white);
   gl().GenerateMipmap(GL_TEXTURE_2D);

@@ -1,6 +1,7 @@
 #include "engine/render/render_target.h"
 
 #include <opencv2/imgproc.hpp>
+#include "engine/image/cv_image.h"
 #include <stdexcept>
 
 #include "engine/render/depth_conversion.h"
@@ -35,8 +36,8 @@ RenderTarget::RenderTarget(int width_px, int height_px)
     : width_(width_px),
       height_(height_px),
       gl_(std::make_unique<Gl>()),
-      rgba_(height_px, width_px, CV_8UC4),
-      window_depth_(height_px, width_px, CV_32FC1) {
+      rgba_(width_px, height_px),
+      window_depth_(width_px, height_px) {
   gl().BindRenderbuffer(GL_RENDERBUFFER, gl_->color.get());
   gl().RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
   gl().BindRenderbuffer(GL_RENDERBUFFER, gl_->depth.get());
@@ -55,28 +56,31 @@ void RenderTarget::bind() const {
 
 void RenderTarget::read_back(const Intrinsics& k, CameraImages& out) {
   read_pixels();
-  convert(k, cv::Rect(0, 0, width_, height_), out);
+  convert(k, PixelRect{0, 0, width_, height_}, out);
 }
 
 void RenderTarget::read_pixels() {
   bind();
   gl().PixelStorei(GL_PACK_ALIGNMENT, 1);
   // The projection puts image row 0 at GL row 0, so no vertical flip is needed.
-  gl().ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data);
-  gl().ReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, window_depth_.data);
+  gl().ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
+  gl().ReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, window_depth_.data());
 }
 
-void RenderTarget::convert(const Intrinsics& k, const cv::Rect& tile_px, CameraImages& out) const {
-  const cv::Mat rgba = rgba_(tile_px), window_depth = window_depth_(tile_px);
-  out.rgb.create(tile_px.height, tile_px.width, CV_8UC3);
-  out.mask.create(tile_px.height, tile_px.width, CV_8UC1);
-  out.depth_m.create(tile_px.height, tile_px.width, CV_32FC1);
+void RenderTarget::convert(const Intrinsics& k, const PixelRect& tile_px, CameraImages& out) const {
+  const cv::Rect tile = to_cv(tile_px);
+  const cv::Mat rgba = cv_view(rgba_)(tile), window_depth = cv_view(window_depth_)(tile);
+  // Sized first, so that OpenCV writes into the images' own buffers.
+  out.rgb.create(tile_px.width, tile_px.height);
+  out.mask.create(tile_px.width, tile_px.height);
+  out.depth_m.create(tile_px.width, tile_px.height);
+  cv::Mat rgb = cv_view(out.rgb), mask = cv_view(out.mask);
   // cvtColor's dropping of alpha is SIMD; mixChannels is a scalar loop per channel pair.
-  cv::cvtColor(rgba, out.rgb, cv::COLOR_RGBA2RGB);
-  cv::extractChannel(rgba, out.mask, 3);
+  cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
+  cv::extractChannel(rgba, mask, 3);
   const float n = static_cast<float>(k.near_m), f = static_cast<float>(k.far_m);
   for (int row = 0; row < tile_px.height; ++row)
-    window_to_metric_depth(window_depth.ptr<float>(row), out.depth_m.ptr<float>(row), tile_px.width, n, f);
+    window_to_metric_depth(window_depth.ptr<float>(row), out.depth_m.row(row), tile_px.width, n, f);
 }
 
 }  // namespace avt

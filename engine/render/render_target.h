@@ -1,11 +1,9 @@
 #pragma once
 // An offscreen framebuffer (RGBA8 colour whose alpha carries the object id, float depth)
 // with read-back buffers allocated once and reused every frame.
-#include <opencv2/core.hpp>
-
-#include "engine/render/camera_images.h"
 #include <memory>
 
+#include "engine/render/camera_images.h"
 #include "engine/render/intrinsics.h"
 
 namespace avt {
@@ -23,7 +21,7 @@ class RenderTarget {
   // the framebuffer into the staging buffers (GL: the context's thread), and convert turns the
   // rect `tile_px` of them into camera images (no GL: any thread; tiles may not overlap `out`).
   void read_pixels();
-  void convert(const Intrinsics& intrinsics, const cv::Rect& tile_px, CameraImages& out) const;
+  void convert(const Intrinsics& intrinsics, const PixelRect& tile_px, CameraImages& out) const;
   int width_px() const { return width_; }
   int height_px() const { return height_; }
 
@@ -32,8 +30,8 @@ class RenderTarget {
   int width_;
   int height_;
   std::unique_ptr<Gl> gl_;
-  cv::Mat rgba_;         // CV_8UC4 staging buffer for glReadPixels
-  cv::Mat window_depth_; // CV_32FC1 staging buffer, window depth in [0, 1]
+  Image8u4 rgba_;           // staging buffer for glReadPixels: RGB and the object id
+  Image32f1 window_depth_;  // staging buffer, window depth in [0, 1]
 };
 
 }  // namespace avt

@@ -1,6 +1,7 @@
 // Every public engine header (all of engine/ but the GL internals listed in
 // tests/CMakeLists.txt) is included by the generated public_headers.h; none may pull in GL,
-// Bullet or LibTorch, so the layers above compile without them (issue: engine core v2).
+// Bullet, OpenCV or LibTorch, so the layers above compile without them (issue: engine core v2).
+// Images cross the boundary as engine/image/image.h; engine/image/cv_image.h views them in OpenCV.
 #include "public_headers.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +18,11 @@ constexpr bool kBulletIncluded = true;
 #else
 constexpr bool kBulletIncluded = false;
 #endif
+#if defined(CV_VERSION) || defined(OPENCV_CORE_HPP) || defined(OPENCV_CORE_MAT_HPP)
+constexpr bool kOpenCvIncluded = true;
+#else
+constexpr bool kOpenCvIncluded = false;
+#endif
 #if defined(TORCH_API) || defined(C10_API)
 constexpr bool kTorchIncluded = true;
 #else
@@ -25,6 +31,7 @@ constexpr bool kTorchIncluded = false;
 
 TEST(PublicEngineHeaders, PullInNoGl) { EXPECT_FALSE(kGlIncluded) << AVT_PUBLIC_ENGINE_HEADERS; }
 TEST(PublicEngineHeaders, PullInNoBullet) { EXPECT_FALSE(kBulletIncluded) << AVT_PUBLIC_ENGINE_HEADERS; }
+TEST(PublicEngineHeaders, PullInNoOpenCv) { EXPECT_FALSE(kOpenCvIncluded) << AVT_PUBLIC_ENGINE_HEADERS; }
 TEST(PublicEngineHeaders, PullInNoLibTorch) { EXPECT_FALSE(kTorchIncluded) << AVT_PUBLIC_ENGINE_HEADERS; }
 
 }  // namespace

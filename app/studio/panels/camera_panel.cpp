@@ -26,7 +26,7 @@ void draw_overlays(const PanelContext& ctx, const ViewProjector& view) {
   const ViewOptions& options = ctx.model.view();
   if (const auto p = view.point(s.r_star_m)) list.AddCircle(*p, 6, kRStarColour, 16, 1.5f);
   if (options.ground_truth_box && s.info.bbox.area() > 0) {
-    const cv::Rect& b = s.info.bbox;
+    const PixelRect& b = s.info.bbox;
     list.AddRect(view.pixel(b.x, b.y), view.pixel(b.x + b.width, b.y + b.height), kTruthColour, 0, 0, 1.5f);
     if (const auto p = view.point(s.info.p_C_T)) draw_cross(list, *p, 4, kTruthColour);
   }

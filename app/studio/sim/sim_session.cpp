@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "agents/agent_fit.h"
+#include "engine/image/cv_image.h"
 #include "agents/agent_loop.h"
 #include "agents/registry.h"
 #include "app/studio/sim/depth_colormap.h"
@@ -108,7 +109,7 @@ void SimSession::on(const sim::CameraVideo& c) {
   }
   if (!c.path) return;
   const Intrinsics& k = env_->intrinsics();
-  camera_video_ = std::make_unique<VideoWriter>(*c.path, cv::Size(k.width_px, k.height_px), kCameraVideoFps);
+  camera_video_ = std::make_unique<VideoWriter>(*c.path, k.width_px, k.height_px, kCameraVideoFps);
   post(false, "recording the chaser camera to " + c.path->string());
 }
 
@@ -198,8 +199,8 @@ void SimSession::step() {
 void SimSession::record(const StepResult& result, int action) {
   history_.record(result, action);
   if (!camera_video_) return;
-  cv::cvtColor(result.observation.rgb, camera_bgr_, cv::COLOR_RGB2BGR);
-  camera_video_->write(camera_bgr_);
+  cv::cvtColor(cv_view(result.observation.rgb), camera_bgr_, cv::COLOR_RGB2BGR);
+  camera_video_->write(image_from_cv<Image8u3>(camera_bgr_));
 }
 
 void SimSession::pause_with_error(const std::string& text) {
@@ -222,13 +223,13 @@ void SimSession::fill(SimSnapshot& out, double steps_per_s) {
   out.commands_applied = commands_applied_;
 
   // Images: copied, because the environment reuses its buffers on the next step.
-  r.observation.rgb.copyTo(out.camera_rgb);
-  colorize_depth(r.observation.depth_m, k.far_m, out.depth_color);
+  cv_view(r.observation.rgb).copyTo(out.camera_rgb);
+  colorize_depth(cv_view(r.observation.depth_m), k.far_m, out.depth_color);
   const Eigen::Vector3d follow_point_I = (r.info.chaser.p_I_m + r.info.targets.at(0).p_I_m) / 2;
   out.T_I_O = orbit_.pose(follow_point_I);
   const CameraImages& view = env_->render_observer(out.T_I_O);
-  view.rgb.copyTo(out.observer_rgb);
-  view.mask.copyTo(out.observer_mask);
+  cv_view(view.rgb).copyTo(out.observer_rgb);
+  cv_view(view.mask).copyTo(out.observer_mask);
   out.T_I_C = env_->T_I_C();
   out.camera = k;
   out.observer = env_->observer_intrinsics();
@@ -236,7 +237,7 @@ void SimSession::fill(SimSnapshot& out, double steps_per_s) {
 
   // Episode state.
   out.info = r.info;
-  out.info.mask = cv::Mat();
+  out.info.mask.release();
   out.step = r.observation.step;
   out.time_s = r.observation.time_s;
   out.reward = r.reward;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "app/studio/sim/thread_priority.h"
+#include "engine/image/cv_image.h"
 #include "engine/io/mesh_loader.h"
 #include "engine/render/renderer.h"
 
@@ -68,7 +69,7 @@ void ThumbnailWorker::run(std::vector<LibraryEntry> entries, int size_px) {
     renderer.draw(target, k, {DrawItem{&gpu, framing_pose(mesh, kFovDeg), 1}}, Lighting{});
     target.read_back(k, images);
     std::lock_guard<std::mutex> lock(mutex_);
-    finished_.emplace_back(entry.name, images.rgb.clone());
+    finished_.emplace_back(entry.name, cv_view(images.rgb).clone());
   }
 }
 

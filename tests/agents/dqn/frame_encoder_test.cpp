@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "agents/dqn/frame_history.h"
+#include "engine/image/cv_image.h"
 
 namespace avt {
 namespace {
@@ -14,10 +15,10 @@ TEST(FrameEncoder, ResizesToPlanarBytesWithDepthOverTheFarClip) {
   spec.resolution_px = 32;
   spec.depth_far_m = 20;
   Observation observation;
-  observation.rgb = cv::Mat(128, 128, CV_8UC3, cv::Scalar(10, 20, 30));
-  observation.depth_m = cv::Mat(128, 128, CV_32FC1, cv::Scalar(5.0f));
+  observation.rgb = image_from_cv<Image8u3>(cv::Mat(128, 128, CV_8UC3, cv::Scalar(10, 20, 30)));
+  observation.depth_m = image_from_cv<Image32f1>(cv::Mat(128, 128, CV_32FC1, cv::Scalar(5.0f)));
   // The left half is farther than the far clip would allow: it saturates at 255.
-  observation.depth_m(cv::Rect(0, 0, 64, 128)).setTo(30.0f);
+  cv_view(observation.depth_m)(cv::Rect(0, 0, 64, 128)).setTo(30.0f);
   Frame frame;
   FrameEncoder(spec).encode(observation, frame);
   ASSERT_EQ(frame.size(), static_cast<std::size_t>(4 * 32 * 32));

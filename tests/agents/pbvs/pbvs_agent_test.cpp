@@ -7,6 +7,7 @@
 #include "agents/pbvs/frustum_average.h"
 #include "tests/agents/agent_loop.h"
 #include "tests/agents/library_scene.h"
+#include "engine/image/cv_image.h"
 
 namespace avt {
 namespace {
@@ -37,7 +38,7 @@ class ProbedAgent : public Agent {
   bool needs_ground_truth() const override { return true; }
   void observe_ground_truth(const StepInfo& info) override {
     p_C_T_true_ = info.p_C_T;
-    true_box_ = info.bbox;
+    true_box_ = to_cv(info.bbox);
   }
   ChaserCommand act(const Observation& observation) override {
     const auto start = std::chrono::steady_clock::now();
@@ -45,7 +46,7 @@ class ProbedAgent : public Agent {
     record_.act_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++record_.steps;
     const AgentTelemetry& t = inner_.telemetry();
-    const auto ideal = frustum_average(observation.depth_m, true_box_, intrinsics_);
+    const auto ideal = frustum_average(cv_view(observation.depth_m), true_box_, intrinsics_);
     if (t.tracker_ok && t.has_estimate && ideal) {
       ++record_.tracked_steps;
       const Eigen::Vector3d error = t.p_C_T_estimate - p_C_T_true_;
@@ -134,18 +135,21 @@ TEST(PbvsAgent, HoldsWithoutReinitialisingOnceTheTrackerFails) {
   cv::randu(rgb(target), cv::Scalar::all(0), cv::Scalar::all(255));
   depth_m(target).setTo(7.0);
   const cv::Mat sky_rgb = cv::Mat::zeros(rgb.size(), rgb.type());
+  const auto observation = [&](const cv::Mat& colour, int step) {
+    return Observation{image_from_cv<Image8u3>(colour), image_from_cv<Image32f1>(depth_m), step, step * 0.1};
+  };
 
   PbvsAgent agent(TrackerKind::Mosse);
   AgentContext context;
   context.intrinsics = k;
   agent.reset(context);
-  const ChaserCommand first = agent.act(Observation{rgb, depth_m, 0, 0});
+  const ChaserCommand first = agent.act(observation(rgb, 0));
   EXPECT_TRUE(agent.telemetry().tracker_ok);
   EXPECT_GT(first.u_B.z(), 0);  // 7 m away: close in
-  agent.act(Observation{sky_rgb, depth_m, 1, 0.1});
+  agent.act(observation(sky_rgb, 1));
   ASSERT_FALSE(agent.telemetry().tracker_ok);
   for (int step = 2; step < 6; ++step) {
-    const ChaserCommand command = agent.act(Observation{rgb, depth_m, step, step * 0.1});
+    const ChaserCommand command = agent.act(observation(rgb, step));
     EXPECT_FALSE(agent.telemetry().tracker_ok);
     EXPECT_FALSE(agent.telemetry().has_estimate);
     EXPECT_EQ(command.action, 0);
@@ -153,7 +157,7 @@ TEST(PbvsAgent, HoldsWithoutReinitialisingOnceTheTrackerFails) {
   }
   // A new episode starts over from the depth box.
   agent.reset(context);
-  agent.act(Observation{rgb, depth_m, 0, 0});
+  agent.act(observation(rgb, 0));
   EXPECT_TRUE(agent.telemetry().tracker_ok);
 }
 

@@ -6,6 +6,7 @@
 
 #include "engine/env/action_set.h"
 #include "tests/engine/test_scenes.h"
+#include "engine/image/cv_image.h"
 
 namespace avt {
 namespace {
@@ -24,7 +25,7 @@ std::vector<double> trajectory(Environment& env, std::uint64_t seed, const std::
     for (double v : {r.info.p_C_T.x(), r.info.p_C_T.y(), r.info.p_C_T.z(), r.info.q_C_T.w(), r.info.q_C_T.x(),
                      r.info.chaser.p_I_m.x(), r.info.chaser.v_I_mps.z(), r.reward, r.observation.time_s})
       values.push_back(v);
-    values.push_back(cv::sum(r.observation.rgb)[0]);
+    values.push_back(cv::sum(cv_view(r.observation.rgb))[0]);
   };
   record(env.reset(seed));
   for (const ChaserCommand& c : commands) record(env.step(c));
@@ -159,12 +160,12 @@ TEST(Environment, BlurredObservationIsTheAverageOfTheLastFrames) {
   SceneSpec blurred_scene = sharp_scene;
   blurred_scene.perturbations.blur_level = 3;  // N = 4
   Environment sharp(sharp_scene), blurred(blurred_scene);
-  std::vector<cv::Mat> frames{sharp.reset(0).observation.rgb.clone()};
+  std::vector<cv::Mat> frames{cv_view(sharp.reset(0).observation.rgb).clone()};
   blurred.reset(0);
   const ChaserCommand idle = command_from_action(0, sharp_scene.chaser);
   for (int step = 1; step <= 10; ++step) {
-    frames.push_back(sharp.step(idle).observation.rgb.clone());
-    const cv::Mat& observed = blurred.step(idle).observation.rgb;
+    frames.push_back(cv_view(sharp.step(idle).observation.rgb).clone());
+    const cv::Mat observed = cv_view(blurred.step(idle).observation.rgb);
     cv::Mat sum = cv::Mat::zeros(observed.size(), CV_32FC3);
     for (int k = 0; k < 4; ++k) {
       const cv::Mat& f = frames[std::max(0, static_cast<int>(frames.size()) - 1 - k)];
@@ -176,7 +177,7 @@ TEST(Environment, BlurredObservationIsTheAverageOfTheLastFrames) {
     ASSERT_LE(max_difference, 1.0) << "step " << step;
   }
   // And the blur really blurs: the observation differs from the newest frame.
-  EXPECT_GT(cv::norm(blurred.last().observation.rgb, frames.back(), cv::NORM_L1), 1000);
+  EXPECT_GT(cv::norm(cv_view(blurred.last().observation.rgb), frames.back(), cv::NORM_L1), 1000);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "engine/env/action_set.h"
 #include "engine/env/environment.h"
 #include "tests/engine/test_scenes.h"
+#include "engine/image/cv_image.h"
 
 namespace avt {
 namespace {
@@ -33,9 +34,10 @@ std::vector<unsigned char> bits(const StepResult& r) {
     add(&v, sizeof v);
   const int flags[] = {r.observation.step, r.info.lost_steps, r.terminated, r.truncated, r.info.in_view};
   add(flags, sizeof flags);
-  const cv::Mat rgb = r.observation.rgb.clone(), depth = r.observation.depth_m.clone();
-  add(rgb.data, rgb.total() * rgb.elemSize());
-  add(depth.data, depth.total() * depth.elemSize());
+  const Image8u3 rgb = r.observation.rgb.clone();
+  const Image32f1 depth = r.observation.depth_m.clone();
+  add(rgb.data(), rgb.value_count() * sizeof(std::uint8_t));
+  add(depth.data(), depth.value_count() * sizeof(float));
   return out;
 }
 
@@ -105,7 +107,7 @@ TEST(EpisodeState, PlaceTargetPutsItWhereAsked) {
   EXPECT_EQ(r.observation.step, 0);
   // The render follows: the mask's centre sits near the projection of the new centre.
   const Intrinsics& k = env.intrinsics();
-  const cv::Moments m = cv::moments(r.info.mask > 0, true);
+  const cv::Moments m = cv::moments(cv_view(r.info.mask) > 0, true);
   ASSERT_GT(m.m00, 50);
   EXPECT_NEAR(m.m10 / m.m00, k.fx * p_C_T.x() / p_C_T.z() + k.cx, 6.0);
   EXPECT_NEAR(m.m01 / m.m00, k.fy * p_C_T.y() / p_C_T.z() + k.cy, 6.0);

@@ -54,18 +54,42 @@ TEST(Perturbation, OffMeansNeutralAndDrawsNothing) {
 }
 
 TEST(FrameBlur, OutputIsTheMeanOfTheLastNFrames) {
-  FrameBlur blur(2);  // N = 3
-  const auto frame = [](int value) { return cv::Mat(4, 4, CV_8UC3, cv::Scalar::all(value)); };
-  cv::Mat out;
+  FrameBlur<Image8u3> blur(2);  // N = 3
+  const auto frame = [](int value) {
+    Image8u3 f(4, 4);
+    std::fill(f.data(), f.data() + f.value_count(), static_cast<std::uint8_t>(value));
+    return f;
+  };
+  Image8u3 out;
   blur.reset(frame(30));
   blur.push(frame(30), out);
-  EXPECT_EQ(out.at<cv::Vec3b>(0, 0)[0], 30);
+  EXPECT_EQ(out.at(0, 0, 0), 30);
   blur.push(frame(60), out);
-  EXPECT_EQ(out.at<cv::Vec3b>(0, 0)[0], 40);   // (30 + 30 + 60) / 3
+  EXPECT_EQ(out.at(0, 0, 0), 40);   // (30 + 30 + 60) / 3
   blur.push(frame(90), out);
-  EXPECT_EQ(out.at<cv::Vec3b>(1, 2)[2], 60);   // (30 + 60 + 90) / 3
+  EXPECT_EQ(out.at(1, 2, 2), 60);   // (30 + 60 + 90) / 3
   blur.push(frame(120), out);
-  EXPECT_EQ(out.at<cv::Vec3b>(3, 3)[1], 90);   // (60 + 90 + 120) / 3
+  EXPECT_EQ(out.at(3, 3, 1), 90);   // (60 + 90 + 120) / 3
+}
+
+TEST(FrameBlur, DepthIsAveragedInFloatAndCopiesOwnTheirHistory) {
+  FrameBlur<Image32f1> blur(1);  // N = 2
+  const auto frame = [](float value) {
+    Image32f1 f(3, 2);
+    std::fill(f.data(), f.data() + f.value_count(), value);
+    return f;
+  };
+  Image32f1 out;
+  blur.reset(frame(4.0f));
+  blur.push(frame(5.0f), out);
+  EXPECT_FLOAT_EQ(out.at(1, 2), 4.5f);
+  // A copy (an episode snapshot) goes on from the same history, unaffected by the original.
+  FrameBlur<Image32f1> copy = blur;
+  blur.push(frame(100.0f), out);
+  Image32f1 copy_out;
+  copy.push(frame(7.0f), copy_out);
+  EXPECT_FLOAT_EQ(copy_out.at(0, 0), 6.0f);  // (5 + 7) / 2
+  EXPECT_FLOAT_EQ(out.at(0, 0), 52.5f);      // (5 + 100) / 2
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "engine/env/action_set.h"
 #include "engine/env/environment.h"
 #include "tests/engine/test_scenes.h"
+#include "engine/image/cv_image.h"
 
 namespace avt {
 namespace {
@@ -20,7 +21,7 @@ struct StepBits {
 
 StepBits bits(const StepResult& r) {
   return {r.info.p_C_T.x(), r.info.p_C_T.y(), r.info.p_C_T.z(), r.info.q_C_T.w(), r.reward, r.info.noise_factor,
-          r.info.delay_s, cv::sum(r.observation.rgb)[0] + cv::sum(r.observation.rgb)[2], cv::sum(r.observation.depth_m)[0],
+          r.info.delay_s, cv::sum(cv_view(r.observation.rgb))[0] + cv::sum(cv_view(r.observation.rgb))[2], cv::sum(cv_view(r.observation.depth_m))[0],
           r.observation.step, r.info.lost_steps, r.terminated, r.truncated};
 }
 

@@ -9,6 +9,7 @@
 
 #include "engine/env/action_set.h"
 #include "tests/engine/test_scenes.h"
+#include "engine/image/cv_image.h"
 
 namespace avt {
 namespace {
@@ -86,11 +87,11 @@ TEST(VectorEnv, BatchRenderingMatchesOneRenderPerEnvironment) {
       const StepResult& b = separate.result(i);
       ASSERT_EQ(a.info.p_C_T, b.info.p_C_T);
       ASSERT_EQ(a.reward, b.reward);
-      ASSERT_TRUE(a.observation.rgb.isContinuous());
-      rgb_difference = std::max(rgb_difference, cv::norm(a.observation.rgb, b.observation.rgb, cv::NORM_INF));
+      ASSERT_TRUE(a.observation.rgb.is_packed());
+      rgb_difference = std::max(rgb_difference, cv::norm(cv_view(a.observation.rgb), cv_view(b.observation.rgb), cv::NORM_INF));
       depth_difference_m =
-          std::max(depth_difference_m, cv::norm(a.observation.depth_m, b.observation.depth_m, cv::NORM_INF));
-      mask_difference = std::max(mask_difference, cv::norm(a.info.mask, b.info.mask, cv::NORM_INF));
+          std::max(depth_difference_m, cv::norm(cv_view(a.observation.depth_m), cv_view(b.observation.depth_m), cv::NORM_INF));
+      mask_difference = std::max(mask_difference, cv::norm(cv_view(a.info.mask), cv_view(b.info.mask), cv::NORM_INF));
     }
     batched.step(push);
     separate.step(push);
@@ -101,7 +102,7 @@ TEST(VectorEnv, BatchRenderingMatchesOneRenderPerEnvironment) {
   EXPECT_LE(depth_difference_m, 1e-3);
   EXPECT_EQ(mask_difference, 0);
   // The frames are not empty: the target is drawn.
-  EXPECT_GT(cv::countNonZero(batched.result(0).info.mask), 100);
+  EXPECT_GT(cv::countNonZero(cv_view(batched.result(0).info.mask)), 100);
 }
 
 // Without the batch renderer each environment is exactly a single Environment, images too.
@@ -117,8 +118,8 @@ TEST(VectorEnv, PerEnvironmentRenderingIsExactlyASingleEnvironment) {
   const std::vector<ChaserCommand> push(4, command_from_action(7, scene.chaser));
   for (int step = 0; step < 3; ++step) {
     for (int i = 0; i < 4; ++i) {
-      ASSERT_EQ(cv::norm(vec.result(i).observation.rgb, singles[i]->last().observation.rgb, cv::NORM_INF), 0);
-      ASSERT_EQ(cv::norm(vec.result(i).observation.depth_m, singles[i]->last().observation.depth_m, cv::NORM_INF), 0);
+      ASSERT_EQ(cv::norm(cv_view(vec.result(i).observation.rgb), cv_view(singles[i]->last().observation.rgb), cv::NORM_INF), 0);
+      ASSERT_EQ(cv::norm(cv_view(vec.result(i).observation.depth_m), cv_view(singles[i]->last().observation.depth_m), cv::NORM_INF), 0);
       ASSERT_EQ(vec.result(i).reward, singles[i]->last().reward);
     }
     vec.step(push);
@@ -146,7 +147,7 @@ TEST(VectorEnv, TheThreadCountChangesNothing) {
         for (int i = 0; i < 6; ++i) {
           const StepResult& r = vec.result(i);
           values.insert(values.end(), {r.info.p_C_T.x(), r.info.p_C_T.y(), r.info.p_C_T.z(), r.reward,
-                                       cv::sum(r.observation.rgb)[0], cv::sum(r.observation.depth_m)[0]});
+                                       cv::sum(cv_view(r.observation.rgb))[0], cv::sum(cv_view(r.observation.depth_m))[0]});
         }
       }
       runs.push_back(values);

@@ -5,13 +5,14 @@
 
 #include "engine/io/mesh_loader.h"
 #include "tests/engine/test_scenes.h"
+#include "engine/image/cv_image.h"
 
 namespace avt {
 namespace {
 
 MeshData textured_box() {
   MeshData mesh = load_mesh(testing::testdata("box.obj"), 1.0);
-  mesh.texture = cv::Mat(3, 5, CV_8UC3, cv::Scalar(10, 20, 30));
+  mesh.texture = image_from_cv<Image8u3>(cv::Mat(3, 5, CV_8UC3, cv::Scalar(10, 20, 30)));
   mesh.warnings = {"one", "two"};
   return mesh;
 }
@@ -27,8 +28,9 @@ TEST(MeshWire, RoundTripsEveryArrayTheTextureAndTheWarnings) {
   EXPECT_EQ(back.colors, mesh.colors);
   EXPECT_EQ(back.indices, mesh.indices);
   EXPECT_EQ(back.warnings, mesh.warnings);
-  ASSERT_EQ(back.texture.size(), mesh.texture.size());
-  EXPECT_EQ(cv::norm(back.texture, mesh.texture, cv::NORM_INF), 0);
+  ASSERT_EQ(back.texture.width_px(), 5);
+  ASSERT_EQ(back.texture.height_px(), 3);
+  EXPECT_EQ(cv::norm(cv_view(back.texture), cv_view(mesh.texture), cv::NORM_INF), 0);
 }
 
 TEST(MeshWire, RoundTripsAnError) {

@@ -12,6 +12,7 @@
 #include "engine/io/input_error.h"
 #include "engine/io/mesh_loader.h"
 #include "tests/engine/test_scenes.h"
+#include "engine/image/cv_image.h"
 
 namespace fs = std::filesystem;
 
@@ -27,8 +28,8 @@ class TexturePaths : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "Maps");
-    write_image_rgb(cv::Mat(4, 4, CV_8UC3, cv::Scalar(200, 100, 50)), dir_ / "wal67ar_small.jpg");
-    write_image_rgb(cv::Mat(2, 2, CV_8UC3, cv::Scalar(1, 2, 3)), dir_ / "Maps" / "Hull.png");
+    write_image_rgb(image_from_cv<Image8u3>(cv::Mat(4, 4, CV_8UC3, cv::Scalar(200, 100, 50))), dir_ / "wal67ar_small.jpg");
+    write_image_rgb(image_from_cv<Image8u3>(cv::Mat(2, 2, CV_8UC3, cv::Scalar(1, 2, 3))), dir_ / "Maps" / "Hull.png");
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -65,7 +66,8 @@ TEST_F(TexturePaths, NothingMatchingIsNullopt) {
 
 TEST_F(TexturePaths, AWindowsExportLoadsWithItsTexture) {
   const MeshData mesh = load_mesh(box_with_texture(".\\wal67ar_small.jpg"), 1.0);
-  ASSERT_EQ(mesh.texture.size(), cv::Size(4, 4));
+  ASSERT_EQ(mesh.texture.width_px(), 4);
+  ASSERT_EQ(mesh.texture.height_px(), 4);
   EXPECT_TRUE(mesh.warnings.empty());
 }
 

@@ -1,4 +1,5 @@
 #include "engine/io/video_writer.h"
+#include "engine/image/cv_image.h"
 
 #include <gtest/gtest.h>
 
@@ -17,9 +18,10 @@ namespace avt {
 namespace {
 
 // Frame i: black with a white square that moves right by 2 px per frame.
-cv::Mat frame(int i) {
-  cv::Mat f = cv::Mat::zeros(96, 128, CV_8UC3);
-  cv::rectangle(f, cv::Rect(10 + 2 * i, 30, 24, 24), cv::Scalar(255, 255, 255), cv::FILLED);
+Image8u3 frame(int i) {
+  Image8u3 f(128, 96);
+  cv::Mat view = cv_view(f);
+  cv::rectangle(view, cv::Rect(10 + 2 * i, 30, 24, 24), cv::Scalar(255, 255, 255), cv::FILLED);
   return f;
 }
 
@@ -35,7 +37,7 @@ int count_frames(const std::filesystem::path& path, cv::Mat* last = nullptr) {
 TEST(VideoWriter, WritesAnMp4ThatDecodesFrameForFrame) {
   const auto path = std::filesystem::temp_directory_path() / ("avt_video_" + std::to_string(::getpid()) + ".mp4");
   {
-    VideoWriter video(path, {128, 96}, 10);
+    VideoWriter video(path, 128, 96, 10);
     for (int i = 0; i < 30; ++i) video.write(frame(i));
     EXPECT_EQ(video.frames_written(), 30);
   }  // the destructor finalises and renames
@@ -59,7 +61,7 @@ TEST(VideoWriter, AKilledRunLeavesAPlayableFile) {
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    VideoWriter video(path, {128, 96}, 10);
+    VideoWriter video(path, 128, 96, 10);
     for (int i = 0; i < 60; ++i) video.write(frame(i));
     raise(SIGKILL);
   }
@@ -79,8 +81,8 @@ TEST(VideoWriter, AKilledRunLeavesAPlayableFile) {
 
 TEST(VideoWriter, AFrameOfTheWrongSizeIsRefused) {
   const auto path = std::filesystem::temp_directory_path() / ("avt_video_size_" + std::to_string(::getpid()) + ".mp4");
-  VideoWriter video(path, {128, 96}, 10);
-  EXPECT_THROW(video.write(cv::Mat::zeros(10, 10, CV_8UC3)), std::invalid_argument);
+  VideoWriter video(path, 128, 96, 10);
+  EXPECT_THROW(video.write(Image8u3(10, 10)), std::invalid_argument);
   video.write(frame(0));
   video.close();
   EXPECT_EQ(count_frames(path), 1);

@@ -6,6 +6,7 @@
 #include "engine/io/target_library.h"
 #include "engine/physics/mass_properties.h"
 #include "tests/engine/test_scenes.h"
+#include "engine/image/cv_image.h"
 
 namespace avt {
 namespace {
@@ -32,7 +33,7 @@ TEST_P(CameraRender, MaskBoxMatchesProjectedVertices) {
     lo = lo.cwiseMin(uv);
     hi = hi.cwiseMax(uv);
   }
-  const cv::Rect box = r.info.bbox;
+  const PixelRect box = r.info.bbox;
   EXPECT_NEAR(box.x, lo.x(), 1.0);
   EXPECT_NEAR(box.y, lo.y(), 1.0);
   EXPECT_NEAR(box.x + box.width, hi.x(), 1.0);
@@ -46,10 +47,10 @@ TEST_P(CameraRender, DepthBackProjectsOntoTheMeshSurface) {
   const Eigen::Matrix3d R_T_C = r.info.q_C_T.conjugate().toRotationMatrix();
   int target_pixels = 0;
   double worst_m = 0;
-  for (int v = 0; v < r.observation.depth_m.rows; ++v) {
-    for (int u = 0; u < r.observation.depth_m.cols; ++u) {
-      const float z = r.observation.depth_m.at<float>(v, u);
-      const bool on_target = r.info.mask.at<std::uint8_t>(v, u) == 1;
+  for (int v = 0; v < r.observation.depth_m.height_px(); ++v) {
+    for (int u = 0; u < r.observation.depth_m.width_px(); ++u) {
+      const float z = r.observation.depth_m.at(v, u);
+      const bool on_target = r.info.mask.at(v, u) == 1;
       ASSERT_EQ(on_target, z > 0) << "mask and depth disagree at " << u << "," << v;
       if (!on_target) continue;
       ++target_pixels;
@@ -85,7 +86,7 @@ TEST(CameraRender, LibraryMasksMatchProjectedVertices) {
       lo = lo.cwiseMin(uv);
       hi = hi.cwiseMax(uv);
     }
-    const cv::Rect box = r.info.bbox;
+    const PixelRect box = r.info.bbox;
     EXPECT_NEAR(box.x, lo.x(), 1.0) << entry.name;
     EXPECT_NEAR(box.y, lo.y(), 1.0) << entry.name;
     EXPECT_NEAR(box.x + box.width, hi.x(), 1.0) << entry.name;
@@ -96,16 +97,16 @@ TEST(CameraRender, LibraryMasksMatchProjectedVertices) {
 TEST(CameraRender, NothingBeyondTheFarClip) {
   Environment env(testing::box_scene({0, 0, 25}));
   const StepResult& r = env.reset(0);
-  EXPECT_EQ(cv::countNonZero(r.observation.depth_m), 0);
-  EXPECT_EQ(cv::countNonZero(r.info.mask), 0);
+  EXPECT_EQ(cv::countNonZero(cv_view(r.observation.depth_m)), 0);
+  EXPECT_EQ(cv::countNonZero(cv_view(r.info.mask)), 0);
   EXPECT_FALSE(r.info.in_view);
 }
 
 TEST(CameraRender, SunLightsTheTargetOverBlackSky) {
   Environment env(testing::box_scene({0, 0, 5}, {10, 20, 0}));
   const StepResult& r = env.reset(0);
-  const cv::Scalar sky = cv::mean(r.observation.rgb, r.info.mask == 0);
-  const cv::Scalar target = cv::mean(r.observation.rgb, r.info.mask == 1);
+  const cv::Scalar sky = cv::mean(cv_view(r.observation.rgb), cv_view(r.info.mask) == 0);
+  const cv::Scalar target = cv::mean(cv_view(r.observation.rgb), cv_view(r.info.mask) == 1);
   EXPECT_EQ(sky[0] + sky[1] + sky[2], 0);
   EXPECT_GT(target[0], 60);
 }
