@@ -106,7 +106,8 @@ struct PixelRect {
   int height = 0;  // px
   bool empty() const { return width <= 0 || height <= 0; }
   int area() const { return empty() ? 0 : width * height; }
-  bool operator==(const PixelRect&) const = default;
+  // Spelt out, not defaulted: the LibTorch module compiles as C++17 (agents/CMakeLists.txt).
+  bool operator==(const PixelRect& o) const { return x == o.x && y == o.y && width == o.width && height == o.height; }
 };
 
 }  // namespace avt
