@@ -199,8 +199,11 @@ void SimSession::step() {
 void SimSession::record(const StepResult& result, int action) {
   history_.record(result, action);
   if (!camera_video_) return;
-  cv::cvtColor(cv_view(result.observation.rgb), camera_bgr_, cv::COLOR_RGB2BGR);
-  camera_video_->write(image_from_cv<Image8u3>(camera_bgr_));
+  // Converted into the staging frame's own pixels: allocated once, no header per frame.
+  camera_bgr_.create(result.observation.rgb.width_px(), result.observation.rgb.height_px());
+  cv::Mat bgr = cv_view(camera_bgr_);
+  cv::cvtColor(cv_view(result.observation.rgb), bgr, cv::COLOR_RGB2BGR);
+  camera_video_->write(camera_bgr_);
 }
 
 void SimSession::pause_with_error(const std::string& text) {

@@ -90,7 +90,7 @@ class SimSession {
   std::map<std::string, ActionStatistics> session_actions_; // since the session began, per agent spec
   SessionStats stats_;
   std::unique_ptr<VideoWriter> camera_video_;
-  cv::Mat camera_bgr_;              // staging frame for the camera video
+  Image8u3 camera_bgr_;             // staging frame for the camera video, BGR
   SimMessage message_;
   std::uint64_t commands_applied_ = 0;
   std::uint64_t scene_refusals_ = 0;  // Reset scenes the engine refused
