@@ -8,7 +8,11 @@
 #include <fstream>
 #include <unistd.h>
 
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
 #include "app/studio/model/ui_model.h"
+#include "engine/image/cv_image.h"
 #include "tests/engine/test_scenes.h"
 
 namespace avt {
@@ -149,6 +153,36 @@ TEST(SimSession, SnapshotHoldsTheImagesAndTheObserverPoseItWasDrawnFrom) {
   // The box (mask id 1) shows up in the observer view.
   EXPECT_GT(cv::countNonZero(s.observer_mask == 1), 0);
   EXPECT_GT(cv::countNonZero(s.observer_mask), 0);
+}
+
+// The camera video holds the chaser camera's frames, one per step, in the right colour order:
+// the last decoded frame matches the last observation, and not its channel-swapped copy.
+TEST(SimSession, CameraVideoHoldsEachStepsCameraFrame) {
+  SimSession session(box_scene(), "idle", 1);
+  const std::filesystem::path video =
+      std::filesystem::temp_directory_path() / ("avt_studio_camera_test-" + std::to_string(getpid()) + ".mp4");
+  session.apply(sim::CameraVideo{video});
+  for (int i = 0; i < 5; ++i) session.step();
+  const cv::Mat rgb = cv_view(session.environment().last().observation.rgb).clone();
+  session.apply(sim::CameraVideo{});
+
+  cv::VideoCapture in(video.string(), cv::CAP_FFMPEG);
+  ASSERT_TRUE(in.isOpened());
+  int frames = 0;
+  cv::Mat last_bgr;
+  for (cv::Mat f; in.read(f); ++frames) f.copyTo(last_bgr);
+  EXPECT_EQ(frames, 5);
+  ASSERT_EQ(last_bgr.size(), rgb.size());
+  cv::Mat expected_bgr, swapped;
+  cv::cvtColor(rgb, expected_bgr, cv::COLOR_RGB2BGR);
+  // The scene must tell the orders apart for the check to mean anything.
+  const cv::Scalar mean_rgb = cv::mean(rgb);
+  ASSERT_GT(std::abs(mean_rgb[0] - mean_rgb[2]), 2.0) << "red and blue means coincide: the check cannot fail";
+  const double error = cv::norm(last_bgr, expected_bgr, cv::NORM_L1) / double(rgb.total() * 3);
+  const double swapped_error = cv::norm(last_bgr, rgb, cv::NORM_L1) / double(rgb.total() * 3);
+  EXPECT_LT(error, 4.0);  // H.264 at the writer's quality: a few levels per value
+  EXPECT_LT(error, swapped_error);
+  std::filesystem::remove(video);
 }
 
 }  // namespace
