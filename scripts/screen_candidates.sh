@@ -10,7 +10,12 @@
 # frequent; stage 2 runs the protocol's own start distribution at full length on the best.
 #   stage 1: wide starts, 50 repeats per target, 100 steps -> early losses (length < 100)
 #   stage 2: the K candidates with fewest early losses: base scene, 10 repeats, 1000 steps
-#   rule:    highest stage-2 AEL, then fewest stage-1 losses, then highest stage-2 AER
+#   rule:    highest stage-2 AEL, then a stage-2 AER of at least AER_FLOOR, then fewest stage-1
+#            losses, then highest stage-2 AER
+# AER_FLOOR (default 550) was fixed before the second round's candidates were trained. The first
+# round ranked losses before any AER and chose a robust but imprecise model (agents/dqn/README.md,
+# "Choosing among runs"); AER_FLOOR=0 gives the first round's rule back. K may exceed the number
+# of candidates, so that stage 2 sees them all and the cut of stage 1 cannot hide a precise one.
 # Rows land in OUT/screen.csv as each candidate finishes; a rerun skips finished evaluations.
 #   scripts/screen_candidates.sh OUT K LABEL=MODEL...
 set -euo pipefail
@@ -42,6 +47,8 @@ sort -t, -k3,3n "$out/stage1.csv" | grep -v '^label' | head -n "$keep" | while I
   echo "$label,$model,$lost,$(field "$out/$label/validation_x10" ael),$(field "$out/$label/validation_x10" aer)" |
     tee -a "$out/screen.csv"
 done
-# The rule, applied to the stage-2 rows.
-sort -t, -k4,4gr -k3,3n -k5,5gr <(grep -v '^label' "$out/screen.csv") | head -n 1 | cut -d, -f1,2 |
+# The rule, applied to the stage-2 rows: a column 6 that is 1 where the AER clears the floor.
+floor=${AER_FLOOR:-550}
+grep -v '^label' "$out/screen.csv" | awk -F, -v f="$floor" '{ print $0 "," ($5 >= f ? 1 : 0) }' |
+  sort -t, -k4,4gr -k6,6nr -k3,3n -k5,5gr | head -n 1 | cut -d, -f1,2 |
   sed 's/^/selected: /' | tee "$out/selected.txt"
