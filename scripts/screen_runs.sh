@@ -19,7 +19,7 @@ candidates() {  # prints LABEL=MODEL for every candidate present now
   for run in "$@"; do
     case "$run" in *=*) echo "$run"; continue ;; esac
     name=$(basename "$run"); last=""
-    [ -f "$run/summary.json" ] && last=$(ls "$run/models" | sort | tail -n 1)
+    [ -f "$run/summary.json" ] && last=$(ls "$run/models" | tail -n 1)  # ls sorts, and epNNNN names sort by episode
     for file in "$run"/models/ep*.avtdqn; do
       [ -f "$file" ] || continue
       episode=$((10#$(basename "$file" .avtdqn | sed 's/^ep//')))

@@ -173,7 +173,7 @@ TEST(SimSession, CameraVideoHoldsEachStepsCameraFrame) {
   for (cv::Mat f; in.read(f); ++frames) f.copyTo(last_bgr);
   EXPECT_EQ(frames, 5);
   ASSERT_EQ(last_bgr.size(), rgb.size());
-  cv::Mat expected_bgr, swapped;
+  cv::Mat expected_bgr;
   cv::cvtColor(rgb, expected_bgr, cv::COLOR_RGB2BGR);
   // The scene must tell the orders apart for the check to mean anything.
   const cv::Scalar mean_rgb = cv::mean(rgb);
