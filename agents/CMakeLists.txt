@@ -41,6 +41,7 @@ target_sources(avt_agents PRIVATE
   dqn/checkpoint_file.cpp
   dqn/torch_module.cpp
   dqn/q_model.cpp
+  dqn/q_ensemble.cpp
   dqn/dqn_learner.cpp
   dqn/dqn_agent.cpp
 )

@@ -15,7 +15,7 @@ namespace avt {
 std::string agent_specs_help() {
   return "idle, random, script:FILE, manual, pbvs:kcf, pbvs:csrt, pbvs:mosse, pbvs:mil, "
          "oracle (upper bound: reads ground truth), oracle:discrete (upper bound of the 11 actions: "
-         "the one-step best on the true state), dqn:PATH (a file written by avt train)";
+         "the one-step best on the true state), dqn:PATH (a file written by avt train; dqn:A+B+... acts on the files' mean Q values)";
 }
 
 std::unique_ptr<Agent> make_agent(const std::string& spec) {
@@ -35,7 +35,7 @@ std::unique_ptr<Agent> make_agent(const std::string& spec) {
       return std::make_unique<PbvsAgent>(*kind);
   const std::string dqn_prefix = "dqn:";
   if (spec.rfind(dqn_prefix, 0) == 0 && spec.size() > dqn_prefix.size())
-    return std::make_unique<DqnAgent>(spec.substr(dqn_prefix.size()));
+    return std::make_unique<DqnAgent>(QEnsemble::member_files_of(spec.substr(dqn_prefix.size())));
 
   throw InputError("command line", "--agent", "unknown agent \"" + spec + "\" (valid: " + agent_specs_help() + ")");
 }

@@ -5,10 +5,14 @@
 namespace avt {
 
 DqnAgent::DqnAgent(const std::filesystem::path& model_file)
-    : model_(QModel::load(model_file)), encoder_(model_->spec()), history_(model_->spec()) {}
+    : DqnAgent(std::vector<std::filesystem::path>{model_file}) {}
+
+DqnAgent::DqnAgent(const std::vector<std::filesystem::path>& member_files)
+    : q_(member_files), encoder_(q_.spec()), history_(q_.spec()) {}
 
 std::string DqnAgent::name() const {
-  return std::string("dqn-") + to_string(model_->spec().net) + "-" + to_string(model_->spec().input);
+  const std::string single = std::string("dqn-") + to_string(q_.spec().net) + "-" + to_string(q_.spec().input);
+  return q_.size() == 1 ? single : single + "-x" + std::to_string(q_.size());
 }
 
 void DqnAgent::reset(const AgentContext& context) {
@@ -25,7 +29,7 @@ ChaserCommand DqnAgent::act(const Observation& observation) {
   } else {
     history_.push(frame_);
   }
-  const std::vector<float> q = model_->q_values(history_.state().data());
+  const std::vector<float> q = q_.q_values(history_.state().data());
   telemetry_.q_values.assign(q.begin(), q.end());
   return command_from_action(greedy_action(q.data(), kActionCount), chaser_);
 }

@@ -1,13 +1,14 @@
 #pragma once
 // DRLAVT at run time (paper §IV): the last k camera frames through a trained Q-network, and
-// the greedy action. Loads any file avt train writes (model file or training checkpoint).
+// the greedy action. Loads any file avt train writes (model file or training checkpoint), or
+// several, whose Q values it averages (q_ensemble.h).
 #include <filesystem>
 #include <memory>
 
 #include "agents/agent.h"
 #include "agents/dqn/frame_encoder.h"
 #include "agents/dqn/frame_history.h"
-#include "agents/dqn/q_model.h"
+#include "agents/dqn/q_ensemble.h"
 
 namespace avt {
 
@@ -15,18 +16,18 @@ class DqnAgent : public Agent {
  public:
   // Loads now, so a bad file is an InputError before any episode starts.
   explicit DqnAgent(const std::filesystem::path& model_file);
-  std::string name() const override;  // "dqn-convnet-rgbd", ...
+  explicit DqnAgent(const std::vector<std::filesystem::path>& member_files);
+  // "dqn-convnet-rgbd", ...; an ensemble adds its size: "dqn-convnet-rgbd-x3".
+  std::string name() const override;
   void reset(const AgentContext& context) override;
-  // Greedy on Q; the 11 values go to telemetry().q_values.
+  // Greedy on Q (the members' mean); the 11 values go to telemetry().q_values.
   ChaserCommand act(const Observation& observation) override;
   // The model file's "trained_for": actuator and its bound, camera, depth divisor. A scene that
   // differs is refused where the episode starts (agents/agent_fit.h).
-  AgentRequirements requirements() const override { return model_->trained_for(); }
-
-  const QModel& model() const { return *model_; }
+  AgentRequirements requirements() const override { return q_.trained_for(); }
 
  private:
-  std::unique_ptr<QModel> model_;
+  QEnsemble q_;
   FrameEncoder encoder_;
   FrameHistory history_;
   Frame frame_;

@@ -1,6 +1,7 @@
 #include "app/eval/paper_reference.h"
 
 #include <map>
+#include <regex>
 #include <utility>
 
 namespace avt {
@@ -63,10 +64,13 @@ std::optional<PaperFigure> paper_table3_drlavt(const std::string& perturbations)
 std::optional<PaperFigure> paper_reference(const std::string& agent_spec, const std::string& agent_name,
                                            const std::string& actuator, const std::string& perturbations) {
   // "dqn-convnet-rgbd" -> the table key "dqn:convnet-rgbd"; other networks have no paper row here.
+  // An ensemble of such networks ("dqn-convnet-rgbd-x3") is compared with the same paper row.
   const bool convnet = agent_name.rfind("dqn-convnet-", 0) == 0;
+  static const std::regex ensemble_suffix("-x[0-9]+$");
+  const std::string network = std::regex_replace(agent_name, ensemble_suffix, "");
   if (perturbations == "none")
-    return paper_table2(convnet ? "dqn:" + agent_name.substr(4) : agent_spec, actuator);
-  if (convnet) return agent_name == "dqn-convnet-rgbd" ? paper_table3_drlavt(perturbations) : std::nullopt;
+    return paper_table2(convnet ? "dqn:" + network.substr(4) : agent_spec, actuator);
+  if (convnet) return network == "dqn-convnet-rgbd" ? paper_table3_drlavt(perturbations) : std::nullopt;
   return agent_spec.rfind("pbvs:", 0) == 0 ? paper_table3(perturbations) : std::nullopt;
 }
 

@@ -26,6 +26,10 @@ TEST(PaperReference, TrainedNetworksAreFoundByTheirName) {
   EXPECT_DOUBLE_EQ(paper_reference(spec, "dqn-convnet-rgbd", "position", "noise+delay+blur3")->ael, 983.50);
   EXPECT_FALSE(paper_reference(spec, "dqn-convnet-color", "position", "blur1"));
   EXPECT_FALSE(paper_reference(spec, "dqn-resnet18-rgbd", "position", "none"));
+  // An ensemble of ConvNet RGB-D networks stands beside the same DRLAVT rows.
+  EXPECT_DOUBLE_EQ(paper_reference(spec, "dqn-convnet-rgbd-x3", "position", "none")->aer, 381.74);
+  EXPECT_DOUBLE_EQ(paper_reference(spec, "dqn-convnet-rgbd-x2", "position", "blur4")->aer, -37.66);
+  EXPECT_FALSE(paper_reference(spec, "dqn-resnet18-rgbd-x2", "position", "none"));
 }
 
 }  // namespace
