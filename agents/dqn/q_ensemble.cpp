@@ -4,6 +4,7 @@
 
 #include "agents/dqn/model_requirements.h"
 #include "engine/io/input_error.h"
+#include "engine/io/json_reader.h"
 
 namespace avt {
 namespace {
@@ -57,9 +58,31 @@ std::vector<std::filesystem::path> QEnsemble::member_files_of(const std::string&
     const std::string file = spec.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
     if (file.empty()) throw InputError("command line", "--agent", "dqn:" + spec + " has an empty member (A+B+...)");
     files.emplace_back(file);
-    if (end == std::string::npos) return files;
+    if (end == std::string::npos) break;
     begin = end + 1;
   }
+  // A lone .json names an ensemble file; in a list it would be ambiguous, so only model files.
+  if (files.size() == 1 && files.front().extension() == ".json") return members_of_ensemble_file(files.front());
+  return files;
+}
+
+std::vector<std::filesystem::path> QEnsemble::members_of_ensemble_file(const std::filesystem::path& file) {
+  const nlohmann::json document = read_json_file(file, "ensemble file");
+  JsonReader in(document, file.string(), "$");
+  std::string about;  // free text for readers: how the members were chosen
+  in.string("about", about);
+  std::vector<std::filesystem::path> members;
+  for (const auto& [element, path] : in.array("members")) {
+    if (!element->is_string() || element->get<std::string>().empty())
+      throw InputError(file.string(), path, "must be a model file's path (relative to the ensemble file)");
+    const std::filesystem::path member = element->get<std::string>();
+    if (member.extension() == ".json") throw InputError(file.string(), path, "an ensemble file cannot hold another");
+    // Relative to the ensemble file, so the pair can move together.
+    members.push_back(member.is_absolute() ? member : file.parent_path() / member);
+  }
+  if (members.empty()) in.fail("members", "needs at least one model file");
+  in.reject_unknown_keys();
+  return members;
 }
 
 std::vector<float> QEnsemble::q_values(const std::uint8_t* state) const {

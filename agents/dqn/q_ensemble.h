@@ -19,8 +19,12 @@ class QEnsemble {
   // the frames would mean different things to it) or declares a training scene that
   // contradicts an earlier member's.
   explicit QEnsemble(const std::vector<std::filesystem::path>& member_files);
-  // "A+B+C": the dqn:SPEC argument, split at '+'. Throws InputError for an empty member.
+  // The dqn:SPEC argument: "A+B+C", split at '+', or one ensemble file, E.json:
+  //   {"about": "how the members were chosen", "members": ["a.avtdqn", "b.avtdqn"]}
+  // with members relative to E.json's folder. Throws InputError for an empty member, or naming
+  // E.json and the field for an ensemble file that is malformed.
   static std::vector<std::filesystem::path> member_files_of(const std::string& spec);
+  static std::vector<std::filesystem::path> members_of_ensemble_file(const std::filesystem::path& file);
 
   // The first member's; every member shares what the frame encoder and history read from it.
   const NetworkSpec& spec() const { return members_.front()->spec(); }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -82,6 +83,42 @@ TEST(QEnsemble, TheAgentSpecSplitsAtPlusAndRefusesAnEmptyMember) {
       EXPECT_EQ(e.field(), "--agent") << spec;
     }
   }
+}
+
+// Writes `text` as an ensemble file in the scratch folder.
+fs::path ensemble_file(const std::string& name, const std::string& text) {
+  const fs::path file = scratch(name);
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(QEnsemble, AnEnsembleFileListsMembersRelativeToItsFolder) {
+  const NetworkSpec spec = small_spec();
+  const fs::path a = saved_model("file_a.avtdqn", spec, 1), b = saved_model("file_b.avtdqn", spec, 2);
+  const fs::path file = ensemble_file("pair.json", R"({"about": "a test pair", "members": ["file_a.avtdqn", "file_b.avtdqn"]})");
+  EXPECT_EQ(QEnsemble::member_files_of(file.string()), (std::vector<fs::path>{a, b}));
+  const std::vector<std::uint8_t> state = random_state(spec, 5);
+  EXPECT_EQ(QEnsemble(QEnsemble::member_files_of(file.string())).q_values(state.data()),
+            QEnsemble({a, b}).q_values(state.data()));
+
+  // Malformed files name themselves and the field.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"about": "nothing"})", "$.members"},
+      {R"({"members": []})", "$.members"},
+      {R"({"members": ["file_a.avtdqn", 3]})", "$.members[1]"},
+      {R"({"members": ["pair.json"]})", "$.members[0]"},
+      {R"({"members": ["file_a.avtdqn"], "weights": [1]})", "$.weights"}};
+  for (const auto& [text, field] : cases) {
+    const fs::path bad = ensemble_file("bad.json", text);
+    try {
+      QEnsemble::member_files_of(bad.string());
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), bad.string()) << text;
+      EXPECT_EQ(e.field(), field) << text;
+    }
+  }
+  EXPECT_THROW(QEnsemble::member_files_of(scratch("missing.json").string()), InputError);
 }
 
 TEST(QEnsemble, RefusesAMemberThatReadsOtherFramesNamingItsFileAndField) {
