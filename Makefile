@@ -29,7 +29,7 @@ build-demo: configure-demo
 # The main job: the shipped DQN keeps the default scene's held-out satellite at r* (the
 # default scene with position actuation, which the model was trained for).
 demo: build-demo
-	$(BUILD_DIR)/bin/avt run scenes/examples/demo_dqn.json --agent dqn:assets/models/convnet_rgbd.avtdqn --seed 1 --out out/demo
+	$(BUILD_DIR)/bin/avt run scenes/examples/demo_dqn.json --agent dqn:assets/models/convnet_rgbd_ensemble.json --seed 1 --out out/demo
 
 # The whole suite, then the engine and agent tests again under ASan and UBSan (clang, in
 # build-sanitize) and a 60 s smoke of every fuzzer (scripts/sanitize.sh).

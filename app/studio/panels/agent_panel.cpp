@@ -49,9 +49,9 @@ void draw_telemetry(const SimSnapshot& s) {
 
 }  // namespace
 
-// The shipped model is the checkpoint a newcomer wants first, when the studio runs from the
-// repository root.
-constexpr const char* kShippedModel = "assets/models/convnet_rgbd.avtdqn";
+// The shipped DRLAVT (an ensemble file naming two checkpoints) is what a newcomer wants first,
+// when the studio runs from the repository root.
+constexpr const char* kShippedModel = "assets/models/convnet_rgbd_ensemble.json";
 
 AgentPanel::AgentPanel(const std::string& registry_help) : choices_(agent_choices(registry_help)) {
   if (std::filesystem::exists(kShippedModel)) arguments_["dqn:"] = kShippedModel;
