@@ -10,24 +10,16 @@
 #include "agents/dqn/q_model.h"
 #include "agents/dqn/q_network.h"
 #include "engine/io/input_error.h"
+#include "tests/agents/dqn/model_test_files.h"
 
 namespace avt {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "avt_checkpoint_test";
-  fs::create_directories(dir);
-  return dir / name;
-}
+fs::path scratch(const std::string& name) { return testing::scratch_file("avt_checkpoint_test", name); }
 
-std::vector<std::uint8_t> random_states(const NetworkSpec& spec, int n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<std::uint8_t> states(n * spec.state_bytes());
-  for (auto& byte : states) byte = static_cast<std::uint8_t>(rng());
-  return states;
-}
+using testing::random_states;
 
 NetworkSpec small_spec(QNetKind net = QNetKind::ConvNet) {
   NetworkSpec spec;

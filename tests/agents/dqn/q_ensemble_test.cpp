@@ -6,7 +6,6 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <random>
 
 #include "agents/dqn/checkpoint_file.h"
 #include "agents/registry.h"
@@ -15,17 +14,14 @@
 #include "engine/io/target_library.h"
 #include "engine/scene/scene_json.h"
 #include "tests/agents/agent_loop.h"
+#include "tests/agents/dqn/model_test_files.h"
 
 namespace avt {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "avt_q_ensemble_test";
-  fs::create_directories(dir);
-  return dir / name;
-}
+fs::path scratch(const std::string& name) { return testing::scratch_file("avt_q_ensemble_test", name); }
 
 NetworkSpec small_spec() {
   NetworkSpec spec;
@@ -41,10 +37,7 @@ fs::path saved_model(const std::string& name, const NetworkSpec& spec, std::uint
 }
 
 std::vector<std::uint8_t> random_state(const NetworkSpec& spec, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<std::uint8_t> state(spec.state_bytes());
-  for (auto& byte : state) byte = static_cast<std::uint8_t>(rng());
-  return state;
+  return testing::random_states(spec, 1, seed);
 }
 
 // Rewrites the file's header "trained_for", as avt train writes it from its scene.
