@@ -243,6 +243,17 @@ class AgentsTest(unittest.TestCase):
         dqn.reset(obs)
         self.assertIn(dqn.act(obs), range(11))
         self.assertEqual(len(dqn.q_values()), 11)
+        # The shipped DRLAVT is an ensemble file: the mean of its two members' Q values.
+        members = [os.path.join(ROOT, "assets", "models", f) for f in ("convnet_rgbd.avtdqn", "convnet_rgbd_previous.avtdqn")]
+        single = [avt.load_agent("dqn:" + m, position) for m in members]
+        ensemble = avt.load_agent("dqn:" + os.path.join(ROOT, "assets", "models", "convnet_rgbd_ensemble.json"), position)
+        for agent in single + [ensemble]:
+            agent.reset(obs)
+            agent.act(obs)
+        mean = [(a + b) / 2 for a, b in zip(single[0].q_values(), single[1].q_values())]
+        self.assertEqual(len(ensemble.q_values()), 11)
+        for got, want in zip(ensemble.q_values(), mean):
+            self.assertAlmostEqual(got, want, places=4)
         with self.assertRaises(ValueError):
             avt.load_agent("oracle", SCENE)  # reads the ground truth
         with self.assertRaises(ValueError):
