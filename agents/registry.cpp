@@ -15,7 +15,7 @@ namespace avt {
 std::string agent_specs_help() {
   return "idle, random, script:FILE, manual, pbvs:kcf, pbvs:csrt, pbvs:mosse, pbvs:mil, "
          "oracle (upper bound: reads ground truth), oracle:discrete (upper bound of the 11 actions: "
-         "the one-step best on the true state), dqn:PATH (a file written by avt train; dqn:A+B+... acts on the files' mean Q values)";
+         "the one-step best on the true state), dqn:PATH (a file written by avt train; dqn:A+B+... or dqn:ENSEMBLE.json acts on the files' mean Q values)";
 }
 
 std::unique_ptr<Agent> make_agent(const std::string& spec) {

@@ -3,7 +3,7 @@
 // the greedy action. Loads any file avt train writes (model file or training checkpoint), or
 // several, whose Q values it averages (q_ensemble.h).
 #include <filesystem>
-#include <memory>
+#include <vector>
 
 #include "agents/agent.h"
 #include "agents/dqn/frame_encoder.h"
@@ -22,8 +22,8 @@ class DqnAgent : public Agent {
   void reset(const AgentContext& context) override;
   // Greedy on Q (the members' mean); the 11 values go to telemetry().q_values.
   ChaserCommand act(const Observation& observation) override;
-  // The model file's "trained_for": actuator and its bound, camera, depth divisor. A scene that
-  // differs is refused where the episode starts (agents/agent_fit.h).
+  // The model files' "trained_for" (q_ensemble.h): actuator and its bound, camera, depth divisor.
+  // A scene that differs is refused where the episode starts (agents/agent_fit.h).
   AgentRequirements requirements() const override { return q_.trained_for(); }
 
  private:
