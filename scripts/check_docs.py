@@ -25,13 +25,15 @@ It reads README.md, docs/*.md, agents/*/README.md and assets/models/README.md an
                        "columns": {"AEL": "overall.ael", "AER / paper": ["overall.aer", "paper.aer"]}} -->
 
    - "key" names the column whose cell identifies the row (default: the first column);
-   - "file" is a path template: {key} is that cell's text (markup removed, commas made
-     underscores); `*` may appear and must match exactly one file;
+   - "file" is a path template, or a list of them (the first that matches is used): {key}
+     is the key cell's text (markup removed), {slug} the same with every run of other
+     characters than letters and digits made "_" (`pbvs:kcf` -> `pbvs_kcf`), {row} the row's
+     number from 00; `*` may appear and must match exactly one file;
    - each entry of "columns" maps a header to a dotted path into the JSON file (list
      indices are numbers), or to a list of paths when the cell holds several numbers
      ("1000.0 / 428.1", "0.68 (0.30)"), or to {"file": TEMPLATE, "values": ...} for a
-     column read from another file; in a path, {target} is "overall" in a row whose key is
-     "overall" and "per_target.KEY" otherwise;
+     column read from another file; in a path, {key}, {slug} and {row} are as above, and
+     {target} is "overall" in a row whose key is "overall" and "per_target.KEY" otherwise;
    - a cell agrees when each number, as printed, is the file's value rounded to the
      printed digits ("8.2 M" is 8.2 million, "1,155" is 1155, "−" is a minus); a cell of
      "–" is skipped;
@@ -173,6 +175,11 @@ def numbers(cell):
     return out
 
 
+def fill(template, key, row):
+    return (template.replace("{key}", key).replace("{slug}", re.sub(r"[^A-Za-z0-9]+", "_", key))
+            .replace("{row}", f"{row:02d}"))
+
+
 def lookup(data, path):
     for part in path.split("."):
         if isinstance(data, list):
@@ -208,6 +215,7 @@ def check_table(root, doc, spec_text, lines, start, problems):
             problems.append(f"{doc}:{i + 1}: the table has no column \"{name}\"")
             return
     cache = {}
+    row = -1
     for j in range(i + 2, len(lines)):
         line = lines[j]
         if not line.lstrip().startswith("|"):
@@ -217,18 +225,23 @@ def check_table(root, doc, spec_text, lines, start, problems):
             problems.append(f"{doc}:{j + 1}: row has {len(cells)} cells, the header {len(header)}")
             continue
         key = cells[key_col]
+        row += 1
         target = "overall" if key.lower() == "overall" else "per_target." + key
         for name, col in columns.items():
             cell = cells[header.index(name)]
             if cell in ("–", "-", ""):
                 continue
-            template = col.get("file", spec.get("file")) if isinstance(col, dict) else spec.get("file")
+            templates = col.get("file", spec.get("file")) if isinstance(col, dict) else spec.get("file")
             values = col.get("values") if isinstance(col, dict) else col
-            if template is None:
+            if templates is None:
                 problems.append(f"{doc}:{j + 1}: no file for column \"{name}\"")
                 continue
-            pattern = os.path.join(root, template.replace("{key}", key.replace(",", "_")))
-            matches = sorted(glob.glob(pattern))
+            matches, pattern = [], ""
+            for template in templates if isinstance(templates, list) else [templates]:
+                pattern = os.path.join(root, fill(template, key, row))
+                matches = sorted(glob.glob(pattern))
+                if matches:
+                    break
             if len(matches) != 1:
                 what = "no file matches" if not matches else f"{len(matches)} files match"
                 problems.append(f"{doc}:{j + 1}: {what} {os.path.relpath(pattern, root)} (column \"{name}\")")
@@ -246,7 +259,7 @@ def check_table(root, doc, spec_text, lines, start, problems):
                                 f"expected {len(paths)} ({cell})")
                 continue
             for (value, tolerance), value_path in zip(shown, paths):
-                value_path = value_path.replace("{target}", target)
+                value_path = fill(value_path.replace("{target}", target), key, row)
                 try:
                     expected = float(lookup(cache[path], value_path))
                 except (KeyError, IndexError, ValueError, TypeError):
@@ -294,7 +307,7 @@ def self_test(root):
             print("self-test: the unchanged copy fails:\n" + first.stdout + first.stderr)
             return 1
         # A referenced result file removed.
-        victim = os.path.join(tree, "docs", "results", "table3", "report.md")
+        victim = os.path.join(tree, "docs", "results", "bench", "fresh_machine_demo.txt")
         os.rename(victim, victim + ".gone")
         removed = run(tree)
         os.rename(victim + ".gone", victim)
@@ -307,7 +320,7 @@ def self_test(root):
             json.dump(data, f)
         changed = run(tree)
         ok = True
-        for name, result, needle in (("removing docs/results/table3/report.md", removed, "table3/report.md"),
+        for name, result, needle in (("removing docs/results/bench/fresh_machine_demo.txt", removed, "fresh_machine_demo.txt"),
                                      ("changing a summary's AER", changed, "overall.aer")):
             if result.returncode != 1 or needle not in result.stdout:
                 print(f"self-test: {name} did not make the check fail:\n{result.stdout}{result.stderr}")

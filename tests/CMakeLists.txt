@@ -187,6 +187,17 @@ if(TARGET _avt)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 endif()
 
+# The documentation (README.md, docs/*.md, agents/*/README.md, assets/models/README.md): every
+# repository path it names exists and every results table equals the committed file it cites
+# (scripts/check_docs.py); the self-test shows, on temporary copies, that a removed file or a
+# changed summary fails the check.
+add_test(NAME Docs.PathsAndTablesMatchCommittedResults
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_docs.py)
+add_test(NAME Docs.CheckFailsOnAMissingFileOrAChangedSummary
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_docs.py --self-test)
+set_tests_properties(Docs.PathsAndTablesMatchCommittedResults Docs.CheckFailsOnAMissingFileOrAChangedSummary
+  PROPERTIES LABELS docs TIMEOUT 120)
+
 # libFuzzer harnesses (clang builds with AVT_FUZZ=ON; scripts/fuzz.sh runs them).
 if(AVT_FUZZ)
   add_subdirectory(fuzz)
