@@ -16,7 +16,8 @@ It reads README.md, docs/*.md, agents/*/README.md and assets/models/README.md an
    - upper-case placeholders (NAME, TARGET, K-of-N) and `*` match anything, and `{a,b}`
      expands, so `scenes/experiments/NAME.json` passes when any such file exists;
    - generated places (build/, out/, runs/) and absolute paths are not checked;
-   - a path that leaves the repository (`../shared/DESIGN.md` from the root) is an error.
+   - a path that leaves the repository (`../shared/DESIGN.md` from the root) is an error;
+   - a link to a heading (`glossary.md#the-papers-quirks`) must match a heading of that page.
 
 2. A results table whose figures disagree with the committed file they come from. A table
    is checked when the line before it (blank lines allowed) is a comment such as
@@ -107,6 +108,28 @@ def clean_word(word):
     return word
 
 
+def anchors(path):
+    """GitHub's anchors for the headings of a Markdown file."""
+    out = set()
+    with open(path, encoding="utf-8") as f:
+        in_code = False
+        for line in f:
+            if line.startswith("```"):
+                in_code = not in_code
+            elif not in_code and line.startswith("#"):
+                title = line.lstrip("#").strip().lower()
+                out.add(re.sub(r"[^\w\- ]", "", title).replace(" ", "-"))
+    return out
+
+
+def check_anchor(root, doc, link, problems, lineno):
+    target, _, anchor = link.partition("#")
+    path = os.path.join(root, doc) if not target else os.path.normpath(
+        os.path.join(os.path.dirname(os.path.join(root, doc)), target))
+    if anchor and path.endswith(".md") and os.path.isfile(path) and anchor not in anchors(path):
+        problems.append(f"{doc}:{lineno}: {link}: no heading with that anchor")
+
+
 def check_path(root, doc, word, is_link, problems, lineno):
     word = clean_word(word)
     if not word or "/" not in word and not is_link:
@@ -140,9 +163,13 @@ def check_paths(root, doc, text, problems):
             continue  # templates, checked with their table
         links = LINK.findall(line)
         for link in links:
-            if URL.match(link) or link.startswith("#") or link.startswith("mailto:"):
+            if URL.match(link) or link.startswith("mailto:"):
+                continue
+            if link.startswith("#"):
+                check_anchor(root, doc, link, problems, lineno)
                 continue
             check_path(root, doc, link, True, problems, lineno)
+            check_anchor(root, doc, link, problems, lineno)
         stripped = URL.sub(" ", LINK.sub("] ", line))
         for word in PATH.findall(stripped):
             check_path(root, doc, word, False, problems, lineno)
