@@ -13,9 +13,9 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 const StepResult& begin_episode(Environment& env, Agent& agent, std::uint64_t seed) {
   // Checked here, where every driver starts an episode, so no driver can forget it.
-  require_agent_fits(agent, env.scene());
+  require_agent_fits(agent, env.world()->scene());
   const StepResult& result = env.reset(seed);
-  agent.reset(make_agent_context(env.scene(), env.intrinsics(), seed));
+  agent.reset(make_agent_context(env.world()->scene(), env.world()->intrinsics(), seed));
   return result;
 }
 

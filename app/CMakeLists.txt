@@ -63,6 +63,7 @@ avt_app_library(avt_train
 # app/study: `avt study qmap|motion`, what an agent learnt (paper §V-B).
 avt_app_library(avt_study
   SOURCES
+    study/gain_study.cpp
     study/held_chaser_agent.cpp
     study/motion_study.cpp
     study/qmap_study.cpp

@@ -15,7 +15,7 @@ add_library(avt_engine
   scene/enum_names.cpp
   scene/scene_json.cpp
   physics/mass_properties.cpp
-  physics/world.cpp
+  physics/physics_world.cpp
   render/intrinsics.cpp
   render/gl_context.cpp
   render/gpu_mesh.cpp
@@ -29,6 +29,10 @@ add_library(avt_engine
   env/compiled_world.cpp
   env/environment.cpp
   env/step.cpp
+  env/step_scratch.cpp
+  env/camera_frame.cpp
+  env/episode_seeds.cpp
+  env/observer_camera.cpp
   env/vector_env.cpp
 )
 target_include_directories(avt_engine PUBLIC ${CMAKE_SOURCE_DIR})

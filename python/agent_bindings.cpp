@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstring>
 
+#include "agents/agent_fit.h"
 #include "agents/registry.h"
 #include "app/eval/eval_report.h"
 #include "app/eval/evaluation.h"
@@ -55,7 +56,10 @@ class PyAgent {
       throw py::value_error(spec + " reads the ground truth; run it through avt.evaluate instead");
   }
   std::string name() const { return agent_->name(); }
+  // As the CLI does before any work: an agent that does not fit the scene is a ValueError
+  // (InputError) naming the scene's field, not a silent misreading of its frames.
   void reset(std::uint64_t seed) {
+    require_agent_fits(*agent_, scene_);
     agent_->reset(make_agent_context(scene_, Intrinsics::from_camera(scene_.camera), seed));
     step_ = 0;
   }

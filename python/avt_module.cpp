@@ -12,6 +12,8 @@
 #include "agent_bindings.h"
 #include "engine/env/action_set.h"
 #include "engine/env/environment.h"
+#include "engine/env/episode_seeds.h"
+#include "engine/env/observer_camera.h"
 #include "engine/env/vector_env.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
@@ -83,7 +85,7 @@ py::array_t<double> vector3(const Eigen::Vector3d& v) {
 py::dict info_dict(const StepResult& r) {
   const StepInfo& i = r.info;
   py::dict d;
-  d["p_C_T"] = vector3(i.p_C_T);
+  d["p_C_T"] = vector3(i.p_C_T_m);
   d["q_C_T"] = py::make_tuple(i.q_C_T.w(), i.q_C_T.x(), i.q_C_T.y(), i.q_C_T.z());
   d["in_view"] = i.in_view;
   d["error_m"] = i.error_m;
@@ -110,7 +112,7 @@ class PyEnv {
   }
 
   py::tuple step(const py::handle& action) {
-    const ChaserCommand command = command_of(action, env_->scene().chaser);
+    const ChaserCommand command = command_of(action, env_->world()->scene().chaser);
     const StepResult* r = nullptr;
     {
       py::gil_scoped_release release;
@@ -123,14 +125,15 @@ class PyEnv {
     const CameraImages* images = nullptr;
     {
       py::gil_scoped_release release;
-      images = &env_->render_observer();
+      if (!observer_) observer_ = std::make_unique<ObserverCamera>(env_->world());
+      images = &observer_->render(env_->last().info);
     }
     py::array_t<std::uint8_t> rgb({images->rgb.height_px(), images->rgb.width_px(), 3});
     copy_packed(images->rgb, rgb.mutable_data());
     return rgb;
   }
 
-  py::dict spec() const { return spec_dict(env_->scene()); }
+  py::dict spec() const { return spec_dict(env_->world()->scene()); }
 
   static py::dict spec_dict(const SceneSpec& s) {
     py::dict d;
@@ -146,6 +149,7 @@ class PyEnv {
 
  private:
   std::unique_ptr<Environment> env_;
+  std::unique_ptr<ObserverCamera> observer_;  // made on the first render()
 };
 
 // N environments on one compiled world, for avt.VectorEnv.
@@ -169,7 +173,7 @@ class PyVectorEnv {
       throw py::value_error("actions must hold " + std::to_string(vec_->size()) + " actions (got " +
                             std::to_string(py::len(actions)) + ")");
     std::vector<ChaserCommand> commands;
-    const ChaserSpec& chaser = vec_->env(0).scene().chaser;
+    const ChaserSpec& chaser = vec_->world()->scene().chaser;
     for (py::ssize_t i = 0; i < static_cast<py::ssize_t>(py::len(actions)); ++i)
       commands.push_back(command_of(actions[py::int_(i)], chaser));
     {
@@ -188,7 +192,7 @@ class PyVectorEnv {
   }
 
   int size() const { return vec_->size(); }
-  py::dict spec() const { return PyEnv::spec_dict(vec_->env(0).scene()); }
+  py::dict spec() const { return PyEnv::spec_dict(vec_->world()->scene()); }
 
  private:
   // Batched arrays with a leading N axis, filled without the GIL.
@@ -220,7 +224,7 @@ class PyVectorEnv {
     py::array_t<int> step(n);
     for (int i = 0; i < n; ++i) {
       const StepResult& r = vec_->result(i);
-      for (int k = 0; k < 3; ++k) p_C_T.mutable_data()[3 * i + k] = r.info.p_C_T[k];
+      for (int k = 0; k < 3; ++k) p_C_T.mutable_data()[3 * i + k] = r.info.p_C_T_m[k];
       error.mutable_data()[i] = r.info.error_m;
       in_view.mutable_data()[i] = r.info.in_view;
       collision.mutable_data()[i] = r.info.collision;
@@ -265,6 +269,7 @@ PYBIND11_MODULE(_avt, m) {
       .def("size", &avt::PyVectorEnv::size)
       .def("spec", &avt::PyVectorEnv::spec);
   m.def("episode_seed", &avt::VectorEnv::episode_seed, py::arg("seed"), py::arg("env"), py::arg("episode"));
+  m.def("stream_seed", &avt::stream_seed, py::arg("first_seed"), py::arg("k"));
   avt::bind_agents(m);
   m.attr("source_dir") = AVT_SOURCE_DIR;  // where the scenes and models of this build are
 }

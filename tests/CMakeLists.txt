@@ -1,4 +1,4 @@
-# Tests mirror the source tree: tests/engine/physics/world_test.cpp tests engine/physics/world.cpp.
+# Tests mirror the source tree: tests/engine/physics/physics_world_test.cpp tests engine/physics/physics_world.cpp.
 # One gtest executable per module (engine, agents, app, studio; the Slurm test is `slow`), each
 # TEST registered with ctest, labelled with its module so `ctest -L engine` runs one layer, and
 # with a timeout so a hang fails.
@@ -32,7 +32,7 @@ endfunction()
 # the studio's own GL code include, and the OpenCV bridge, which only code that uses OpenCV
 # includes. Generated, so a new header is checked without a listing.
 set(AVT_ENGINE_INTERNAL_HEADERS engine/render/gl.h engine/render/gl_object.h engine/render/gpu_mesh.h
-    engine/env/gpu_world.h engine/image/cv_image.h)
+    engine/env/gpu_scene.h engine/image/cv_image.h)
 file(GLOB_RECURSE avt_engine_headers RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/*.h)
 list(REMOVE_ITEM avt_engine_headers ${AVT_ENGINE_INTERNAL_HEADERS})
 list(SORT avt_engine_headers)
@@ -49,7 +49,7 @@ avt_test_module(engine_tests engine
   SOURCES
     engine/scene/scene_json_test.cpp
     engine/physics/mass_properties_test.cpp
-    engine/physics/world_test.cpp
+    engine/physics/physics_world_test.cpp
     engine/render/intrinsics_test.cpp
     engine/render/camera_render_test.cpp
     engine/render/depth_conversion_test.cpp
@@ -102,7 +102,6 @@ avt_test_module(agents_tests agents
     agents/pbvs/initial_box_test.cpp
     agents/pbvs/pid_controller_test.cpp
     agents/pbvs/pbvs_agent_test.cpp
-    agents/pbvs/gain_search_test.cpp
     agents/oracle/oracle_agent_test.cpp
     agents/oracle/discrete_oracle_agent_test.cpp
     agents/manual/manual_agent_test.cpp
@@ -140,6 +139,8 @@ avt_test_module(app_tests app
   LIBS avt_train nlohmann_json::nlohmann_json opencv_imgcodecs)
 add_dependencies(app_tests avt)
 add_test(NAME AppLayers.IncludeGraphHasNoCycle COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/app_layers.sh)
+add_test(NAME Layers.IncludesPointDownOnly COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/top_layers.sh)
+set_tests_properties(Layers.IncludesPointDownOnly PROPERTIES LABELS app TIMEOUT 60)
 set_tests_properties(AppLayers.IncludeGraphHasNoCycle PROPERTIES LABELS app TIMEOUT 60)
 
 # A real single-node Slurm (slurm-wlm, munge) started by the test itself.

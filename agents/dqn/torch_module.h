@@ -1,7 +1,8 @@
 #pragma once
 // The boundary LibTorch lives behind. Everything that runs a network is in the shared module
-// libavt_torch.so (agents/dqn/torch/), opened on first use, so a command that never runs a
-// network never pays LibTorch's start-up (about 0.7 s and 160 MB, agents/dqn/README.md).
+// libavt_torch.so (torch_module_impl.cpp and the network files it builds, agents/CMakeLists.txt),
+// opened on first use, so a command that never runs a network never pays LibTorch's start-up
+// (about 0.7 s and 160 MB, agents/dqn/README.md).
 // This header is the module's whole interface and pulls in no LibTorch header.
 //
 // Failure policy: a module that cannot be found or opened is a runtime error (exit code 1)
@@ -65,7 +66,7 @@ class TorchModule {
   virtual std::unique_ptr<NetworkBackend> make_network(const NetworkSpec& spec, std::optional<std::uint64_t> seed) = 0;
   virtual std::unique_ptr<LearnerBackend> make_learner(const NetworkSpec& spec, const LearnerConfig& config,
                                                        std::uint64_t seed) = 0;
-  // Intra-op threads: threads <= 0 means $AVT_TORCH_THREADS, else 1 (agents/dqn/torch/torch_runtime.h).
+  // Intra-op threads: threads <= 0 means $AVT_TORCH_THREADS, else 1 (agents/dqn/torch_runtime.h).
   virtual void configure_threads(int threads) = 0;
   virtual int threads() const = 0;
 };

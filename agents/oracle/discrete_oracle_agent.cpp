@@ -33,7 +33,7 @@ ChaserCommand DiscreteOracleAgent::act(const Observation&) {
   assert(truth_ && "DiscreteOracleAgent::act without observe_ground_truth");
   const StepInfo& truth = *truth_;
   // Velocities in C (axis-aligned with B): the target's drift and the chaser's own motion.
-  const Eigen::Matrix3d R_C_I = truth.chaser.q_I_B.toRotationMatrix().transpose();
+  const Eigen::Matrix3d R_C_I = truth.chaser.q_I_body.toRotationMatrix().transpose();
   const Eigen::Vector3d v_chaser_C = R_C_I * truth.chaser.v_I_mps;
   const Eigen::Vector3d target_drift_C =
       R_C_I * truth.targets.front().v_I_mps * context_.control_period_s;
@@ -41,7 +41,7 @@ ChaserCommand DiscreteOracleAgent::act(const Observation&) {
   double best_error_m = std::numeric_limits<double>::infinity();
   telemetry_.q_values.assign(kActionCount, 0);
   for (int action = 0; action < kActionCount; ++action) {
-    const Eigen::Vector3d next_p_C_T = truth.p_C_T + target_drift_C - chaser_displacement_C(action, v_chaser_C);
+    const Eigen::Vector3d next_p_C_T = truth.p_C_T_m + target_drift_C - chaser_displacement_C(action, v_chaser_C);
     const double error_m = (next_p_C_T - context_.r_star_m).norm();
     telemetry_.q_values[action] = -error_m;  // shown as "values": the negated predicted error
     if (error_m < best_error_m - 1e-12) best = action, best_error_m = error_m;
@@ -49,7 +49,7 @@ ChaserCommand DiscreteOracleAgent::act(const Observation&) {
   telemetry_.box = to_cv(truth.bbox);
   telemetry_.tracker_ok = true;
   telemetry_.has_estimate = true;
-  telemetry_.p_C_T_estimate = truth.p_C_T;
+  telemetry_.p_C_T_estimate = truth.p_C_T_m;
   return command_from_action(best, context_.chaser);
 }
 

@@ -13,7 +13,7 @@ void OracleAgent::reset(const AgentContext& context) {
 }
 
 void OracleAgent::observe_ground_truth(const StepInfo& info) {
-  p_C_T_true_m_ = info.p_C_T;
+  p_C_T_true_m_ = info.p_C_T_m;
   true_box_ = to_cv(info.bbox);
 }
 

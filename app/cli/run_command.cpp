@@ -13,6 +13,7 @@
 #include "app/common/episode_runner.h"
 #include "app/report/action_histogram_plot.h"
 #include "engine/env/environment.h"
+#include "engine/env/observer_camera.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/input_error.h"
 #include "engine/io/video_writer.h"
@@ -53,8 +54,10 @@ int run_command(const RunOptions& o) {
   create_output_folder(out);
   install_interrupt_handler();
   std::unique_ptr<VideoWriter> video;
+  std::unique_ptr<ObserverCamera> observer;  // the video's third-person half
   if (o.video) {
-    const int side = env.observer_intrinsics().height_px;
+    observer = std::make_unique<ObserverCamera>(env.world());
+    const int side = env.world()->observer_intrinsics().height_px;
     video = std::make_unique<VideoWriter>(out / "video.mp4", 2 * side, side, kVideoFps);
   }
   TrajectoryLog trajectory(out / "trajectory.csv");
@@ -69,7 +72,7 @@ int run_command(const RunOptions& o) {
     else actions.start_episode(r);
     if (video) {
       const FrameOverlay overlay{r.observation.step, r.reward, r.info.error_m, r.info.in_view, agent->name()};
-      compose_video_frame(r.observation.rgb, env.render_observer().rgb, overlay, frame);
+      compose_video_frame(r.observation.rgb, observer->render(r.info).rgb, overlay, frame);
       video->write(frame);
     }
     if (!command) return;
@@ -108,7 +111,7 @@ int run_command(const RunOptions& o) {
   std::printf("%s: %d steps, return %.2f, %s, %.0f env steps/s -> %s\n", scene.name.c_str(), stats.length,
               stats.episode_return, stats.terminated ? "terminated" : (stats.truncated ? "truncated" : "stopped"),
               stats.env_steps_per_s(), out.string().c_str());
-  return stats.interrupted ? 130 : 0;
+  return stats.interrupted ? kExitInterrupted : 0;
 }
 
 }  // namespace avt

@@ -91,7 +91,7 @@ int bench_soak(const SoakOptions& o) {
     std::printf("  RSS growth %+.2f %% (goal < 5 %%), descriptor growth %+d (goal 0)\n", growth_pct,
                 end.open_fds - start.open_fds);
   }
-  return interrupted() ? 130 : 0;  // 130: stopped by SIGINT/SIGTERM, as `avt experiment`
+  return interrupted() ? kExitInterrupted : 0;
 }
 
 }  // namespace avt

@@ -20,9 +20,9 @@ void TrajectoryLog::write(const StepResult& r, int action) {
                   csv_number(i.chaser.p_I_m.x()), csv_number(i.chaser.p_I_m.y()), csv_number(i.chaser.p_I_m.z()),
                   csv_number(i.chaser.v_I_mps.x()), csv_number(i.chaser.v_I_mps.y()),
                   csv_number(i.chaser.v_I_mps.z()), csv_number(target.p_I_m.x()), csv_number(target.p_I_m.y()),
-                  csv_number(target.p_I_m.z()), csv_number(target.q_I_B.w()), csv_number(target.q_I_B.x()),
-                  csv_number(target.q_I_B.y()), csv_number(target.q_I_B.z()), csv_number(i.p_C_T.x()),
-                  csv_number(i.p_C_T.y()), csv_number(i.p_C_T.z()), std::to_string(action), csv_number(r.reward),
+                  csv_number(target.p_I_m.z()), csv_number(target.q_I_body.w()), csv_number(target.q_I_body.x()),
+                  csv_number(target.q_I_body.y()), csv_number(target.q_I_body.z()), csv_number(i.p_C_T_m.x()),
+                  csv_number(i.p_C_T_m.y()), csv_number(i.p_C_T_m.z()), std::to_string(action), csv_number(r.reward),
                   i.in_view ? "1" : "0", csv_number(i.error_m), i.collision ? "1" : "0",
                   std::to_string(i.lost_steps), csv_number(i.push_I_N.x()), csv_number(i.push_I_N.y()),
                   csv_number(i.push_I_N.z())});

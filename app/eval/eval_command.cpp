@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "agents/registry.h"
+#include "app/common/interrupt.h"
 #include "app/eval/eval_merge.h"
 #include "engine/io/input_error.h"
 #include "engine/scene/enum_names.h"
@@ -65,7 +66,7 @@ int eval_command(const EvalCommandOptions& command) {
   std::printf("%s %s %s: %d episodes, AEL %.2f, AER %.2f, %.0f decisions/s, %.0f env steps/s -> %s\n",
               r.agent_name.c_str(), o.actuator.c_str(), r.perturbations.c_str(), all.episodes, all.ael, all.aer,
               all.decisions_per_s, all.env_steps_per_s, o.out.c_str());
-  return r.interrupted ? 130 : 0;
+  return r.interrupted ? kExitInterrupted : 0;
 }
 
 }  // namespace avt

@@ -6,6 +6,7 @@
 
 #include "app/eval/eval_plots.h"
 #include "app/eval/eval_report.h"
+#include "engine/env/episode_seeds.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/input_error.h"
 
@@ -53,7 +54,7 @@ nlohmann::json merge_evaluation(const EvalOptions& requested, const std::vector<
     for (int repeat = 0; repeat < o.repeats; ++repeat) {
       const auto it = found.find({targets[t], repeat});
       const std::size_t owner = static_cast<std::size_t>(episode_unit(o, t, repeat) % static_cast<long>(parts.size()));
-      if (it == found.end() || it->second.first.seed != episode_seed(o.seed, t, repeat))
+      if (it == found.end() || it->second.first.seed != evaluation_seed(o.seed, t, repeat))
         throw InputError((parts[owner].folder / "results.csv").string(), targets[t] + " #" + std::to_string(repeat),
                          it == found.end() ? "is missing from every shard" : "was run with another seed");
       result.rows.push_back(it->second.first);

@@ -23,6 +23,8 @@
 #include "engine/io/input_error.h"
 #include "engine/io/target_library.h"
 #include "engine/io/video_writer.h"
+#include "engine/env/episode_seeds.h"
+#include "engine/env/observer_camera.h"
 #include "engine/scene/scene_json.h"
 #include "engine/scene/enum_names.h"
 
@@ -155,10 +157,6 @@ cv::Mat annotated_frame(const StepResult& r, const AgentTelemetry& telemetry) {
 
 }  // namespace
 
-std::uint64_t episode_seed(std::uint64_t base, std::size_t target_index, int repeat) {
-  return base * 1000003ULL + target_index * 1000ULL + static_cast<std::uint64_t>(repeat);
-}
-
 std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path.string(), "results", "cannot be read");
@@ -280,7 +278,7 @@ EvalResult run_evaluation(EvalOptions o, Agent& agent_ref) {
     for (int repeat = 0; repeat < o.repeats && !interrupted(); ++repeat) {
       if (!o.shard.owns(episode_unit(o, t, repeat))) continue;
       const int episode_index = static_cast<int>(t) * o.repeats + repeat;
-      const std::uint64_t seed = episode_seed(o.seed, t, repeat);
+      const std::uint64_t seed = evaluation_seed(o.seed, t, repeat);
       // Optional per-episode extras: a trace for the plots, the strip frames, a video.
       const bool traced = episode_index < o.plot_episodes;
       const bool strip = episode_index == 0;
@@ -294,9 +292,11 @@ EvalResult run_evaluation(EvalOptions o, Agent& agent_ref) {
       if (!env_holder) env_holder = std::make_unique<Environment>(scene);
       Environment& env = *env_holder;
       std::unique_ptr<VideoWriter> video;
+      std::unique_ptr<ObserverCamera> observer;  // the video's third-person half
       if (o.video_every > 0 && episode_index % o.video_every == 0) {
         create_output_folder(out / "videos");
-        const int side = env.observer_intrinsics().height_px;
+        observer = std::make_unique<ObserverCamera>(env.world());
+        const int side = env.world()->observer_intrinsics().height_px;
         video = std::make_unique<VideoWriter>(
             out / "videos" / (targets[t] + "_r" + std::to_string(repeat) + ".mp4"), 2 * side, side, 10.0);
       }
@@ -320,7 +320,7 @@ EvalResult run_evaluation(EvalOptions o, Agent& agent_ref) {
         if (strip && r.observation.step % kStripEvery == 0) strip_candidates.push_back(annotated_frame(r, agent->telemetry()));
         if (video) {
           const FrameOverlay overlay{r.observation.step, r.reward, r.info.error_m, r.info.in_view, agent->name()};
-          compose_video_frame(r.observation.rgb, env.render_observer().rgb, overlay, video_frame);
+          compose_video_frame(r.observation.rgb, observer->render(r.info).rgb, overlay, video_frame);
           video->write(video_frame);
         }
       };

@@ -72,9 +72,6 @@ long episode_unit(const EvalOptions& options, std::size_t target_index, int repe
 // actuator, targets, repeats, perturbations, seed, scene file, step limit), not where they go.
 std::string evaluation_fingerprint(const EvalOptions& options);
 
-// Seed of episode (target index, repeat): fixed, so every run of the protocol is identical.
-std::uint64_t episode_seed(std::uint64_t base, std::size_t target_index, int repeat);
-
 // The finished rows of a results.csv written by run_evaluation. Throws InputError naming the
 // file and line when it is not one.
 std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path);

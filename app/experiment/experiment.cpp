@@ -108,7 +108,7 @@ int run_experiment(const ExperimentOptions& o, const Experiment& experiment, con
 
   create_output_folder(out);
   install_interrupt_handler();
-  if (!run_training_jobs(trainings)) return 130;
+  if (!run_training_jobs(trainings)) return kExitInterrupted;
   const std::filesystem::path rows_root = sharded ? shard_folder(out, shard) : out;
   std::vector<nlohmann::json> summaries;
   for (std::size_t i = 0; i < rows.size() && !interrupted(); ++i) {
@@ -138,7 +138,7 @@ int run_experiment(const ExperimentOptions& o, const Experiment& experiment, con
       write_shard_marker(row.eval.out, {experiment.fingerprint, shard.label(), owned_units(row, shard), wall_s});
     }
   }
-  if (interrupted()) return 130;
+  if (interrupted()) return kExitInterrupted;
   if (sharded || !o.row_group.empty() || !o.train_job.empty()) {
     std::printf("%s: shard %s ran %zu rows%s -> %s; when every shard has finished: avt experiment %s --merge --out %s\n",
                 o.name.c_str(), shard.label().c_str(), rows.size(),

@@ -196,7 +196,7 @@ int Studio::run() {
   // Videos are closed (and renamed into place) even after Ctrl-C.
   window_video_.stop();
   session_video_.stop();
-  return interrupted() ? 130 : 0;
+  return interrupted() ? kExitInterrupted : 0;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -130,7 +130,7 @@ SpatialQmap compute_spatial_qmap(Environment& env, Agent& agent, const std::stri
                                  const SpatialQmapRequest& request, const Eigen::Quaterniond& q_C_T,
                                  std::uint64_t seed, const StudyProgress& progress) {
   if (request.grid_step_m <= 0) throw InputError("command line", "--grid-step", "must be positive");
-  const TargetSpec& t = env.scene().targets.at(0);
+  const TargetSpec& t = env.world()->scene().targets.at(0);
   SpatialQmap map;
   map.target = target_name(t);
   map.agent_name = agent.name();
@@ -139,7 +139,7 @@ SpatialQmap compute_spatial_qmap(Environment& env, Agent& agent, const std::stri
   const std::vector<double> xs = axis_cells(0, w, step);
   // x-y: y down the rows at depth level; x-z: z (around r*'s depth) down the rows at height level.
   const bool xy = request.plane == QmapPlane::XY;
-  const std::vector<double> ys = axis_cells(xy ? 0 : env.scene().episode.r_star_m.z(), w, step);
+  const std::vector<double> ys = axis_cells(xy ? 0 : env.world()->scene().episode.r_star_m.z(), w, step);
   map.columns = static_cast<int>(xs.size());
   map.rows = static_cast<int>(ys.size());
   map.column_m = xs;
@@ -150,11 +150,11 @@ SpatialQmap compute_spatial_qmap(Environment& env, Agent& agent, const std::stri
     for (double x : xs) {
       const Eigen::Vector3d goal = xy ? Eigen::Vector3d(x, v, request.level_m) : Eigen::Vector3d(x, request.level_m, v);
       const StepResult& r = env.place_target(0, goal, q_C_T);
-      agent.reset(make_agent_context(env.scene(), env.intrinsics(), seed));  // history = this frame only
+      agent.reset(make_agent_context(env.world()->scene(), env.world()->intrinsics(), seed));  // history = this frame only
       decide(agent, r);
       const std::vector<double>& q = decision_q(agent, agent_spec);
       SpatialQmapCell cell;
-      cell.p_C_T_m = r.info.p_C_T;
+      cell.p_C_T_m = r.info.p_C_T_m;
       std::vector<float> qf(q.begin(), q.end());
       cell.greedy = greedy_action(qf.data(), kActionCount);
       for (int a = 0; a < kActionCount; ++a) {

@@ -8,7 +8,7 @@
 namespace avt {
 
 void add_study_command(CLI::App& app, StudyOptions& o) {
-  CLI::App* study = app.add_subcommand("study", "What an agent learnt: Q heatmaps (qmap) or motion-pattern actions (motion)");
+  CLI::App* study = app.add_subcommand("study", "What an agent learnt: Q heatmaps (qmap) or motion-pattern actions (motion); PBVS gains (gains)");
   study->require_subcommand(1);
 
   CLI::App* qmap = study->add_subcommand("qmap", "Q heatmaps: actions x time for recorded episodes, and over target offsets");
@@ -41,6 +41,16 @@ void add_study_command(CLI::App& app, StudyOptions& o) {
   motion->add_option("--seed", o.motion.seed, "Episode seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   motion->add_flag("--quick", o.motion.quick, "Two targets, 20 steps");
   motion->add_flag("--allow-mismatch", o.motion.allow_mismatch, "Run an agent built for another actuator or camera than the scene's (warned on stderr)");
+
+  CLI::App* gains = study->add_subcommand("gains", "PID gain grid of PBVS on the training targets (agents/pbvs/README.md)");
+  gains->add_option("--agent", o.gains.agent, "oracle (control alone) or pbvs:kcf")
+      ->check(CLI::IsMember({"oracle", "pbvs:kcf"}))->capture_default_str();
+  gains->add_option("--actuator", o.gains.actuator, "Which grid: force (kp x kd) or velocity (kp x ki)")
+      ->check(CLI::IsMember({"force", "velocity"}))->capture_default_str();
+  gains->add_option("--out", o.gains.out, "Output folder (gains.csv)")->capture_default_str();
+  gains->add_option("--seeds", o.gains.seeds_per_target, "Starts per target (0: 24 for oracle, 2 for pbvs:kcf)")
+      ->check(CLI::Range(0, 10000))->capture_default_str();
+  gains->add_flag("--quick", o.gains.quick, "Two gain sets, one target, one start, 60 steps");
 }
 
 int study_command(const CLI::App& app, const StudyOptions& o) {
@@ -48,6 +58,11 @@ int study_command(const CLI::App& app, const StudyOptions& o) {
   if (study->got_subcommand("qmap")) {
     run_qmap_study(o.qmap);
     std::printf("qmap study of %s -> %s\n", o.qmap.agent.c_str(), o.qmap.out.c_str());
+    return 0;
+  }
+  if (study->got_subcommand("gains")) {
+    run_gain_study(o.gains);
+    std::printf("gain study of %s (%s) -> %s\n", o.gains.agent.c_str(), o.gains.actuator.c_str(), o.gains.out.c_str());
     return 0;
   }
   MotionStudyOptions motion = o.motion;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "agents/dqn/network_spec.h"
+#include "app/common/interrupt.h"
 #include "app/train/trainer.h"
 #include "engine/scene/enum_names.h"
 
@@ -108,7 +109,7 @@ int train_command(const TrainOptions& o) {
   std::printf("train %s %s: %d episodes, %ld env steps, %ld updates, %.0f s, replay %.0f MB -> %s%s\n", o.net.c_str(),
               o.input.c_str(), r.episodes_done, r.env_steps, r.updates, r.wall_s, r.replay_bytes / 1e6,
               r.model.string().c_str(), r.interrupted ? " (interrupted: --resume continues)" : "");
-  return r.interrupted ? 130 : 0;
+  return r.interrupted ? kExitInterrupted : 0;
 }
 
 }  // namespace avt

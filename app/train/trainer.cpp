@@ -19,6 +19,7 @@
 #include "app/train/training_log.h"
 #include "app/train/training_scene.h"
 #include "engine/env/environment.h"
+#include "engine/env/episode_seeds.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/input_error.h"
 
@@ -28,11 +29,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr const char* kCheckpointFile = "checkpoint.avtdqn";
-constexpr std::uint64_t kTrainingSeedOffset = 100000;  // episode seeds apart from avt eval's
-constexpr std::uint64_t kWarmupSeedOffset = 600000;
 
+// Training and warm-up episodes use their own protocol streams, apart from avt eval's.
 std::uint64_t training_seed(std::uint64_t base, std::uint64_t offset, long index) {
-  return base * 1000003ULL + offset + static_cast<std::uint64_t>(index);
+  return protocol_seed(base, offset, static_cast<std::uint64_t>(index));
 }
 
 // Linear from epsilon_start at episode 0 to epsilon_end after the decay, then flat.

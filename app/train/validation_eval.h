@@ -14,7 +14,7 @@
 
 namespace avt {
 
-// Base seed of validation episodes: episode_seed(base, t, r) lands far above the protocols'
+// Base seed of validation episodes: evaluation_seed(base, t, r) (engine/env/episode_seeds.h) lands far above the protocols'
 // seeds (base 0 for every experiment) and the training episodes' (app/train/trainer.cpp).
 inline constexpr std::uint64_t kValidationSeedBase = 900001;
 

@@ -1,6 +1,7 @@
 #include "engine/env/compiled_world.h"
 
-#include "engine/env/gpu_world.h"
+#include "engine/env/action_set.h"
+#include "engine/env/gpu_scene.h"
 #include "engine/io/input_error.h"
 #include "engine/io/isolated_mesh_import.h"
 #include "engine/io/mesh_loader.h"
@@ -52,6 +53,20 @@ MeshData load_target_mesh(const SceneSpec& scene, std::size_t i) {
   }
 }
 
+// The step's numbers, once: the action unit, the substep and the rules.
+StepConstants compile_constants(const SceneSpec& scene) {
+  const EpisodeSpec& e = scene.episode;
+  StepConstants k;
+  k.actuator = scene.chaser.actuator;
+  k.action_bound = action_unit(scene.chaser);
+  k.control_period_s = e.control_period_s;
+  k.substep_s = e.control_period_s / e.substeps;
+  k.perturbations = PerturbationModel::from(scene.perturbations);
+  k.reward = RewardRule::from(e);
+  k.ending = EndingRule::from(e);
+  return k;
+}
+
 }  // namespace
 
 std::shared_ptr<const CompiledWorld> CompiledWorld::compile(const SceneSpec& scene) {
@@ -62,10 +77,11 @@ std::vector<std::string> CompiledWorld::validate(const SceneSpec& scene) { retur
 
 CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
     : scene_(scene),
+      constants_(compile_constants(scene)),
       intrinsics_(Intrinsics::from_camera(scene.camera)),
       observer_intrinsics_(Intrinsics::from_camera(observer_camera())) {
   if (scene_.targets.empty()) throw InputError(scene.source_file.string(), "$.targets", "needs at least one target");
-  if (upload) gpu_ = std::make_unique<GpuWorld>();
+  if (upload) gpu_ = std::make_unique<GpuScene>();
   for (std::size_t i = 0; i < scene_.targets.size(); ++i) {
     const TargetSpec& t = scene_.targets[i];
     const MeshData mesh = load_target_mesh(scene_, i);
@@ -90,5 +106,7 @@ CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
 }
 
 CompiledWorld::~CompiledWorld() = default;
+
+std::uint64_t CompiledWorld::draw_count() const { return gpu_ ? gpu_->renderer.draw_count() : 0; }
 
 }  // namespace avt

@@ -1,19 +1,33 @@
 #pragma once
 // Tier 2 of the environment (spec -> compiled world -> episode state), in the style of
 // MuJoCo's mjModel: what is built once from a SceneSpec and never changes. Meshes, mass
-// properties, intrinsics, the action set's actuator and the GPU buffers. Any number of
-// environments share one; they must draw from one thread, since they share one GL context.
+// properties, intrinsics, and every number the step uses, computed once (StepConstants), so
+// the step never reads the spec. Any number of environments share one; they must draw from
+// one thread, since they share one GL context.
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "engine/physics/world.h"
+#include "engine/env/perturbation.h"
+#include "engine/env/reward.h"
+#include "engine/physics/physics_world.h"
 #include "engine/render/intrinsics.h"
 #include "engine/scene/scene_spec.h"
 
 namespace avt {
 
-struct GpuWorld;  // the GL side, in engine/env/gpu_world.h (engine-internal: it pulls in GL)
+struct GpuScene;  // the GL side, in engine/env/gpu_scene.h (engine-internal: it pulls in GL)
+
+// The numbers one step needs, compiled from the scene.
+struct StepConstants {
+  ActuatorMode actuator = ActuatorMode::Force;
+  double action_bound = 50;         // N, m/s or m: |u|inf bound of a command (one action unit)
+  double control_period_s = 0.1;    // s, nominal period of one step
+  double substep_s = 0.01;          // s, Bullet's fixed substep
+  PerturbationModel perturbations;  // actuator noise, delay and blur frame count
+  RewardRule reward;                // r_vis - lambda * e, and r*
+  EndingRule ending;                // delayed ending and truncation
+};
 
 class CompiledWorld {
  public:
@@ -27,25 +41,33 @@ class CompiledWorld {
   CompiledWorld(const CompiledWorld&) = delete;
   CompiledWorld& operator=(const CompiledWorld&) = delete;
 
+  // The description it was compiled from: for reports, agents' fit checks and the initial
+  // state's distributions at reset. The step itself reads constants() only.
   const SceneSpec& scene() const { return scene_; }
+  const StepConstants& constants() const { return constants_; }
   const Intrinsics& intrinsics() const { return intrinsics_; }
   const Intrinsics& observer_intrinsics() const { return observer_intrinsics_; }
   const std::vector<TargetModel>& target_models() const { return target_models_; }
+  std::size_t target_count() const { return target_models_.size(); }
   const std::vector<std::string>& warnings() const { return warnings_; }  // what loaded with a fallback
   const Eigen::Vector3d& p_B_C() const { return p_B_C_; }  // m, camera in the chaser body frame
   // Drawing changes GL state, never the world's contents: hence a mutable view from const.
-  GpuWorld& gpu() const { return *gpu_; }
+  GpuScene& gpu() const { return *gpu_; }
+  // Frames drawn in this world's GL context so far (every camera and observer): tests count
+  // renders with it.
+  std::uint64_t draw_count() const;
 
  private:
   CompiledWorld(const SceneSpec& scene, bool upload);
 
   SceneSpec scene_;
+  StepConstants constants_;
   Intrinsics intrinsics_;
   Intrinsics observer_intrinsics_;
   std::vector<TargetModel> target_models_;
   Eigen::Vector3d p_B_C_ = Eigen::Vector3d::Zero();
   std::vector<std::string> warnings_;
-  std::unique_ptr<GpuWorld> gpu_;
+  std::unique_ptr<GpuScene> gpu_;
 };
 
 }  // namespace avt

@@ -15,7 +15,7 @@ struct TargetStart {
   Eigen::Vector3d w_T_radps;      // rad/s, angular velocity in T
 };
 
-// Redraws the position until the centre is in view, at most `max_tries` times.
+// Redraws the position until the centre is in view (at most 1000 draws, then keeps the last).
 TargetStart draw_target_start(const TargetSpec& target, const EpisodeSpec& episode,
                               const Intrinsics& camera, std::mt19937_64& rng);
 

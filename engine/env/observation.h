@@ -8,7 +8,7 @@
 
 namespace avt {
 
-// Views into the environment's buffers: valid until the next step() or reset().
+// Views into the episode state's buffers: valid until the next step, reset or restore.
 struct Observation {
   Image8u3 rgb;         // H x W, RGB order (blurred when blur is on)
   Image32f1 depth_m;    // H x W, metres along the optical axis, 0 = nothing in range
@@ -18,7 +18,7 @@ struct Observation {
 
 // Ground truth for logging, rewards and oracles; never part of the observation.
 struct StepInfo {
-  Eigen::Vector3d p_C_T = Eigen::Vector3d::Zero();            // m, tracked target in C
+  Eigen::Vector3d p_C_T_m = Eigen::Vector3d::Zero();          // m, tracked target in C
   Eigen::Quaterniond q_C_T = Eigen::Quaterniond::Identity();  // attitude of T in C
   bool in_view = false;           // centre inside the view pyramid, within the clips
   double error_m = 0;             // m, e = |p_C_T - r*|

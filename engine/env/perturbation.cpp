@@ -6,7 +6,11 @@
 
 namespace avt {
 
-PerturbationDraw draw_perturbation(const PerturbationSpec& spec, std::mt19937_64& rng) {
+PerturbationModel PerturbationModel::from(const PerturbationSpec& s) {
+  return {s.actuator_noise, s.noise_std, s.time_delay, s.max_delay_s, s.blur_level + 1};
+}
+
+PerturbationDraw draw_perturbation(const PerturbationModel& spec, std::mt19937_64& rng) {
   PerturbationDraw draw;
   if (spec.actuator_noise) draw.noise_factor = std::normal_distribution<double>(1.0, spec.noise_std)(rng);
   if (spec.time_delay) draw.delay_s = std::uniform_real_distribution<double>(0.0, spec.max_delay_s)(rng);

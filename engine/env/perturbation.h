@@ -14,8 +14,22 @@ struct PerturbationDraw {
   double delay_s = 0.0;       // s, D ~ U(0, max_delay_s)
 };
 
+// The actuator perturbations as compiled numbers (CompiledWorld holds one).
+struct PerturbationModel {
+  bool actuator_noise = false;  // command *= f_a once per step
+  double noise_std = 0.3;       // unitless, std of f_a ~ N(1, noise_std)
+  bool time_delay = false;      // period becomes dt + D
+  double max_delay_s = 0.5;     // s, D ~ U(0, max_delay_s)
+  int blur_frames = 1;          // frames averaged into each observation (blur level + 1)
+
+  static PerturbationModel from(const PerturbationSpec& spec);
+};
+
 // Draws from the episode's own generator, never a global one (determinism).
-PerturbationDraw draw_perturbation(const PerturbationSpec& spec, std::mt19937_64& rng);
+PerturbationDraw draw_perturbation(const PerturbationModel& model, std::mt19937_64& rng);
+inline PerturbationDraw draw_perturbation(const PerturbationSpec& spec, std::mt19937_64& rng) {
+  return draw_perturbation(PerturbationModel::from(spec), rng);
+}
 
 // Mean of the last N = level + 1 frames (level 0 passes frames through unchanged), for the
 // camera's colour (Image8u3) and depth (Image32f1); defined for those two in perturbation.cpp.

@@ -1,34 +1,66 @@
 #pragma once
-// The step as a function of the tiers, in the style of MuJoCo's mj_step(model, data):
-//   step(world, state, command) advances `state` by one control period on `world` and
-//   returns what that step observed, rewarded and ended.
-// For code that holds states as values: searches that branch one state into many, studies
-// that set a state and look, tests. A loop that only goes forward should keep an Environment,
-// which skips the restore below.
+// The step, in the style of MuJoCo's mj_step(model, data): free functions of the compiled
+// world (never changed), the episode state (everything that changes) and a scratch (what is
+// rebuilt for speed). This is the implementation; Environment only owns one of each.
 //
-// How: each thread keeps one Environment on the last world it was given, as scratch (Bullet's
-// dynamics world and the camera's render targets). A call restores `state` into it, steps and
-// snapshots it back. So a call costs one Environment::step plus a restore, which renders the
-// camera once more. The result equals Environment::step from the same state bit for bit while
-// no contact is in progress (the restore contract, engine/physics/world.h).
+//   StepScratch scratch(*world);
+//   EpisodeState state;
+//   reset_episode(*world, state, scratch, seed);
+//   step(*world, state, scratch, command);   // as often as needed
 //
-// Failure policy: the same as Environment::step's. Call it on the thread that renders `world`
-// (the environments of one compiled world share its GL context).
-#include <memory>
+// A copy of `state` (a snapshot) stepped in any scratch of the same world continues bit for
+// bit, while no contact was in progress when it was taken (engine/physics/physics_world.h):
+// the scratch rebuilds its Bullet world from the state when it holds another moment, and
+// observe() gives the snapshot's observation and info without rendering.
+//
+// The step in phases, for vector environments: step_physics (or reset_physics) on any
+// thread; then the camera on the GL context's thread, either draw_camera() or a tile of a
+// batch drawn from camera_view(); then finish_frame() on any thread. Together they are
+// exactly step() (reset_episode()).
+//
+// Failure policy: bad indices and arguments from outside throw InputError; draw on the
+// thread that owns the world's GL context. Results are views into `state` and `scratch`,
+// valid until either changes.
+#include <cstdint>
+#include <vector>
 
 #include "engine/env/chaser_command.h"
 #include "engine/env/compiled_world.h"
 #include "engine/env/episode_state.h"
 #include "engine/env/observation.h"
+#include "engine/env/step_scratch.h"
 
 namespace avt {
 
-// `state` must come from an environment on `world` (a snapshot, or a reset below). The result
-// refers to this thread's scratch: it stays valid until the thread's next call.
-const StepResult& step(const std::shared_ptr<const CompiledWorld>& world, EpisodeState& state,
-                       const ChaserCommand& command);
+// Whole steps.
+const StepResult& reset_episode(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, std::uint64_t seed);
+const StepResult& step(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, const ChaserCommand& command);
+// The observation, reward and info of the moment `state` holds, with no render.
+const StepResult& observe(const CompiledWorld& world, const EpisodeState& state, StepScratch& scratch);
+// Sets target i at p_C_T (m) with attitude q_C_T in the current camera frame, keeping its
+// velocities in I. The blur history restarts from the new frame; the step count, lost count
+// and generator go on. For studies and the editor.
+const StepResult& place_target(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, std::size_t i,
+                               const Eigen::Vector3d& p_C_T_m, const Eigen::Quaterniond& q_C_T);
+// Pushes target i with `force_I_N` (N in I, through its centre of mass) during the next step
+// only, as a user's hand would (the studio's Ctrl+drag).
+void push_target(const CompiledWorld& world, EpisodeState& state, std::size_t i, const Eigen::Vector3d& force_I_N);
 
-// The state of a new episode of `world` with `seed`, as Environment::reset(seed) leaves it.
-EpisodeState reset_state(const std::shared_ptr<const CompiledWorld>& world, std::uint64_t seed);
+// Phases.
+void reset_physics(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, std::uint64_t seed);
+void step_physics(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, const ChaserCommand& command);
+// What the camera sees now (from the scratch's Bullet world): the draw list and its lighting.
+void camera_view(const CompiledWorld& world, const StepScratch& scratch, std::vector<DrawItem>& items, Lighting& lighting);
+// Draws this scratch's camera and reads it back (GL thread).
+void draw_camera(const CompiledWorld& world, StepScratch& scratch);
+// Converts `tile_px` of `target` into the state's frame, then blur, ground truth and outcome.
+// `first_frame` after reset_physics, false after step_physics.
+const StepResult& finish_frame(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch,
+                               const RenderTarget& target, const PixelRect& tile_px, bool first_frame);
+// The same from the scratch's own camera target.
+const StepResult& finish_frame(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, bool first_frame);
+
+// The camera's pose in I for a chaser state (C is axis-aligned with B, at its front face).
+Eigen::Isometry3d camera_pose_I(const CompiledWorld& world, const BodyState& chaser);
 
 }  // namespace avt

@@ -4,21 +4,15 @@
 #include <exception>
 #include <mutex>
 #include <opencv2/core/utility.hpp>
-#include <stdexcept>
 
-#include "engine/env/gpu_world.h"
+#include "engine/env/episode_seeds.h"
+#include "engine/env/gpu_scene.h"
+#include "engine/env/step.h"
+#include "engine/io/input_error.h"
 
 namespace avt {
 
 namespace {
-
-// splitmix64 (Steele, Lea and Flood 2014): a good 64-bit mixer for derived seeds.
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 // Runs body(i) for i in [0, n) on OpenCV's thread pool. Each call touches only environment i
 // (its Bullet world, state and buffers), so the result is the same whatever the thread count;
@@ -43,7 +37,7 @@ void for_each_env(int n, const Body& body) {
 }  // namespace
 
 std::uint64_t VectorEnv::episode_seed(std::uint64_t seed, int env, std::uint64_t episode) {
-  return splitmix64(splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(env)) ^ episode);
+  return stream_seed(vector_env_seed(seed, env), episode);
 }
 
 // One framebuffer of cols x rows camera tiles, read back once per step.
@@ -68,11 +62,13 @@ struct VectorEnv::Batch {
 VectorEnv::~VectorEnv() = default;
 
 VectorEnv::VectorEnv(const SceneSpec& scene, int num_envs, bool batch_render) {
-  if (num_envs < 1) throw std::invalid_argument("num_envs must be at least 1 (got " + std::to_string(num_envs) + ")");
+  if (num_envs < 1)
+    throw InputError("arguments", "num_envs", "must be at least 1 (got " + std::to_string(num_envs) + ")");
   world_ = CompiledWorld::compile(scene);
-  for (int i = 0; i < num_envs; ++i) envs_.push_back(std::make_unique<Environment>(world_));
-  episodes_.assign(envs_.size(), 0);
-  ended_.assign(envs_.size(), false);
+  slots_.reserve(static_cast<std::size_t>(num_envs));
+  for (int i = 0; i < num_envs; ++i) slots_.push_back(std::make_unique<Slot>(*world_));
+  episodes_.assign(slots_.size(), 0);
+  ended_.assign(slots_.size(), false);
   if (batch_render) batch_ = std::make_unique<Batch>(*world_, num_envs);
 }
 
@@ -81,7 +77,7 @@ void VectorEnv::render_batch(const std::vector<bool>& was_reset) {
   const Intrinsics& k = world_->intrinsics();
   for (int i = 0; i < size(); ++i) {
     const PixelRect tile = b.tile_rect(i, k);
-    envs_[i]->camera_view(b.items[i], b.views[i].lighting);
+    camera_view(*world_, slots_[i]->scratch, b.items[i], b.views[i].lighting);
     b.views[i].items = &b.items[i];
     b.views[i].x_px = tile.x;
     b.views[i].y_px = tile.y;
@@ -89,8 +85,7 @@ void VectorEnv::render_batch(const std::vector<bool>& was_reset) {
   world_->gpu().renderer.draw_tiles(b.target, k, b.views);
   b.target.read_pixels();
   for_each_env(size(), [&](int i) {
-    if (was_reset[i]) envs_[i]->finish_reset(b.target, b.tile_rect(i, k));
-    else envs_[i]->finish_step(b.target, b.tile_rect(i, k));
+    finish_frame(*world_, slots_[i]->state, slots_[i]->scratch, b.target, b.tile_rect(i, k), was_reset[i]);
   });
 }
 
@@ -99,38 +94,36 @@ void VectorEnv::render_batch(const std::vector<bool>& was_reset) {
 void VectorEnv::advance(const std::vector<bool>& was_reset, const std::vector<std::uint64_t>& seeds,
                         const std::vector<ChaserCommand>* commands) {
   for_each_env(size(), [&](int i) {
-    if (was_reset[i]) envs_[i]->reset_physics(seeds[i]);
-    else envs_[i]->step_physics((*commands)[i]);
+    Slot& s = *slots_[i];
+    if (was_reset[i]) reset_physics(*world_, s.state, s.scratch, seeds[i]);
+    else step_physics(*world_, s.state, s.scratch, (*commands)[i]);
   });
   if (batch_) {
     render_batch(was_reset);
     return;
   }
-  for (int i = 0; i < size(); ++i) envs_[i]->draw_camera();
-  for_each_env(size(), [&](int i) {
-    if (was_reset[i]) envs_[i]->finish_reset();
-    else envs_[i]->finish_step();
-  });
+  for (int i = 0; i < size(); ++i) draw_camera(*world_, slots_[i]->scratch);
+  for_each_env(size(), [&](int i) { finish_frame(*world_, slots_[i]->state, slots_[i]->scratch, was_reset[i]); });
 }
 
 void VectorEnv::reset(std::uint64_t seed) {
   seed_ = seed;
-  std::vector<std::uint64_t> seeds(envs_.size());
+  std::vector<std::uint64_t> seeds(slots_.size());
   for (int i = 0; i < size(); ++i) {
     seeds[i] = episode_seed(seed, i, 0);
     episodes_[i] = 1;
     ended_[i] = false;
   }
-  advance(std::vector<bool>(envs_.size(), true), seeds, nullptr);
+  advance(std::vector<bool>(slots_.size(), true), seeds, nullptr);
 }
 
 void VectorEnv::step(const std::vector<ChaserCommand>& commands) {
   if (static_cast<int>(commands.size()) != size())
-    throw std::invalid_argument("step needs " + std::to_string(size()) + " commands, got " +
-                                std::to_string(commands.size()));
+    throw InputError("arguments", "commands",
+                     "step needs " + std::to_string(size()) + " commands, got " + std::to_string(commands.size()));
   // Reused every step: no per-step allocation.
-  was_reset_.assign(envs_.size(), false);
-  seeds_.assign(envs_.size(), 0);
+  was_reset_.assign(slots_.size(), false);
+  seeds_.assign(slots_.size(), 0);
   for (int i = 0; i < size(); ++i) {
     was_reset_[i] = ended_[i];
     if (was_reset_[i]) seeds_[i] = episode_seed(seed_, i, episodes_[i]++);

@@ -3,8 +3,9 @@
 // Gymnasium 1.x's next-step autoreset: after a step in which environment i terminated or was
 // truncated, the next step() resets i instead of stepping it (its command is ignored) and
 // reports the first observation of the new episode with reward 0, neither terminated nor
-// truncated. Episode seeds follow from the reset seed alone, so a run is the same whatever
-// the caller's thread count, and whatever OpenCV's (cv::setNumThreads): the physics and the
+// truncated. Environment i's episodes follow from the reset seed alone (vector_env_seed and
+// stream_seed of engine/env/episode_seeds.h: its first is seed + i, as Gymnasium seeds a
+// vector of environments), so a run is the same whatever the caller's thread count, and whatever OpenCV's (cv::setNumThreads): the physics and the
 // work after each read-back run on OpenCV's thread pool, one environment per task, and only
 // the drawing stays on the calling thread, in the compiled world's one GL context.
 //
@@ -19,28 +20,30 @@
 #include <memory>
 #include <vector>
 
-#include "engine/env/environment.h"
+#include "engine/env/compiled_world.h"
+#include "engine/env/episode_state.h"
+#include "engine/env/observation.h"
+#include "engine/env/step_scratch.h"
 
 namespace avt {
 
 class VectorEnv {
  public:
-  // Throws InputError on a bad scene and std::invalid_argument when num_envs < 1.
+  // Throws InputError on a bad scene and when num_envs < 1.
   VectorEnv(const SceneSpec& scene, int num_envs, bool batch_render = false);
   ~VectorEnv();
 
-  int size() const { return static_cast<int>(envs_.size()); }
-  // Environment i starts from episode_seed(seed, i, 0).
+  int size() const { return static_cast<int>(slots_.size()); }
+  // Environment i starts from episode_seed(seed, i, 0) = seed + i.
   void reset(std::uint64_t seed);
-  // One command per environment.
+  // One command per environment; a wrong count is an InputError.
   void step(const std::vector<ChaserCommand>& commands);
 
-  const StepResult& result(int i) const { return envs_.at(static_cast<std::size_t>(i))->last(); }
-  Environment& env(int i) { return *envs_.at(static_cast<std::size_t>(i)); }
-  const std::shared_ptr<const CompiledWorld>& compiled_world() const { return world_; }
+  const StepResult& result(int i) const { return slots_.at(static_cast<std::size_t>(i))->scratch.result; }
+  const EpisodeState& state(int i) const { return slots_.at(static_cast<std::size_t>(i))->state; }
+  const std::shared_ptr<const CompiledWorld>& world() const { return world_; }
 
-  // The seed of episode k of environment i after reset(seed): splitmix64 of the three, so
-  // streams of neighbouring seeds do not overlap.
+  // The seed of episode k of environment i after reset(seed): stream_seed(seed + i, k).
   static std::uint64_t episode_seed(std::uint64_t seed, int env, std::uint64_t episode);
 
  private:
@@ -53,8 +56,14 @@ class VectorEnv {
   void render_batch(const std::vector<bool>& was_reset);
 
   std::shared_ptr<const CompiledWorld> world_;
+  // One environment: its state and the scratch its steps run in.
+  struct Slot {
+    EpisodeState state;
+    StepScratch scratch;
+    explicit Slot(const CompiledWorld& world) : scratch(world) {}
+  };
   std::unique_ptr<Batch> batch_;         // null when rendering per environment
-  std::vector<std::unique_ptr<Environment>> envs_;
+  std::vector<std::unique_ptr<Slot>> slots_;  // pinned: Bullet and GL objects do not move
   std::vector<std::uint64_t> episodes_;  // episodes started per environment
   std::vector<bool> ended_;              // ended in the last step: reset at the next one
   std::vector<bool> was_reset_;          // this step resets environment i (step's scratch)

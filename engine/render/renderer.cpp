@@ -115,11 +115,13 @@ const GpuMesh& Renderer::upload(const MeshData& mesh) {
 
 void Renderer::draw(RenderTarget& target, const Intrinsics& k, const std::vector<DrawItem>& items,
                     const Lighting& lighting) {
+  ++draw_count_;
   begin_frame(target);
   draw_items(k, items, lighting);
 }
 
 void Renderer::draw_tiles(RenderTarget& target, const Intrinsics& k, const std::vector<TiledView>& views) {
+  ++draw_count_;
   begin_frame(target);
   for (const TiledView& view : views) {
     // The projection puts image row 0 at GL row 0, so a tile's GL y is its image row.

@@ -2,6 +2,7 @@
 // Draws meshes seen from a pinhole camera (OpenCV frame: x right, y down, z forward) into a
 // RenderTarget. Lighting is a directional sun plus a little ambient, over a black sky.
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -50,6 +51,8 @@ class Renderer {
   // renderer: one target, one read-back for N environments).
   void draw_tiles(RenderTarget& target, const Intrinsics& k, const std::vector<TiledView>& views);
   GlContext& context() { return context_; }
+  // Frames drawn so far (draw and draw_tiles calls): tests count renders with it.
+  std::uint64_t draw_count() const { return draw_count_; }
 
  private:
   void begin_frame(RenderTarget& target);  // binds and clears the whole target
@@ -58,6 +61,7 @@ class Renderer {
   GlContext context_;  // first member: current before the program and meshes exist
   std::unique_ptr<Program> program_;
   std::vector<std::unique_ptr<GpuMesh>> meshes_;
+  std::uint64_t draw_count_ = 0;
 };
 
 }  // namespace avt

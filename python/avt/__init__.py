@@ -39,11 +39,15 @@ def _overrides_json(overrides):
 
 
 def _seed_stream(seed):
-    """Seeds of successive episodes after reset(seed): Gymnasium's reset(seed=None) goes on
-    from the last seed rather than repeating it."""
-    rng = np.random.default_rng(seed)
+    """Seeds of the episodes after reset(seed): Gymnasium's reset(seed=None) goes on from the
+    last seed rather than repeating it. Episode k is the engine's stream_seed(seed, k), the
+    derivation avt.VectorEnv and the studio use too, so environment i of a VectorEnv reset
+    with s runs the episodes of an avt.make reset with s + i."""
+    first = int(np.random.SeedSequence().entropy % 2**63) if seed is None else int(seed)
+    k = 1
     while True:
-        yield int(rng.integers(0, 2**63 - 1))
+        yield _avt.stream_seed(first, k)
+        k += 1
 
 
 def _check_seed(seed):

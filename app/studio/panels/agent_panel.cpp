@@ -37,7 +37,7 @@ void draw_telemetry(const SimSnapshot& s) {
                 t.tracker_ok ? "ok" : "lost");
   if (t.has_estimate) {
     draw_vector("estimate", t.p_C_T_estimate, "m (p_C_T)");
-    draw_vector("truth", s.info.p_C_T, "m");
+    draw_vector("truth", s.info.p_C_T_m, "m");
   }
   if (!t.pid_p.isZero() || !t.pid_i.isZero() || !t.pid_d.isZero()) {
     draw_vector("PID P", t.pid_p, "");

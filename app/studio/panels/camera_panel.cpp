@@ -28,7 +28,7 @@ void draw_overlays(const PanelContext& ctx, const ViewProjector& view) {
   if (options.ground_truth_box && s.info.bbox.area() > 0) {
     const PixelRect& b = s.info.bbox;
     list.AddRect(view.pixel(b.x, b.y), view.pixel(b.x + b.width, b.y + b.height), kTruthColour, 0, 0, 1.5f);
-    if (const auto p = view.point(s.info.p_C_T)) draw_cross(list, *p, 4, kTruthColour);
+    if (const auto p = view.point(s.info.p_C_T_m)) draw_cross(list, *p, 4, kTruthColour);
   }
   if (options.agent_overlay) {
     const cv::Rect2d& b = s.telemetry.box;

@@ -48,7 +48,7 @@ ui::SweepQmap sweep_request(const SimSnapshot& s, const QmapControls& c) {
   ui::SweepQmap sweep;
   sweep.request.plane = c.plane_xz ? QmapPlane::XZ : QmapPlane::XY;
   // The plane through the target, to the centimetre: one a CLI sweep can name (--depths 5.12).
-  sweep.request.level_m = std::round((c.plane_xz ? s.info.p_C_T.y() : s.info.p_C_T.z()) * 100) / 100;
+  sweep.request.level_m = std::round((c.plane_xz ? s.info.p_C_T_m.y() : s.info.p_C_T_m.z()) * 100) / 100;
   sweep.request.half_width_m = c.half_width_m;
   sweep.request.grid_step_m = c.grid_step_m;
   sweep.q_C_T = s.info.q_C_T;

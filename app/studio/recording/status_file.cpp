@@ -42,7 +42,7 @@ nlohmann::json studio_status(const StudioFrameInfo& f, const UiModel& m, const S
         {"action", s.action},
         {"in_view", s.info.in_view},
         {"error_m", s.info.error_m},
-        {"p_C_T_m", vec(s.info.p_C_T)},
+        {"p_C_T_m", vec(s.info.p_C_T_m)},
         {"chaser_p_I_m", vec(s.info.chaser.p_I_m)},
         {"target_p_I_m", s.info.targets.empty() ? vec(Eigen::Vector3d::Zero()) : vec(s.info.targets[0].p_I_m)},
         {"chaser_v_I_mps", vec(s.info.chaser.v_I_mps)},

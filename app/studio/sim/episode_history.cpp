@@ -27,7 +27,7 @@ void EpisodeHistory::record(const StepResult& result, int action) {
   const StepInfo& info = result.info;
   series_.reward.push_back(static_cast<float>(result.reward));
   series_.error_m.push_back(static_cast<float>(info.error_m));
-  series_.distance_m.push_back(static_cast<float>(info.p_C_T.norm()));
+  series_.distance_m.push_back(static_cast<float>(info.p_C_T_m.norm()));
   series_.in_view.push_back(info.in_view ? 1.0f : 0.0f);
   series_.chaser_I_m.push_back(info.chaser.p_I_m.cast<float>());
   series_.target_I_m.push_back(info.targets.at(0).p_I_m.cast<float>());

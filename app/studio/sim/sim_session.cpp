@@ -17,6 +17,8 @@
 #include "agents/registry.h"
 #include "app/studio/sim/depth_colormap.h"
 #include "app/study/held_chaser_agent.h"
+#include "engine/env/episode_seeds.h"
+#include "engine/env/step.h"
 #include "engine/io/input_error.h"
 
 namespace avt {
@@ -24,10 +26,19 @@ namespace avt {
 namespace {
 constexpr double kCameraVideoFps = 10.0;       // one frame per 0.1 s step: real time, as `avt run`
 constexpr std::size_t kSeriesSamples = 1000;   // samples of each plot series handed to the UI
+// A command's target index from the UI or a script: out of range is the user's mistake.
+void check_target_index(int index, std::size_t count, const char* field) {
+  if (index < 0 || static_cast<std::size_t>(index) >= count)
+    throw InputError("studio command", field,
+                     "target " + std::to_string(index) + " does not exist (the scene has " + std::to_string(count) +
+                         " targets)");
+}
+
 }  // namespace
 
 SimSession::SimSession(const SceneSpec& scene, const std::string& agent_spec, std::uint64_t seed)
     : env_(std::make_unique<Environment>(scene)),
+      observer_(std::make_unique<ObserverCamera>(env_->world())),
       agent_(make_agent(agent_spec)),
       agent_spec_(agent_spec),
       reset_seed_(seed),
@@ -78,8 +89,8 @@ void SimSession::on(const sim::Speed& c) {
 void SimSession::on(const sim::SwitchAgent& c) {
   // The new agent joins the running episode as if it had just started.
   std::unique_ptr<Agent> agent = make_agent(c.spec);
-  require_agent_fits(*agent, env_->scene());  // refused: the old agent flies on
-  agent->reset(make_agent_context(env_->scene(), env_->intrinsics(), seed_));
+  require_agent_fits(*agent, env_->world()->scene());  // refused: the old agent flies on
+  agent->reset(make_agent_context(env_->world()->scene(), env_->world()->intrinsics(), seed_));
   agent_ = std::move(agent);
   agent_spec_ = c.spec;
   // Its statistics join the episode here, in the approach phase.
@@ -108,7 +119,7 @@ void SimSession::on(const sim::CameraVideo& c) {
     post(false, "chaser camera video closed (" + std::to_string(frames) + " frames)");
   }
   if (!c.path) return;
-  const Intrinsics& k = env_->intrinsics();
+  const Intrinsics& k = env_->world()->intrinsics();
   camera_video_ = std::make_unique<VideoWriter>(*c.path, k.width_px, k.height_px, kCameraVideoFps);
   post(false, "recording the chaser camera to " + c.path->string());
 }
@@ -120,11 +131,11 @@ void SimSession::on(const sim::ExportTrajectory& c) {
 
 void SimSession::on(const sim::PlaceTarget& c) {
   // The agent carries on from the new frame, as if the target had jumped there.
-  const std::vector<BodyState>& targets = env_->last().info.targets;
-  if (c.index < 0 || c.index >= static_cast<int>(targets.size())) return;
+  const StepInfo& info = env_->last().info;
+  check_target_index(c.index, info.targets.size(), "place_target.index");
   // Its attitude in the camera frame now: q_C_T = q_C_I q_I_T.
-  const Eigen::Quaterniond q_C_T =
-      Eigen::Quaterniond(env_->T_I_C().rotation()).conjugate() * targets[static_cast<std::size_t>(c.index)].q_I_B;
+  const Eigen::Quaterniond q_C_T = Eigen::Quaterniond(camera_pose_I(*env_->world(), info.chaser).rotation()).conjugate() *
+                                   info.targets[static_cast<std::size_t>(c.index)].q_I_body;
   const StepResult& result = env_->place_target(static_cast<std::size_t>(c.index), c.p_C_T_m, q_C_T.normalized());
   record(result, -1);
   char text[96];
@@ -134,23 +145,26 @@ void SimSession::on(const sim::PlaceTarget& c) {
 }
 
 void SimSession::on(const sim::PushTarget& c) {
-  if (c.index < 0 || c.index >= static_cast<int>(env_->scene().targets.size())) return;
-  push_I_N_.resize(env_->scene().targets.size(), Eigen::Vector3d::Zero());
+  check_target_index(c.index, env_->world()->target_count(), "push_target.index");
+  push_I_N_.resize(env_->world()->scene().targets.size(), Eigen::Vector3d::Zero());
   push_I_N_[static_cast<std::size_t>(c.index)] = c.force_I_N;
 }
 
 void SimSession::rebuild(const SceneSpec& scene) {
   // Only one environment may live at a time on this thread: GL objects are deleted in
   // whichever OSMesa context is current, so the old world goes before the new one is built.
-  const SceneSpec previous = env_->scene();
+  const SceneSpec previous = env_->world()->scene();
   push_I_N_.clear();  // a new world: no hand on its targets
+  observer_.reset();
   env_.reset();
   try {
     env_ = std::make_unique<Environment>(scene);
+    observer_ = std::make_unique<ObserverCamera>(env_->world());
   } catch (const InputError&) {
     // The old world comes back, at the start of its episode.
     ++scene_refusals_;
     env_ = std::make_unique<Environment>(previous);
+    observer_ = std::make_unique<ObserverCamera>(env_->world());
     start_episode(seed_);
     throw;
   }
@@ -175,7 +189,7 @@ void SimSession::step() {
   // A finished episode is shown for one step, then the next one starts.
   if (ended_) {
     ++episodes_since_reset_;
-    start_episode(reset_seed_ + static_cast<std::uint64_t>(episodes_since_reset_));
+    start_episode(stream_seed(reset_seed_, static_cast<std::uint64_t>(episodes_since_reset_)));
     return;
   }
   const ChaserCommand command = decide(*agent_, env_->last());
@@ -221,7 +235,7 @@ ManualAgent* SimSession::manual_agent() { return dynamic_cast<ManualAgent*>(agen
 
 void SimSession::fill(SimSnapshot& out, double steps_per_s) {
   const StepResult& r = env_->last();
-  const Intrinsics& k = env_->intrinsics();
+  const Intrinsics& k = env_->world()->intrinsics();
   out.sequence += 1;
   out.commands_applied = commands_applied_;
 
@@ -230,13 +244,13 @@ void SimSession::fill(SimSnapshot& out, double steps_per_s) {
   colorize_depth(cv_view(r.observation.depth_m), k.far_m, out.depth_color);
   const Eigen::Vector3d follow_point_I = (r.info.chaser.p_I_m + r.info.targets.at(0).p_I_m) / 2;
   out.T_I_O = orbit_.pose(follow_point_I);
-  const CameraImages& view = env_->render_observer(out.T_I_O);
+  const CameraImages& view = observer_->render(r.info, out.T_I_O);
   cv_view(view.rgb).copyTo(out.observer_rgb);
   cv_view(view.mask).copyTo(out.observer_mask);
-  out.T_I_C = env_->T_I_C();
+  out.T_I_C = camera_pose_I(*env_->world(), r.info.chaser);
   out.camera = k;
-  out.observer = env_->observer_intrinsics();
-  out.r_star_m = env_->scene().episode.r_star_m;
+  out.observer = env_->world()->observer_intrinsics();
+  out.r_star_m = env_->world()->scene().episode.r_star_m;
 
   // Episode state.
   out.info = r.info;
@@ -263,8 +277,8 @@ void SimSession::fill(SimSnapshot& out, double steps_per_s) {
   out.steps_per_s = steps_per_s;
 
   // Session.
-  out.scene_name = env_->scene().name;
-  out.target_count = static_cast<int>(env_->scene().targets.size());
+  out.scene_name = env_->world()->scene().name;
+  out.target_count = static_cast<int>(env_->world()->scene().targets.size());
   out.episodes = stats_.episodes();
   out.ael = stats_.ael();
   out.aer = stats_.aer();

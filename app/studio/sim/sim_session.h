@@ -18,6 +18,7 @@
 #include "app/studio/sim/sim_snapshot.h"
 #include "app/studio/sim/step_pacer.h"
 #include "engine/env/environment.h"
+#include "engine/env/observer_camera.h"
 #include "engine/io/video_writer.h"
 
 namespace avt {
@@ -70,9 +71,10 @@ class SimSession {
   ManualAgent* manual_agent();
 
   std::unique_ptr<Environment> env_;
+  std::unique_ptr<ObserverCamera> observer_;  // the observer view, on env_'s world
   std::unique_ptr<Agent> agent_;
   std::string agent_spec_;
-  std::uint64_t reset_seed_ = 0;    // seed of the last Reset; episode k of the run uses reset_seed_ + k
+  std::uint64_t reset_seed_ = 0;    // seed of the last Reset; episode k of the run uses stream_seed(reset_seed_, k)
   std::uint64_t seed_ = 0;          // this episode's seed
   int episodes_since_reset_ = 0;
   bool ended_ = false;              // the last step ended the episode

@@ -74,7 +74,7 @@ StudyOutcome StudyWorker::compute(const StudyJob& job) {
                      Environment env(spatial_qmap_scene(j.scene));
                      env.reset(j.seed);
                      std::unique_ptr<Agent> agent = make_agent(j.agent_spec);
-                     require_agent_fits(*agent, env.scene());
+                     require_agent_fits(*agent, env.world()->scene());
                      outcome.qmap = compute_spatial_qmap(env, *agent, j.agent_spec, j.request, j.q_C_T, j.seed, progress);
                    },
                    [&](const MotionStudyJob& j) {

@@ -13,7 +13,7 @@ namespace {
 // Ground truth with the target at p_C_T moving at v_I (chaser at rest, axes aligned with I).
 StepInfo truth_at(const Eigen::Vector3d& p_C_T, const Eigen::Vector3d& v_I = Eigen::Vector3d::Zero()) {
   StepInfo info;
-  info.p_C_T = p_C_T;
+  info.p_C_T_m = p_C_T;
   info.targets.resize(1);
   info.targets[0].v_I_mps = v_I;
   return info;

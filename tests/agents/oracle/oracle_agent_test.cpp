@@ -25,7 +25,7 @@ StepResponse step_response(ActuatorMode mode, int steps) {
   const Eigen::Vector3d start_error = Eigen::Vector3d(0.5, -0.3, 7) - kRStar;
   StepResponse response;
   testing::run_agent(env, oracle, 0, steps, [&](const StepResult& r) {
-    const Eigen::Vector3d error = r.info.p_C_T - kRStar;
+    const Eigen::Vector3d error = r.info.p_C_T_m - kRStar;
     for (int axis = 0; axis < 3; ++axis)
       response.overshoot_m = std::max(response.overshoot_m, -error[axis] * (start_error[axis] > 0 ? 1 : -1));
     if (r.info.error_m >= 0.1)
@@ -78,7 +78,7 @@ TEST(OracleAgent, PositionModeStepsToWithinHalfAStep) {
   OracleAgent oracle;
   Eigen::Vector3d error = Eigen::Vector3d::Zero();
   testing::run_agent(env, oracle, 0, 30, [&](const StepResult& r) {
-    error = r.info.p_C_T - kRStar;
+    error = r.info.p_C_T_m - kRStar;
     return true;
   });
   EXPECT_LE(error.cwiseAbs().maxCoeff(), 0.25 + 1e-6) << error.transpose();

@@ -37,7 +37,7 @@ class ProbedAgent : public Agent {
   }
   bool needs_ground_truth() const override { return true; }
   void observe_ground_truth(const StepInfo& info) override {
-    p_C_T_true_ = info.p_C_T;
+    p_C_T_true_ = info.p_C_T_m;
     true_box_ = to_cv(info.bbox);
   }
   ChaserCommand act(const Observation& observation) override {

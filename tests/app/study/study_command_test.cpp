@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "agents/dqn/q_model.h"
 
@@ -40,6 +42,31 @@ TEST(MotionStudy, OracleMovesAlongEveryPattern) {
   // The oracle waits while the error is under half a step, then follows: never against the motion.
   for (const auto& [pattern, agreement] : summary["agreement_per_pattern"].items())
     EXPECT_GT(agreement.get<double>(), 0.4) << pattern;
+}
+
+// The gain study flies its grid and keeps one row per gain set; the oracle, on the true state,
+// never loses its "tracker".
+TEST(GainStudy, QuickOracleWritesOneRowPerGainSet) {
+  const fs::path dir = fresh_dir("gains");
+  ASSERT_EQ(run("study gains --agent oracle --actuator velocity --quick --out " + (dir / "out").string(), dir / "log.txt"), 0)
+      << read(dir / "log.txt");
+  std::ifstream in(dir / "out" / "gains.csv");
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_EQ(header, "kp,ki,kd,episodes,ael,aer,lost,mean_error_tracked_m");
+  int rows = 0;
+  while (std::getline(in, row)) {
+    ++rows;
+    std::vector<std::string> cells;
+    std::stringstream cells_in(row);
+    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 8u) << row;
+    EXPECT_EQ(cells[3], "1") << row;      // one start
+    EXPECT_EQ(cells[4], "60.00") << row;  // held for all 60 steps
+    EXPECT_EQ(cells[6], "0") << row;      // the true state is never lost
+  }
+  EXPECT_EQ(rows, 2);
+  EXPECT_EQ(run("study gains --agent pbvs:csrt --out " + (dir / "bad").string(), dir / "bad.txt"), 2);
 }
 
 TEST(StudyCommand, MotionScoresComeWithTheirChanceLevels) {

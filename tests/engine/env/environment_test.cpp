@@ -22,7 +22,7 @@ std::vector<ChaserCommand> random_commands(const ChaserSpec& chaser, int count, 
 std::vector<double> trajectory(Environment& env, std::uint64_t seed, const std::vector<ChaserCommand>& commands) {
   std::vector<double> values;
   const auto record = [&](const StepResult& r) {
-    for (double v : {r.info.p_C_T.x(), r.info.p_C_T.y(), r.info.p_C_T.z(), r.info.q_C_T.w(), r.info.q_C_T.x(),
+    for (double v : {r.info.p_C_T_m.x(), r.info.p_C_T_m.y(), r.info.p_C_T_m.z(), r.info.q_C_T.w(), r.info.q_C_T.x(),
                      r.info.chaser.p_I_m.x(), r.info.chaser.v_I_mps.z(), r.reward, r.observation.time_s})
       values.push_back(v);
     values.push_back(cv::sum(cv_view(r.observation.rgb))[0]);
@@ -52,10 +52,10 @@ TEST(Environment, InitialStatesFollowThePaperDistribution) {
   for (int seed = 0; seed < n; ++seed) {
     const StepResult& r = env.reset(seed);
     ASSERT_TRUE(r.info.in_view) << seed;
-    ASSERT_GE(r.info.p_C_T.z(), 2.0);
-    ASSERT_LE(r.info.p_C_T.z(), 12.0);
+    ASSERT_GE(r.info.p_C_T_m.z(), 2.0);
+    ASSERT_LE(r.info.p_C_T_m.z(), 12.0);
     ASSERT_EQ(r.info.chaser.p_I_m, Eigen::Vector3d::Zero());
-    sum_x += r.info.p_C_T.x();
+    sum_x += r.info.p_C_T_m.x();
     const Eigen::Vector3d v = r.info.targets[0].v_I_mps;
     sum_v += v.sum();
     sum_v_sq += v.squaredNorm();
@@ -125,7 +125,7 @@ TEST(Environment, RewardAndDelayedEndingOnADepartingTarget) {
   for (int step = 1; step <= 200; ++step) {
     const StepResult& r = env.step(command_from_action(0, scene.chaser));
     const double expected_x = 2.0 * 0.1 * step;
-    ASSERT_NEAR(r.info.p_C_T.x(), expected_x, 1e-4);
+    ASSERT_NEAR(r.info.p_C_T_m.x(), expected_x, 1e-4);
     const bool in_view = std::abs(expected_x / 5.0) <= std::tan(M_PI / 6);
     ASSERT_EQ(r.info.in_view, in_view) << step;
     ASSERT_NEAR(r.info.error_m, expected_x, 1e-4);

@@ -27,7 +27,7 @@ std::vector<unsigned char> bits(const StepResult& r) {
     const auto* p = static_cast<const unsigned char*>(data);
     out.insert(out.end(), p, p + size);
   };
-  for (double v : {r.info.p_C_T.x(), r.info.p_C_T.y(), r.info.p_C_T.z(), r.info.q_C_T.w(), r.info.q_C_T.x(),
+  for (double v : {r.info.p_C_T_m.x(), r.info.p_C_T_m.y(), r.info.p_C_T_m.z(), r.info.q_C_T.w(), r.info.q_C_T.x(),
                    r.info.q_C_T.y(), r.info.q_C_T.z(), r.info.chaser.p_I_m.x(), r.info.chaser.v_I_mps.y(),
                    r.info.targets[0].w_I_radps.x(), r.info.noise_factor, r.info.delay_s, r.reward,
                    r.observation.time_s})
@@ -53,7 +53,7 @@ TEST(EpisodeState, RestoringASnapshotContinuesBitForBit) {
   env.reset(7);
   for (const ChaserCommand& c : random_commands(scene.chaser, 25, 1)) env.step(c);
   const std::vector<unsigned char> at_snapshot = bits(env.last());
-  const EpisodeState snapshot = env.snapshot();
+  const EpisodeState snapshot = env.state();
 
   const auto commands = random_commands(scene.chaser, 40, 2);
   const auto first = run_on(env, commands);
@@ -69,10 +69,10 @@ TEST(EpisodeState, RestoringASnapshotContinuesBitForBit) {
 TEST(EpisodeState, AnotherEnvironmentOnTheSameWorldContinuesTheSame) {
   const SceneSpec scene = testing::perturbed_box_scene();
   Environment a(scene);
-  Environment b(a.compiled_world());
+  Environment b(a.world());
   a.reset(3);
   for (const ChaserCommand& c : random_commands(scene.chaser, 10, 4)) a.step(c);
-  EXPECT_EQ(bits(b.restore(a.snapshot())), bits(a.last()));
+  EXPECT_EQ(bits(b.restore(a.state())), bits(a.last()));
   const auto commands = random_commands(scene.chaser, 30, 5);
   EXPECT_EQ(run_on(a, commands), run_on(b, commands));
 }
@@ -81,7 +81,7 @@ TEST(EpisodeState, SharingAWorldLeavesEachEpisodeItsOwn) {
   const SceneSpec scene = testing::perturbed_box_scene();
   Environment alone(scene);
   Environment a(scene);
-  Environment b(a.compiled_world());
+  Environment b(a.world());
   const auto commands = random_commands(scene.chaser, 20, 6);
   alone.reset(11);
   const auto expected = run_on(alone, commands);
@@ -102,18 +102,18 @@ TEST(EpisodeState, PlaceTargetPutsItWhereAsked) {
   const Eigen::Quaterniond q_C_T(Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, 3).normalized()));
   const StepResult& r = env.place_target(0, p_C_T, q_C_T);
   // Bullet holds single precision: about 1e-7 relative.
-  EXPECT_NEAR((r.info.p_C_T - p_C_T).norm(), 0, 1e-5);
+  EXPECT_NEAR((r.info.p_C_T_m - p_C_T).norm(), 0, 1e-5);
   EXPECT_NEAR(r.info.q_C_T.angularDistance(q_C_T), 0, 1e-5);
   EXPECT_EQ(r.observation.step, 0);
   // The render follows: the mask's centre sits near the projection of the new centre.
-  const Intrinsics& k = env.intrinsics();
+  const Intrinsics& k = env.world()->intrinsics();
   const cv::Moments m = cv::moments(cv_view(r.info.mask) > 0, true);
   ASSERT_GT(m.m00, 50);
   EXPECT_NEAR(m.m10 / m.m00, k.fx * p_C_T.x() / p_C_T.z() + k.cx, 6.0);
   EXPECT_NEAR(m.m01 / m.m00, k.fy * p_C_T.y() / p_C_T.z() + k.cy, 6.0);
   // The target stays there when nothing moves (held still, chaser idle).
   const StepResult& next = env.step(command_from_action(0, scene.chaser));
-  EXPECT_NEAR((next.info.p_C_T - p_C_T).norm(), 0, 1e-5);
+  EXPECT_NEAR((next.info.p_C_T_m - p_C_T).norm(), 0, 1e-5);
 }
 
 }  // namespace

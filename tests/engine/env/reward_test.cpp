@@ -14,33 +14,40 @@ TEST(Reward, PlusOneInViewMinusFiveOutMinusLambdaError) {
   EXPECT_DOUBLE_EQ(step_reward(e, true, 2.0), 1.0 - 0.2);
 }
 
+// Feeds one step to the rule; returns whether the episode is terminated after it.
+bool feed(const EndingRule& rule, int& lost_steps, bool in_view, double error_m) {
+  lost_steps = rule.next_lost_steps(lost_steps, in_view, error_m);
+  return rule.terminated(lost_steps);
+}
+
 TEST(DelayedEnding, TerminatesOnlyWhenLostMoreThanWSteps) {
-  EpisodeSpec e;  // W = 20
-  DelayedEnding ending(e);
-  for (int i = 0; i < 20; ++i) EXPECT_FALSE(ending.update(false, 3.0)) << i;
-  EXPECT_EQ(ending.lost_steps(), 20);
-  EXPECT_TRUE(ending.update(false, 3.0));
+  const EndingRule rule = EndingRule::from(EpisodeSpec{});  // W = 20
+  int lost = 0;
+  for (int i = 0; i < 20; ++i) EXPECT_FALSE(feed(rule, lost, false, 3.0)) << i;
+  EXPECT_EQ(lost, 20);
+  EXPECT_TRUE(feed(rule, lost, false, 3.0));
 }
 
 TEST(DelayedEnding, RegainingViewResetsTheCount) {
-  EpisodeSpec e;
-  DelayedEnding ending(e);
-  for (int i = 0; i < 15; ++i) ending.update(false, 1.0);
-  EXPECT_FALSE(ending.update(true, 1.0));
-  EXPECT_EQ(ending.lost_steps(), 0);
-  for (int i = 0; i < 20; ++i) EXPECT_FALSE(ending.update(false, 1.0));
-  EXPECT_TRUE(ending.update(false, 1.0));
+  const EndingRule rule = EndingRule::from(EpisodeSpec{});
+  int lost = 0;
+  for (int i = 0; i < 15; ++i) feed(rule, lost, false, 1.0);
+  EXPECT_FALSE(feed(rule, lost, true, 1.0));
+  EXPECT_EQ(lost, 0);
+  for (int i = 0; i < 20; ++i) EXPECT_FALSE(feed(rule, lost, false, 1.0));
+  EXPECT_TRUE(feed(rule, lost, false, 1.0));
 }
 
 TEST(DelayedEnding, FarAwayCountsAsLostEvenInView) {
   EpisodeSpec e;
   e.patience_steps = 10;
-  DelayedEnding ending(e);
-  for (int i = 0; i < 10; ++i) EXPECT_FALSE(ending.update(true, 15.5));
-  EXPECT_TRUE(ending.update(true, 15.5));
-  ending.reset();
-  EXPECT_FALSE(ending.update(true, 15.0));  // exactly 15 m is not lost
-  EXPECT_EQ(ending.lost_steps(), 0);
+  const EndingRule rule = EndingRule::from(e);
+  int lost = 0;
+  for (int i = 0; i < 10; ++i) EXPECT_FALSE(feed(rule, lost, true, 15.5));
+  EXPECT_TRUE(feed(rule, lost, true, 15.5));
+  lost = 0;
+  EXPECT_FALSE(feed(rule, lost, true, 15.0));  // exactly 15 m is not lost
+  EXPECT_EQ(lost, 0);
 }
 
 }  // namespace

@@ -8,6 +8,9 @@
 #include <opencv2/core/utility.hpp>
 
 #include "engine/env/action_set.h"
+#include "engine/env/environment.h"
+#include "engine/env/episode_seeds.h"
+#include "engine/io/input_error.h"
 #include "tests/engine/test_scenes.h"
 #include "engine/image/cv_image.h"
 
@@ -29,10 +32,27 @@ TEST(VectorEnv, EachEnvironmentMatchesASingleOneWithItsEpisodeSeed) {
   const std::vector<ChaserCommand> idle(3, command_from_action(5, scene.chaser));
   for (int i = 0; i < 3; ++i) {
     const StepResult& expected = single.reset(VectorEnv::episode_seed(42, i, 0));
-    EXPECT_EQ(vec.result(i).info.p_C_T, expected.info.p_C_T) << "env " << i;
+    EXPECT_EQ(vec.result(i).info.p_C_T_m, expected.info.p_C_T_m) << "env " << i;
   }
   // The three start in different places.
-  EXPECT_NE(vec.result(0).info.p_C_T, vec.result(1).info.p_C_T);
+  EXPECT_NE(vec.result(0).info.p_C_T_m, vec.result(1).info.p_C_T_m);
+}
+
+// Gymnasium's vector environments seed environment i of reset(seed=s) with s + i; ours do
+// too, so avt.VectorEnv equals a SyncVectorEnv of avt.make (tests/python says so as well).
+TEST(VectorEnv, EnvironmentIStartsFromSeedPlusIAndGoesOnWithItsStream) {
+  const SceneSpec scene = short_scene();
+  VectorEnv vec(scene, 4);
+  vec.reset(100);
+  for (int i = 0; i < 4; ++i) {
+    Environment single(scene);
+    EXPECT_EQ(vec.result(i).info.p_C_T_m, single.reset(100 + i).info.p_C_T_m) << "env " << i;
+    EXPECT_EQ(VectorEnv::episode_seed(100, i, 0), 100u + i);
+    EXPECT_EQ(VectorEnv::episode_seed(100, i, 1), stream_seed(100 + i, 1));
+  }
+  // The later episodes of neighbouring environments do not coincide.
+  EXPECT_NE(stream_seed(100, 1), stream_seed(101, 1));
+  EXPECT_NE(stream_seed(100, 2), stream_seed(101, 1));
 }
 
 TEST(VectorEnv, NextStepAutoresetReportsTheNewEpisodeWithZeroReward) {
@@ -49,7 +69,7 @@ TEST(VectorEnv, NextStepAutoresetReportsTheNewEpisodeWithZeroReward) {
   EXPECT_EQ(vec.result(1).observation.step, 0);
   EXPECT_EQ(vec.result(1).reward, 0);
   EXPECT_FALSE(vec.result(1).truncated || vec.result(1).terminated);
-  EXPECT_EQ(vec.result(1).info.p_C_T, fresh.info.p_C_T);
+  EXPECT_EQ(vec.result(1).info.p_C_T_m, fresh.info.p_C_T_m);
   vec.step(idle);
   EXPECT_EQ(vec.result(0).observation.step, 1);  // stepping again
 }
@@ -63,10 +83,10 @@ TEST(VectorEnv, SameSeedGivesTheSameBatch) {
   for (int step = 0; step < 9; ++step) {
     a.step(push);
     b.step(push);
-    for (int i = 0; i < 2; ++i) ASSERT_EQ(a.result(i).info.p_C_T, b.result(i).info.p_C_T) << step;
+    for (int i = 0; i < 2; ++i) ASSERT_EQ(a.result(i).info.p_C_T_m, b.result(i).info.p_C_T_m) << step;
   }
-  EXPECT_THROW(a.step({}), std::invalid_argument);
-  EXPECT_THROW(VectorEnv(scene, 0), std::invalid_argument);
+  EXPECT_THROW(a.step({}), InputError);
+  EXPECT_THROW(VectorEnv(scene, 0), InputError);
 }
 
 // The batch renderer (one tiled framebuffer, one read-back) against one render per
@@ -85,7 +105,7 @@ TEST(VectorEnv, BatchRenderingMatchesOneRenderPerEnvironment) {
     for (int i = 0; i < 5; ++i) {
       const StepResult& a = batched.result(i);
       const StepResult& b = separate.result(i);
-      ASSERT_EQ(a.info.p_C_T, b.info.p_C_T);
+      ASSERT_EQ(a.info.p_C_T_m, b.info.p_C_T_m);
       ASSERT_EQ(a.reward, b.reward);
       ASSERT_TRUE(a.observation.rgb.is_packed());
       rgb_difference = std::max(rgb_difference, cv::norm(cv_view(a.observation.rgb), cv_view(b.observation.rgb), cv::NORM_INF));
@@ -146,7 +166,7 @@ TEST(VectorEnv, TheThreadCountChangesNothing) {
         vec.step(commands);
         for (int i = 0; i < 6; ++i) {
           const StepResult& r = vec.result(i);
-          values.insert(values.end(), {r.info.p_C_T.x(), r.info.p_C_T.y(), r.info.p_C_T.z(), r.reward,
+          values.insert(values.end(), {r.info.p_C_T_m.x(), r.info.p_C_T_m.y(), r.info.p_C_T_m.z(), r.reward,
                                        cv::sum(cv_view(r.observation.rgb))[0], cv::sum(cv_view(r.observation.depth_m))[0]});
         }
       }

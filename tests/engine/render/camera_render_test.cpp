@@ -15,21 +15,21 @@ namespace {
 const Eigen::Vector3d kHalf(1.0, 0.5, 0.25);
 
 struct Pose {
-  Eigen::Vector3d p_C_T;
+  Eigen::Vector3d p_C_T_m;
   Eigen::Vector3d attitude_deg;
 };
 
 class CameraRender : public ::testing::TestWithParam<Pose> {};
 
 TEST_P(CameraRender, MaskBoxMatchesProjectedVertices) {
-  Environment env(testing::box_scene(GetParam().p_C_T, GetParam().attitude_deg));
+  Environment env(testing::box_scene(GetParam().p_C_T_m, GetParam().attitude_deg));
   const StepResult& r = env.reset(0);
-  const Intrinsics& k = env.intrinsics();
+  const Intrinsics& k = env.world()->intrinsics();
   // The silhouette of a convex box is the hull of its projected corners.
   Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d corner_T((i & 1 ? 1 : -1) * kHalf.x(), (i & 2 ? 1 : -1) * kHalf.y(), (i & 4 ? 1 : -1) * kHalf.z());
-    const Eigen::Vector2d uv = k.project(r.info.p_C_T + r.info.q_C_T * corner_T);
+    const Eigen::Vector2d uv = k.project(r.info.p_C_T_m + r.info.q_C_T * corner_T);
     lo = lo.cwiseMin(uv);
     hi = hi.cwiseMax(uv);
   }
@@ -41,9 +41,9 @@ TEST_P(CameraRender, MaskBoxMatchesProjectedVertices) {
 }
 
 TEST_P(CameraRender, DepthBackProjectsOntoTheMeshSurface) {
-  Environment env(testing::box_scene(GetParam().p_C_T, GetParam().attitude_deg));
+  Environment env(testing::box_scene(GetParam().p_C_T_m, GetParam().attitude_deg));
   const StepResult& r = env.reset(0);
-  const Intrinsics& k = env.intrinsics();
+  const Intrinsics& k = env.world()->intrinsics();
   const Eigen::Matrix3d R_T_C = r.info.q_C_T.conjugate().toRotationMatrix();
   int target_pixels = 0;
   double worst_m = 0;
@@ -55,7 +55,7 @@ TEST_P(CameraRender, DepthBackProjectsOntoTheMeshSurface) {
       if (!on_target) continue;
       ++target_pixels;
       // Pixel centres are at (u + 0.5, v + 0.5) in the Eq. 4 convention.
-      const Eigen::Vector3d p_T = R_T_C * (k.back_project(u + 0.5, v + 0.5, z) - r.info.p_C_T);
+      const Eigen::Vector3d p_T = R_T_C * (k.back_project(u + 0.5, v + 0.5, z) - r.info.p_C_T_m);
       // Distance from the box surface: the largest normalised coordinate should be 1.
       const double outside = (p_T.cwiseAbs() - kHalf).maxCoeff();
       worst_m = std::max(worst_m, std::abs(outside));
@@ -82,7 +82,7 @@ TEST(CameraRender, LibraryMasksMatchProjectedVertices) {
     const Eigen::Vector3d com_M = compute_mass_properties(mesh, 1.0).com_M;
     Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
     for (const Eigen::Vector3f& p_M : mesh.positions) {
-      const Eigen::Vector2d uv = env.intrinsics().project(r.info.p_C_T + r.info.q_C_T * (p_M.cast<double>() - com_M));
+      const Eigen::Vector2d uv = env.world()->intrinsics().project(r.info.p_C_T_m + r.info.q_C_T * (p_M.cast<double>() - com_M));
       lo = lo.cwiseMin(uv);
       hi = hi.cwiseMax(uv);
     }

@@ -35,8 +35,8 @@ TEST(SimSession, EditedSceneAppliedByResetRebuildsTheWorld) {
   model.apply(ui::EditScene{edited}, effects);
   model.apply(ui::ResetEpisode{}, effects);
   for (const SimCommand& c : effects.sim) session.apply(c);
-  EXPECT_EQ(session.environment().scene().targets[0].initial.p_C_T_m, Eigen::Vector3d(0.5, 0, 7));
-  EXPECT_TRUE(session.environment().last().info.p_C_T.isApprox(Eigen::Vector3d(0.5, 0, 7), 1e-4));
+  EXPECT_EQ(session.environment().world()->scene().targets[0].initial.p_C_T_m, Eigen::Vector3d(0.5, 0, 7));
+  EXPECT_TRUE(session.environment().last().info.p_C_T_m.isApprox(Eigen::Vector3d(0.5, 0, 7), 1e-4));
   EXPECT_EQ(snapshot_of(session).step, 0);
 }
 
@@ -86,7 +86,7 @@ void expect_mesh_refused(const std::string& mesh_path, const std::string& says) 
   EXPECT_TRUE(s.message.error);
   EXPECT_NE(s.message.text.find("$.targets[0].mesh_path"), std::string::npos) << s.message.text;
   EXPECT_NE(s.message.text.find(says), std::string::npos) << s.message.text;
-  EXPECT_EQ(session.environment().scene().targets[0].mesh_path, "box.obj");
+  EXPECT_EQ(session.environment().world()->scene().targets[0].mesh_path, "box.obj");
   EXPECT_EQ(s.scene_refusals, 1u);
   session.step();
   EXPECT_EQ(session.environment().last().observation.step, 1);

@@ -1,4 +1,4 @@
-#include "engine/physics/world.h"
+#include "engine/physics/physics_world.h"
 
 #include <btBulletDynamicsCommon.h>
 
@@ -31,7 +31,7 @@ void configure_free_floating(btRigidBody& body) {
 }  // namespace
 
 // Everything Bullet owns, in declaration order so destruction runs in reverse.
-struct World::Bullet {
+struct PhysicsWorld::Bullet {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   std::unique_ptr<btDbvtBroadphase> broadphase;
@@ -58,10 +58,11 @@ struct World::Bullet {
   ~Bullet() { remove_bodies(); }
 };
 
-World::World(const ChaserSpec& chaser, std::vector<TargetModel> targets)
+PhysicsWorld::PhysicsWorld(const ChaserSpec& chaser, std::vector<TargetModel> targets)
     : chaser_spec_(chaser), targets_(std::move(targets)), bullet_(std::make_unique<Bullet>()) {
   bullet_->chaser_shape = std::make_unique<btBoxShape>(bt(chaser.size_m / 2));
-  // Shapes are built once per compiled world; bodies are rebuilt per episode.
+  // Shapes are built once per physics world (one per step scratch); bodies are rebuilt per
+  // episode and on every restore.
   for (const TargetModel& target : targets_) {
     auto shape = std::make_unique<btConvexHullShape>();
     const Eigen::Matrix3d R_P_T = target.mass.R_M_P.transpose();
@@ -74,7 +75,7 @@ World::World(const ChaserSpec& chaser, std::vector<TargetModel> targets)
   }
 }
 
-World::~World() = default;
+PhysicsWorld::~PhysicsWorld() = default;
 
 namespace {
 
@@ -113,22 +114,22 @@ ExactBodyState exact_from_pose(const Eigen::Quaterniond& q_I_P, const BodyState&
 
 }  // namespace
 
-void World::reset(const BodyState& chaser, const std::vector<BodyState>& targets) {
+void PhysicsWorld::reset(const BodyState& chaser, const std::vector<BodyState>& targets) {
   assert(targets.size() == targets_.size());
   PhysicsState state;
-  state.chaser = exact_from_pose(chaser.q_I_B, chaser);
+  state.chaser = exact_from_pose(chaser.q_I_body, chaser);
   state.chaser.w_I_radps.setZero();  // the chaser does not rotate
   for (std::size_t i = 0; i < targets.size(); ++i)
-    state.targets.push_back(exact_from_pose(targets[i].q_I_B * bullet_->q_T_P[i], targets[i]));
+    state.targets.push_back(exact_from_pose(targets[i].q_I_body * bullet_->q_T_P[i], targets[i]));
   rebuild(state);
 }
 
-void World::restore(const PhysicsState& state) {
+void PhysicsWorld::restore(const PhysicsState& state) {
   assert(state.targets.size() == targets_.size());
   rebuild(state);
 }
 
-PhysicsState World::state() const {
+PhysicsState PhysicsWorld::state() const {
   assert(bullet_->chaser && "reset() must run before state()");
   PhysicsState s;
   s.chaser = exact_state(*bullet_->chaser);
@@ -136,13 +137,13 @@ PhysicsState World::state() const {
   return s;
 }
 
-void World::set_target(std::size_t i, const BodyState& target) {
+void PhysicsWorld::set_target(std::size_t i, const BodyState& target) {
   PhysicsState s = state();
-  s.targets.at(i) = exact_from_pose(target.q_I_B * bullet_->q_T_P[i], target);
+  s.targets.at(i) = exact_from_pose(target.q_I_body * bullet_->q_T_P[i], target);
   rebuild(s);
 }
 
-void World::rebuild(const PhysicsState& state) {
+void PhysicsWorld::rebuild(const PhysicsState& state) {
   Bullet& b = *bullet_;
   b.remove_bodies();
   // A fresh broadphase, solver and world: no cached pairs or solver seeds leak across episodes.
@@ -182,7 +183,7 @@ void World::rebuild(const PhysicsState& state) {
   }
 }
 
-void World::apply_actuation(const Actuation& actuation, double elapsed_s) {
+void PhysicsWorld::apply_actuation(const Actuation& actuation, double elapsed_s) {
   // Pushes first: Bullet clears every body's forces after each substep.
   for (std::size_t i = 0; i < actuation.target_force_I_N.size() && i < bullet_->targets.size(); ++i)
     if (!actuation.target_force_I_N[i].isZero()) {
@@ -205,7 +206,7 @@ void World::apply_actuation(const Actuation& actuation, double elapsed_s) {
   }
 }
 
-bool World::advance(const Actuation& actuation, double duration_s, double substep_s) {
+bool PhysicsWorld::advance(const Actuation& actuation, double duration_s, double substep_s) {
   assert(bullet_->world && "reset() must run before advance()");
   bool contact = false;
   double elapsed = 0;
@@ -223,7 +224,7 @@ bool World::advance(const Actuation& actuation, double duration_s, double subste
   return contact;
 }
 
-bool World::chaser_touches_target() const {
+bool PhysicsWorld::chaser_touches_target() const {
   const btDispatcher& dispatcher = bullet_->dispatcher;
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
     const btPersistentManifold* manifold =
@@ -237,21 +238,21 @@ bool World::chaser_touches_target() const {
   return false;
 }
 
-BodyState World::chaser_state() const {
+BodyState PhysicsWorld::chaser_state() const {
   const btRigidBody& body = *bullet_->chaser;
   BodyState s;
   s.p_I_m = eigen(body.getCenterOfMassPosition());
-  s.q_I_B = eigen(body.getOrientation());
+  s.q_I_body = eigen(body.getOrientation());
   s.v_I_mps = eigen(body.getLinearVelocity());
   s.w_I_radps = eigen(body.getAngularVelocity());
   return s;
 }
 
-BodyState World::target_state(std::size_t i) const {
+BodyState PhysicsWorld::target_state(std::size_t i) const {
   const btRigidBody& body = *bullet_->targets.at(i);
   BodyState s;
   s.p_I_m = eigen(body.getCenterOfMassPosition());
-  s.q_I_B = (eigen(body.getOrientation()) * bullet_->q_T_P[i].conjugate()).normalized();
+  s.q_I_body = (eigen(body.getOrientation()) * bullet_->q_T_P[i].conjugate()).normalized();
   s.v_I_mps = eigen(body.getLinearVelocity());
   s.w_I_radps = eigen(body.getAngularVelocity());
   return s;

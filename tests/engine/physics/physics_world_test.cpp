@@ -1,4 +1,4 @@
-#include "engine/physics/world.h"
+#include "engine/physics/physics_world.h"
 
 #include <gtest/gtest.h>
 
@@ -28,8 +28,8 @@ BodyState far_target(const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
   return s;
 }
 
-TEST(World, TargetKeepsMomentumWithoutForces) {
-  World world(ChaserSpec{}, {box_model(false)});
+TEST(PhysicsWorld, TargetKeepsMomentumWithoutForces) {
+  PhysicsWorld world(ChaserSpec{}, {box_model(false)});
   const Eigen::Vector3d v(0.3, -0.2, 0.1), w(0.05, 0.2, -0.1);
   world.reset(BodyState{}, {far_target(v, w)});
   for (int step = 0; step < 100; ++step) world.advance(Actuation{}, 0.1, kSubstep);
@@ -41,8 +41,8 @@ TEST(World, TargetKeepsMomentumWithoutForces) {
   EXPECT_NEAR((s.w_I_radps - w).norm(), 0, 1e-6);
 }
 
-TEST(World, TumblingConservesAngularMomentumAndEnergy) {
-  World world(ChaserSpec{}, {box_model(true)});
+TEST(PhysicsWorld, TumblingConservesAngularMomentumAndEnergy) {
+  PhysicsWorld world(ChaserSpec{}, {box_model(true)});
   // rad/s, off every principal axis; |w| ~ 30 deg/s, three times the default spin bound.
   // Bullet's implicit gyroscopic step dissipates about (|w| h)^2 per step, hence the tolerance.
   const Eigen::Vector3d w0(0.15, 0.5, 0.1);
@@ -50,7 +50,7 @@ TEST(World, TumblingConservesAngularMomentumAndEnergy) {
   const MassProperties& m = world.target_model(0).mass;
   const auto momentum_and_energy = [&](const BodyState& s) {
     // I in I = R_I_T I_T R_I_T^T, with T sharing the mesh axes.
-    const Eigen::Matrix3d R = s.q_I_B.toRotationMatrix();
+    const Eigen::Matrix3d R = s.q_I_body.toRotationMatrix();
     const Eigen::Matrix3d inertia_I = R * m.inertia_M * R.transpose();
     const Eigen::Vector3d L = inertia_I * s.w_I_radps;
     return std::make_pair(L, 0.5 * s.w_I_radps.dot(L));
@@ -70,8 +70,8 @@ TEST(World, TumblingConservesAngularMomentumAndEnergy) {
   EXPECT_GT((w_max - w_min).norm(), 0.05);
 }
 
-TEST(World, ForceModeGivesAccelerationFOverM) {
-  World world(ChaserSpec{}, {box_model(false)});
+TEST(PhysicsWorld, ForceModeGivesAccelerationFOverM) {
+  PhysicsWorld world(ChaserSpec{}, {box_model(false)});
   world.reset(BodyState{}, {far_target(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero())});
   Actuation push;
   push.mode = ActuatorMode::Force;
@@ -84,8 +84,8 @@ TEST(World, ForceModeGivesAccelerationFOverM) {
   EXPECT_NEAR((s.p_I_m - a * (0.5 + 0.5 * kSubstep)).norm(), 0, 1e-5);
 }
 
-TEST(World, ReportsChaserTargetContact) {
-  World world(ChaserSpec{}, {box_model(false)});
+TEST(PhysicsWorld, ReportsChaserTargetContact) {
+  PhysicsWorld world(ChaserSpec{}, {box_model(false)});
   BodyState target;
   target.p_I_m = {0, 0, 3};
   target.v_I_mps = {0, 0, -2};  // flies into the chaser

@@ -8,7 +8,7 @@
 
 namespace avt {
 
-struct GpuWorld {
+struct GpuScene {
   Renderer renderer;                           // owns the OSMesa context and the meshes
   std::vector<const GpuMesh*> target_meshes;   // per target, in the renderer
   std::vector<Eigen::Isometry3d> T_T_M;        // mesh frame M in the target frame T (COM offset)

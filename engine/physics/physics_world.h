@@ -50,15 +50,15 @@ struct PhysicsState {
   std::vector<ExactBodyState> targets;
 };
 
-class World {
+class PhysicsWorld {
  public:
-  World(const ChaserSpec& chaser, std::vector<TargetModel> targets);
-  ~World();
-  World(const World&) = delete;
-  World& operator=(const World&) = delete;
+  PhysicsWorld(const ChaserSpec& chaser, std::vector<TargetModel> targets);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
   // Rebuilds the dynamics world with these states, so every episode starts bit-identical.
-  // Target states use T as the body frame (q_I_B means q_I_T).
+  // Target states use T as the body frame (q_I_body means q_I_T).
   void reset(const BodyState& chaser, const std::vector<BodyState>& targets);
   // Rebuilds the dynamics world from an exact state: stepping on from it gives the same bits
   // as stepping on from where it was taken, while no contact is in progress (Bullet's contact

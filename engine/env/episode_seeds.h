@@ -1,0 +1,27 @@
+#pragma once
+// Every episode seed the project derives, in one place: evaluation protocols, training, the
+// studio's next episode, avt.Env's reset() without a seed and the vector environment. The
+// protocol formulas keep the values every committed table was made with.
+#include <cstddef>
+#include <cstdint>
+
+namespace avt {
+
+// Offsets that keep the protocol streams apart: training never replays an evaluation episode.
+inline constexpr std::uint64_t kEvaluationSeedOffset = 0;
+inline constexpr std::uint64_t kTrainingSeedOffset = 100000;
+inline constexpr std::uint64_t kWarmupSeedOffset = 600000;
+
+// base * 1000003 + offset + index: the protocols' seeds (avt eval, avt train).
+std::uint64_t protocol_seed(std::uint64_t base, std::uint64_t offset, std::uint64_t index);
+// avt eval's episode of one target and repeat: protocol_seed(base, 0, target * 1000 + repeat).
+std::uint64_t evaluation_seed(std::uint64_t base, std::size_t target_index, int repeat);
+
+// Episode k of a run reset with `first_seed`: k = 0 is first_seed itself, later episodes are
+// splitmix64 mixes of the two, so runs from neighbouring seeds do not share episodes.
+std::uint64_t stream_seed(std::uint64_t first_seed, std::uint64_t k);
+// Environment i of a vector reset with `seed` starts from seed + i, as Gymnasium's vector
+// environments seed theirs, so avt.VectorEnv equals a SyncVectorEnv of avt.make.
+inline std::uint64_t vector_env_seed(std::uint64_t seed, int env) { return seed + static_cast<std::uint64_t>(env); }
+
+}  // namespace avt
