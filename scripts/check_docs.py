@@ -38,11 +38,14 @@ It reads README.md, docs/*.md, agents/*/README.md and assets/models/README.md an
    - a cell agrees when each number, as printed, is the file's value rounded to the
      printed digits ("8.2 M" is 8.2 million, "1,155" is 1155, "−" is a minus); a cell of
      "–" is skipped;
-   - a row whose file is not JSON (a report without a summary) is checked for the file's
+   - a row whose file is a Markdown report (a run whose summaries were not committed) is
+     checked against the row of the report's table whose "match" columns equal this row's
+     ("match": {"agent": "row"} pairs our header with the report's), for the columns named in
+     "report_columns" ({our header: the report's header}); another file is checked for its
      existence only.
 
 --self-test runs the check on temporary copies of the documentation and shows that it
-passes, then fails when a referenced file is removed and when a committed summary changes.
+fails, naming the edit, when a referenced file is removed and when a committed summary changes.
 It never writes into the repository.
 """
 
@@ -216,6 +219,45 @@ def lookup(data, path):
     return data
 
 
+def report_rows(path):
+    """The rows of a Markdown report's tables, each as {header: cell}."""
+    rows, header = [], None
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            if not line.lstrip().startswith("|"):
+                header = None
+                continue
+            cells = [cell_text(c) for c in split_row(line)]
+            if header is None:
+                header = cells
+            elif not all(re.fullmatch(r":?-+:?", c) for c in cells) and len(cells) == len(header):
+                rows.append(dict(zip(header, cells)))
+    return rows
+
+
+def check_report_cell(root, doc, lineno, spec, header, cells, name, cell, path, problems):
+    """A cell whose row comes from a report's table: the row whose "match" columns equal ours."""
+    ours = dict(zip(header, cells))
+    wanted = {theirs: ours[mine] for mine, theirs in spec.get("match", {}).items()}
+    found = [r for r in report_rows(path) if all(r.get(k) == v for k, v in wanted.items())]
+    where = os.path.relpath(path, root)
+    if len(found) != 1:
+        problems.append(f"{doc}:{lineno}: {len(found)} rows of {where} match {wanted}")
+        return
+    theirs = found[0].get(spec["report_columns"][name])
+    if theirs is None:
+        problems.append(f"{doc}:{lineno}: {where} has no column \"{spec['report_columns'][name]}\"")
+        return
+    shown, expected = numbers(cell), numbers(theirs)
+    if not shown or not expected:
+        if shown or expected:
+            problems.append(f"{doc}:{lineno}: column \"{name}\" shows {cell!r}, {where} {theirs!r}")
+        return
+    (value, tolerance), (other, other_tolerance) = shown[0], expected[0]
+    if abs(value - other) > tolerance + other_tolerance + 1e-9 * max(1.0, abs(other)):
+        problems.append(f"{doc}:{lineno}: column \"{name}\" shows {value:g}, but {where} has {other:g}")
+
+
 def check_table(root, doc, spec_text, lines, start, problems):
     lineno = start + 1
     try:
@@ -274,6 +316,10 @@ def check_table(root, doc, spec_text, lines, start, problems):
                 problems.append(f"{doc}:{j + 1}: {what} {os.path.relpath(pattern, root)} (column \"{name}\")")
                 continue
             path = matches[0]
+            if path.endswith(".md"):
+                if "report_columns" in spec and name in spec["report_columns"]:
+                    check_report_cell(root, doc, j + 1, spec, header, cells, name, cell, path, problems)
+                continue
             if not path.endswith(".json"):
                 continue
             if path not in cache:
@@ -329,10 +375,9 @@ def self_test(root):
                 (shutil.copytree if os.path.isdir(src) else shutil.copy2)(src, os.path.join(tree, entry))
             else:
                 os.symlink(src, os.path.join(tree, entry))
+        # The unchanged copy may have problems of its own (the plain check reports them); each
+        # edit below must add one that names what was edited.
         first = run(tree)
-        if first.returncode != 0:
-            print("self-test: the unchanged copy fails:\n" + first.stdout + first.stderr)
-            return 1
         # A referenced result file removed.
         victim = os.path.join(tree, "docs", "results", "bench", "fresh_machine_demo.txt")
         os.rename(victim, victim + ".gone")
@@ -349,11 +394,12 @@ def self_test(root):
         ok = True
         for name, result, needle in (("removing docs/results/bench/fresh_machine_demo.txt", removed, "fresh_machine_demo.txt"),
                                      ("changing a summary's AER", changed, "overall.aer")):
-            if result.returncode != 1 or needle not in result.stdout:
+            if result.returncode != 1 or needle not in result.stdout or needle in first.stdout:
                 print(f"self-test: {name} did not make the check fail:\n{result.stdout}{result.stderr}")
                 ok = False
             else:
-                print(f"self-test: {name} fails as it should: {result.stdout.splitlines()[0]}")
+                line = next(l for l in result.stdout.splitlines() if needle in l)
+                print(f"self-test: {name} fails as it should: {line}")
         return 0 if ok else 1
 
 
