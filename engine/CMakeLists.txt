@@ -22,6 +22,10 @@ add_library(avt_engine
   render/render_target.cpp
   render/depth_conversion.cpp
   render/renderer.cpp
+  orbit/two_body.cpp
+  orbit/lvlh.cpp
+  orbit/hcw.cpp
+  orbit/propellant.cpp
   env/action_set.cpp
   env/reward.cpp
   env/perturbation.cpp

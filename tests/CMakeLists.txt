@@ -54,6 +54,10 @@ avt_test_module(engine_tests engine
     engine/render/camera_render_test.cpp
     engine/render/depth_conversion_test.cpp
     engine/env/reward_test.cpp
+    engine/env/episode_seeds_test.cpp
+    engine/orbit/two_body_test.cpp
+    engine/orbit/hcw_test.cpp
+    engine/orbit/propellant_test.cpp
     engine/env/perturbation_test.cpp
     engine/env/environment_test.cpp
     engine/env/episode_state_test.cpp

@@ -27,6 +27,7 @@ struct EpisodeState {
   double noise_factor = 1;     // unitless, actuator factor drawn in the last step
   double delay_s = 0;          // s, extra period drawn in the last step
   bool collision = false;      // the chaser touched a target in the last step
+  double delta_v_mps = 0;      // m/s, the chaser's delta-v spent since reset (PhysicsWorld::advance)
   Eigen::Vector3d push_I_N = Eigen::Vector3d::Zero();  // N in I, the user's push on the tracked target in the last step
   std::vector<Eigen::Vector3d> pending_push_I_N;       // N in I per target, for the next step only
   // Which moment this is: a new value at every reset, step and placement, so that a scratch

@@ -23,6 +23,7 @@ struct StepInfo {
   bool in_view = false;           // centre inside the view pyramid, within the clips
   double error_m = 0;             // m, e = |p_C_T - r*|
   bool collision = false;         // chaser touched a target during the step
+  double delta_v_mps = 0;         // m/s, chaser delta-v spent since reset (|F|/m dt, or the servo's velocity changes)
   int lost_steps = 0;             // steps, consecutive lost count of the delayed ending
   double noise_factor = 1;        // unitless actuator factor drawn this step
   double delay_s = 0;             // s, extra period drawn this step

@@ -76,6 +76,7 @@ void fill_info(const CompiledWorld& world, const EpisodeState& state, StepScratc
   info.in_view = world.intrinsics().in_view(info.p_C_T_m);
   info.error_m = (info.p_C_T_m - world.constants().reward.r_star_m).norm();
   info.collision = state.collision;
+  info.delta_v_mps = state.delta_v_mps;
   info.noise_factor = state.noise_factor;
   info.push_I_N = state.push_I_N;
   info.delay_s = state.delay_s;
@@ -142,6 +143,7 @@ void reset_physics(const CompiledWorld& world, EpisodeState& state, StepScratch&
   state.noise_factor = 1;
   state.delay_s = 0;
   state.collision = false;
+  state.delta_v_mps = 0;
   state.push_I_N.setZero();
   state.pending_push_I_N.clear();
 }
@@ -166,7 +168,9 @@ void step_physics(const CompiledWorld& world, EpisodeState& state, StepScratch& 
   state.push_I_N = actuation.target_force_I_N.empty() ? Eigen::Vector3d::Zero() : actuation.target_force_I_N[0];
   // A delayed step runs longer under the same (stale) command.
   const double duration = k.control_period_s + draw.delay_s;
-  state.collision = physics.advance(actuation, duration, k.substep_s);
+  const AdvanceResult advanced = physics.advance(actuation, duration, k.substep_s);
+  state.collision = advanced.contact;
+  state.delta_v_mps += advanced.delta_v_mps;
   record_physics(state, scratch);
   state.noise_factor = draw.noise_factor;
   state.delay_s = draw.delay_s;

@@ -183,45 +183,50 @@ void PhysicsWorld::rebuild(const PhysicsState& state) {
   }
 }
 
-void PhysicsWorld::apply_actuation(const Actuation& actuation, double elapsed_s) {
+double PhysicsWorld::set_chaser_velocity(const Eigen::Vector3d& v_I_mps) {
+  btRigidBody& chaser = *bullet_->chaser;
+  const double delta_v_mps = (v_I_mps - eigen(chaser.getLinearVelocity())).norm();
+  chaser.setLinearVelocity(bt(v_I_mps));
+  return delta_v_mps;
+}
+
+double PhysicsWorld::apply_actuation(const Actuation& actuation, double elapsed_s) {
   // Pushes first: Bullet clears every body's forces after each substep.
   for (std::size_t i = 0; i < actuation.target_force_I_N.size() && i < bullet_->targets.size(); ++i)
     if (!actuation.target_force_I_N[i].isZero()) {
       bullet_->targets[i]->activate(true);
       bullet_->targets[i]->applyCentralForce(bt(actuation.target_force_I_N[i]));
     }
-  btRigidBody& chaser = *bullet_->chaser;
   switch (actuation.mode) {
     case ActuatorMode::Force:
-      chaser.applyCentralForce(bt(actuation.value_I));
-      break;
+      bullet_->chaser->applyCentralForce(bt(actuation.value_I));
+      return 0;
     case ActuatorMode::Velocity:
-      chaser.setLinearVelocity(bt(actuation.value_I));
-      break;
+      return set_chaser_velocity(actuation.value_I);
     case ActuatorMode::Position:
       // The low-level servo moves for its nominal period, then holds still.
-      chaser.setLinearVelocity(elapsed_s < actuation.active_s - 1e-12 ? bt(actuation.value_I)
-                                                                       : btVector3(0, 0, 0));
-      break;
+      return set_chaser_velocity(elapsed_s < actuation.active_s - 1e-12 ? actuation.value_I : Eigen::Vector3d::Zero());
   }
+  return 0;
 }
 
-bool PhysicsWorld::advance(const Actuation& actuation, double duration_s, double substep_s) {
+AdvanceResult PhysicsWorld::advance(const Actuation& actuation, double duration_s, double substep_s) {
   assert(bullet_->world && "reset() must run before advance()");
-  bool contact = false;
+  AdvanceResult result;
   double elapsed = 0;
   while (duration_s - elapsed > 1e-9) {
     const double h = std::min(substep_s, duration_s - elapsed);
-    apply_actuation(actuation, elapsed);
+    result.delta_v_mps += apply_actuation(actuation, elapsed);
+    if (actuation.mode == ActuatorMode::Force) result.delta_v_mps += actuation.value_I.norm() / chaser_spec_.mass_kg * h;
     // maxSubSteps = 0: Bullet takes exactly one step of h, no interpolation.
     bullet_->world->stepSimulation(h, 0);
     elapsed += h;
-    contact = contact || chaser_touches_target();
+    result.contact = result.contact || chaser_touches_target();
   }
   // The position servo has arrived: it holds the chaser still until the next command.
   if (actuation.mode == ActuatorMode::Position && elapsed >= actuation.active_s - 1e-9)
-    bullet_->chaser->setLinearVelocity(btVector3(0, 0, 0));
-  return contact;
+    result.delta_v_mps += set_chaser_velocity(Eigen::Vector3d::Zero());
+  return result;
 }
 
 bool PhysicsWorld::chaser_touches_target() const {

@@ -26,6 +26,15 @@ struct Actuation {
   std::vector<Eigen::Vector3d> target_force_I_N;
 };
 
+// What one advance did beside moving the bodies.
+struct AdvanceResult {
+  bool contact = false;       // the chaser touched a target during the interval
+  // m/s, the chaser's delta-v spent on its actuation: the integral of |F|/m dt in force mode;
+  // in velocity and position mode the sum of |v_set - v| of the low-level controller's
+  // velocity changes, what an ideal impulsive thruster would spend to make them.
+  double delta_v_mps = 0;
+};
+
 // A target's compiled physical model. The target frame T has the mesh axes and its origin
 // at the centre of mass; Bullet's body frame is the principal frame P.
 struct TargetModel {
@@ -68,8 +77,7 @@ class PhysicsWorld {
   // Sets target i's state (body frame T), leaving every other body's bits as they are.
   void set_target(std::size_t i, const BodyState& target);
   // Advances `duration_s` in substeps of `substep_s` (the last one may be shorter).
-  // Returns true when the chaser touched any target during the interval.
-  bool advance(const Actuation& actuation, double duration_s, double substep_s);
+  AdvanceResult advance(const Actuation& actuation, double duration_s, double substep_s);
 
   BodyState chaser_state() const;
   BodyState target_state(std::size_t i) const;  // body frame T
@@ -80,7 +88,10 @@ class PhysicsWorld {
  private:
   struct Bullet;  // the Bullet objects, owned with RAII in world.cpp
   bool chaser_touches_target() const;
-  void apply_actuation(const Actuation& actuation, double elapsed_s);
+  // Returns the delta-v (m/s) that setting the chaser's velocity spends; force mode spends
+  // over the substep instead (advance()).
+  double apply_actuation(const Actuation& actuation, double elapsed_s);
+  double set_chaser_velocity(const Eigen::Vector3d& v_I_mps);
   void rebuild(const PhysicsState& state);
 
   ChaserSpec chaser_spec_;

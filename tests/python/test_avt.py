@@ -151,6 +151,7 @@ class VectorEnvTest(unittest.TestCase):
         # Environment i's second episode is a single environment reset with its episode seed.
         single = avt.make(SCENE, episode={"max_steps": 3})
         _, info = single.reset(seed=avt._avt.episode_seed(9, 1, 1))
+        self.assertEqual(avt._avt.episode_seed(9, 1, 0), 10)  # Gymnasium's s + i
         np.testing.assert_array_equal(infos["p_C_T"][1], info["p_C_T"])
 
     def test_four_vector_envs_are_exactly_four_single_envs(self):
@@ -169,6 +170,34 @@ class VectorEnvTest(unittest.TestCase):
             results = [env.step(a) for env, a in zip(singles, actions[step])]
             single_obs = [r[0] for r in results]
             np.testing.assert_array_equal(rewards, [r[1] for r in results])
+
+    def test_vector_env_equals_a_list_of_single_envs_reset_with_seed_plus_i(self):
+        # What Gymnasium's SyncVectorEnv over avt.make does, without Gymnasium: environment i
+        # is reset with s + i, and after its episode ends it resets itself with no seed (next
+        # step autoreset), going on from its own seed stream.
+        n, s = 4, 21
+        vec = avt.VectorEnv(SCENE, n, episode={"max_steps": 3})
+        singles = [avt.make(SCENE, episode={"max_steps": 3}) for _ in range(n)]
+        obs, infos = vec.reset(seed=s)
+        single = [env.reset(seed=s + i) for i, env in enumerate(singles)]
+        ended, resets = [False] * n, 0
+        for step in range(8):  # through two autoresets
+            for i in range(n):
+                np.testing.assert_array_equal(obs["rgb"][i], single[i][0]["rgb"])
+                np.testing.assert_array_equal(infos["p_C_T"][i], single[i][-1]["p_C_T"])
+            actions = [(step + i) % 11 for i in range(n)]
+            obs, rewards, terminated, truncated, infos = vec.step(actions)
+            for i, env in enumerate(singles):
+                if ended[i]:
+                    o, info = env.reset()
+                    single[i] = (o, 0.0, False, False, info)
+                    resets += 1
+                else:
+                    single[i] = env.step(actions[i])
+                ended[i] = single[i][2] or single[i][3]
+                self.assertEqual(rewards[i], single[i][1])
+                self.assertEqual(truncated[i], single[i][3])
+        self.assertEqual(resets, 2 * n)  # every environment went into its third episode
 
     def test_the_batch_renderer_gives_the_same_physics_and_rewards(self):
         # One tiled framebuffer for the four cameras: the ground truth and rewards are exactly

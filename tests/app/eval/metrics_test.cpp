@@ -75,12 +75,6 @@ TEST(Protocol, ResultsCsvReadsBackItsRows) {
   }
 }
 
-TEST(Protocol, EpisodeSeedsAreFixedAndDistinct) {
-  EXPECT_EQ(episode_seed(0, 2, 5), 2005u);
-  EXPECT_NE(episode_seed(1, 0, 0), episode_seed(0, 0, 0));
-  EXPECT_NE(episode_seed(0, 1, 0), episode_seed(0, 0, 1));
-}
-
 TEST(Protocol, PerturbationListsParseAndRoundTrip) {
   const PerturbationSpec all = parse_perturbations("noise,delay,blur3");
   EXPECT_TRUE(all.actuator_noise);

@@ -84,6 +84,33 @@ TEST(PhysicsWorld, ForceModeGivesAccelerationFOverM) {
   EXPECT_NEAR((s.p_I_m - a * (0.5 + 0.5 * kSubstep)).norm(), 0, 1e-5);
 }
 
+TEST(PhysicsWorld, ConstantForceSpendsFTOverMOfDeltaV) {
+  PhysicsWorld world(ChaserSpec{}, {box_model(false)});
+  world.reset(BodyState{}, {far_target(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero())});
+  Actuation push;
+  push.mode = ActuatorMode::Force;
+  push.value_I = {30, 0, -40};  // |F| = 50 N
+  double delta_v_mps = 0;
+  for (int step = 0; step < 25; ++step) delta_v_mps += world.advance(push, 0.1, kSubstep).delta_v_mps;
+  EXPECT_NEAR(delta_v_mps, 50.0 * 2.5 / 113.9, 1e-12);
+  // Coasting spends nothing.
+  EXPECT_EQ(world.advance(Actuation{}, 0.1, kSubstep).delta_v_mps, 0.0);
+}
+
+TEST(PhysicsWorld, VelocityServoSpendsItsVelocityChanges) {
+  ChaserSpec chaser;
+  chaser.actuator = ActuatorMode::Velocity;
+  PhysicsWorld world(chaser, {box_model(false)});
+  world.reset(BodyState{}, {far_target(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero())});
+  Actuation go;
+  go.mode = ActuatorMode::Velocity;
+  go.value_I = {0, 3, 4};  // 5 m/s from rest
+  EXPECT_NEAR(world.advance(go, 0.1, kSubstep).delta_v_mps, 5.0, 1e-6);
+  EXPECT_NEAR(world.advance(go, 0.1, kSubstep).delta_v_mps, 0.0, 1e-6);  // holding the speed is free
+  go.value_I = -go.value_I;
+  EXPECT_NEAR(world.advance(go, 0.1, kSubstep).delta_v_mps, 10.0, 1e-6);  // a reversal costs twice
+}
+
 TEST(PhysicsWorld, ReportsChaserTargetContact) {
   PhysicsWorld world(ChaserSpec{}, {box_model(false)});
   BodyState target;
@@ -91,7 +118,7 @@ TEST(PhysicsWorld, ReportsChaserTargetContact) {
   target.v_I_mps = {0, 0, -2};  // flies into the chaser
   world.reset(BodyState{}, {target});
   bool touched = false;
-  for (int step = 0; step < 20 && !touched; ++step) touched = world.advance(Actuation{}, 0.1, kSubstep);
+  for (int step = 0; step < 20 && !touched; ++step) touched = world.advance(Actuation{}, 0.1, kSubstep).contact;
   EXPECT_TRUE(touched);
 }
 

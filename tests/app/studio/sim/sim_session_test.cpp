@@ -12,6 +12,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "app/studio/model/ui_model.h"
+#include "engine/env/episode_seeds.h"
 #include "engine/image/cv_image.h"
 #include "tests/engine/test_scenes.h"
 
@@ -113,7 +114,8 @@ TEST(SimSession, FinishedEpisodesFeedTheSessionAelAndTheNextSeed) {
   EXPECT_EQ(s.episodes, 1);
   EXPECT_DOUBLE_EQ(s.ael, 5);
   EXPECT_EQ(s.step, 0);
-  EXPECT_EQ(s.seed, 8u);
+  // The run's next episode, derived as everywhere else (engine/env/episode_seeds.h).
+  EXPECT_EQ(s.seed, stream_seed(7, 1));
 }
 
 TEST(SimSession, SingleStepsAreForAPausedSimulation) {
