@@ -14,6 +14,9 @@ add_library(avt_engine
   io/csv_writer.cpp
   scene/enum_names.cpp
   scene/scene_json.cpp
+  scene/scene_fields.cpp
+  scene/scene_validation.cpp
+  scene/scene_docs.cpp
   physics/mass_properties.cpp
   physics/world.cpp
   render/intrinsics.cpp

@@ -48,6 +48,7 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/public_headers.h
 avt_test_module(engine_tests engine
   SOURCES
     engine/scene/scene_json_test.cpp
+    engine/scene/scene_fields_test.cpp
     engine/physics/mass_properties_test.cpp
     engine/physics/world_test.cpp
     engine/render/intrinsics_test.cpp

@@ -16,6 +16,12 @@ const NameTable<ActuatorMode>& actuator_names();  // force, velocity, position
 const NameTable<MotionPreset>& motion_names();    // none, left, ..., tumble
 const NameTable<ActionSpace>& action_space_names();  // discrete, continuous
 
+// The table of each scene enum by its type, for code generic over a spec's fields
+// (engine/scene/spec_field.h).
+inline const NameTable<ActuatorMode>& enum_names(ActuatorMode) { return actuator_names(); }
+inline const NameTable<MotionPreset>& enum_names(MotionPreset) { return motion_names(); }
+inline const NameTable<ActionSpace>& enum_names(ActionSpace) { return action_space_names(); }
+
 // The names alone, in table order (for a command line's choice check and for messages).
 template <typename Enum>
 std::vector<std::string> names_of(const NameTable<Enum>& table) {

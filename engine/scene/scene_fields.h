@@ -1,0 +1,45 @@
+#pragma once
+// The field tables of the scene's spec structs (engine/scene/scene_spec.h), one per struct,
+// and the rules across their fields. Add a scene field here and in its struct; scene files,
+// the validator, the studio's editor and docs/scene-format.md (`avt scene docs`) follow.
+#include <span>
+
+#include "engine/scene/spec_field.h"
+
+namespace avt {
+
+// The table of each spec struct, in reading order (errors come in this order).
+template <typename S>
+std::span<const SpecField<S>> spec_fields();
+// Its rules across fields (empty for most structs).
+template <typename S>
+std::span<const SpecRule<S>> spec_rules();
+
+// SceneSpec's own fields are the top-level name and seed; the nested objects and the
+// targets array are walked by scene_json.cpp and scene_validation.cpp.
+template <> std::span<const SpecField<SceneSpec>> spec_fields<SceneSpec>();
+template <> std::span<const SpecField<ChaserSpec>> spec_fields<ChaserSpec>();
+template <> std::span<const SpecField<CameraSpec>> spec_fields<CameraSpec>();
+template <> std::span<const SpecField<TargetSpec>> spec_fields<TargetSpec>();
+template <> std::span<const SpecField<InitialStateSpec>> spec_fields<InitialStateSpec>();
+template <> std::span<const SpecField<PerturbationSpec>> spec_fields<PerturbationSpec>();
+template <> std::span<const SpecField<EpisodeSpec>> spec_fields<EpisodeSpec>();
+template <> std::span<const SpecField<MeshImportLimits>> spec_fields<MeshImportLimits>();
+
+template <> std::span<const SpecRule<SceneSpec>> spec_rules<SceneSpec>();
+template <> std::span<const SpecRule<ChaserSpec>> spec_rules<ChaserSpec>();
+template <> std::span<const SpecRule<CameraSpec>> spec_rules<CameraSpec>();
+template <> std::span<const SpecRule<TargetSpec>> spec_rules<TargetSpec>();
+template <> std::span<const SpecRule<InitialStateSpec>> spec_rules<InitialStateSpec>();
+template <> std::span<const SpecRule<PerturbationSpec>> spec_rules<PerturbationSpec>();
+template <> std::span<const SpecRule<EpisodeSpec>> spec_rules<EpisodeSpec>();
+template <> std::span<const SpecRule<MeshImportLimits>> spec_rules<MeshImportLimits>();
+
+// The row of one member, e.g. spec_field(&PerturbationSpec::blur_level).max, for code that
+// repeats a range (a command line's blur1..blur4).
+template <typename S, typename T>
+const SpecField<S>& spec_field(T S::*member) {
+  return field_of(spec_fields<S>(), member);
+}
+
+}  // namespace avt
