@@ -23,6 +23,7 @@ avt_app_library(avt_app_common
     common/trajectory_log.cpp
     common/episode_runner.cpp
     common/action_statistics.cpp
+    common/library_scene.cpp
     common/command_line.cpp
   LIBS avt_agents CLI11::CLI11)
 
@@ -36,6 +37,8 @@ avt_app_library(avt_eval
     eval/perturbation_list.cpp
     eval/paper_reference.cpp
     eval/shard.cpp
+    eval/results_csv.cpp
+    eval/episode_observer.cpp
     eval/evaluation.cpp
     eval/eval_plots.cpp
     eval/eval_report.cpp

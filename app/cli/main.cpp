@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   return avt::run_command_line(app, argc, argv, [&] {
     if (app.got_subcommand("run")) return avt::run_command(run);
     if (app.got_subcommand("bench")) return avt::bench_command(bench);
-    if (app.got_subcommand("scene")) return avt::scene_validate_command(scene);
+    if (app.got_subcommand("scene")) return avt::scene_command(scene);
     if (app.got_subcommand("eval")) return avt::eval_command(eval);
     if (app.got_subcommand("experiment")) return avt::experiment_command(experiment);
     if (app.got_subcommand("train")) return avt::train_command(train);

@@ -29,6 +29,19 @@ ShardPart read_part(const std::filesystem::path& folder, const std::string& fing
   return part;
 }
 
+// Each shard's rows keyed by (target, repeat), with the part that ran them; an episode that
+// two shards ran is an error.
+std::map<std::pair<std::string, int>, std::pair<EpisodeRow, std::size_t>> rows_by_episode(
+    const std::vector<ShardPart>& parts) {
+  std::map<std::pair<std::string, int>, std::pair<EpisodeRow, std::size_t>> found;  // -> (row, part)
+  for (std::size_t p = 0; p < parts.size(); ++p)
+    for (const EpisodeRow& row : parts[p].rows)
+      if (!found.emplace(std::make_pair(row.target, row.repeat), std::make_pair(row, p)).second)
+        throw InputError((parts[p].folder / "results.csv").string(), row.target + " #" + std::to_string(row.repeat),
+                         "is also in " + (parts[found.at({row.target, row.repeat}).second].folder / "results.csv").string());
+  return found;
+}
+
 }  // namespace
 
 nlohmann::json merge_evaluation(const EvalOptions& requested, const std::vector<std::filesystem::path>& shard_folders,
@@ -39,12 +52,7 @@ nlohmann::json merge_evaluation(const EvalOptions& requested, const std::vector<
 
   // Every episode of the protocol, exactly once, with the protocol's seed.
   const std::vector<std::string> targets = evaluation_targets(o);
-  std::map<std::pair<std::string, int>, std::pair<EpisodeRow, std::size_t>> found;  // -> (row, part)
-  for (std::size_t p = 0; p < parts.size(); ++p)
-    for (const EpisodeRow& row : parts[p].rows)
-      if (!found.emplace(std::make_pair(row.target, row.repeat), std::make_pair(row, p)).second)
-        throw InputError((parts[p].folder / "results.csv").string(), row.target + " #" + std::to_string(row.repeat),
-                         "is also in " + (parts[found.at({row.target, row.repeat}).second].folder / "results.csv").string());
+  std::map<std::pair<std::string, int>, std::pair<EpisodeRow, std::size_t>> found = rows_by_episode(parts);
   EvalResult result;
   result.options = requested;
   result.agent_name = parts.front().summary.value("agent_name", "");

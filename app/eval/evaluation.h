@@ -2,7 +2,6 @@
 // The one-shot evaluation protocol (paper §II-C): N targets x R repeats with fixed seeds,
 // one agent, one actuator mode, one perturbation set.
 #include <cstdint>
-#include <Eigen/Core>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <string>
@@ -10,6 +9,7 @@
 
 #include "agents/agent.h"
 #include "app/eval/metrics.h"
+#include "app/eval/results_csv.h"  // EpisodeTrace, and the results.csv callers read back
 #include "app/eval/shard.h"
 #include "engine/scene/scene_spec.h"
 
@@ -34,16 +34,6 @@ struct EvalOptions {
   ShardSpec shard;                                  // run only this shard's episodes (default 1/1: all)
   long unit_offset = 0;                             // unit number of episode (0, 0) in the shard deal
   bool allow_mismatch = false;                      // run an agent built for another scene (logged)
-};
-
-// Per-step trace of an episode, for the tracking-error and trajectory plots.
-struct EpisodeTrace {
-  int episode = 0;                   // protocol index: target index x repeats + repeat
-  std::string label;                 // "target #repeat"
-  std::vector<double> time_s;        // s
-  std::vector<double> error_m;       // m, e
-  std::vector<Eigen::Vector3d> chaser_I;  // m, chaser position in I
-  std::vector<Eigen::Vector3d> target_I;  // m, target position in I
 };
 
 struct EvalResult {
@@ -74,17 +64,6 @@ std::string evaluation_fingerprint(const EvalOptions& options);
 
 // Seed of episode (target index, repeat): fixed, so every run of the protocol is identical.
 std::uint64_t episode_seed(std::uint64_t base, std::size_t target_index, int repeat);
-
-// The finished rows of a results.csv written by run_evaluation. Throws InputError naming the
-// file and line when it is not one.
-std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path);
-
-// results.csv: one line per finished episode, in the order given.
-void write_results_csv(const std::vector<EpisodeRow>& rows, const std::filesystem::path& path);
-
-// The per-step traces of the plotted episodes, as traces.csv holds them.
-void write_traces_csv(const std::vector<EpisodeTrace>& traces, const std::filesystem::path& path);
-std::vector<EpisodeTrace> read_traces_csv(const std::filesystem::path& path);
 
 // Runs the protocol (the episodes options.shard owns) and writes results.csv (row by row),
 // traces.csv, summary.json, report.md, plots and videos into options.out. With resume, the

@@ -6,6 +6,7 @@
 #include "agents/agent_fit.h"
 #include "agents/registry.h"
 #include "app/common/episode_runner.h"
+#include "app/common/library_scene.h"
 #include "app/report/gnuplot.h"
 #include "app/study/held_chaser_agent.h"
 #include "app/train/training_scene.h"

@@ -28,9 +28,10 @@ std::string train_command_line(const TrainOptions& o) {
   return c.str();
 }
 
-void add_train_command(CLI::App& app, TrainOptions& o) {
-  CLI::App* t = app.add_subcommand("train", "Train a DQN agent (paper Table 4 defaults) -> model.avtdqn, logs, curves");
-  // What to train, on what.
+namespace {
+
+// What to train, on what.
+void add_subject_options(CLI::App* t, TrainOptions& o) {
   t->add_option("--net", o.net, "Q-network")->check(CLI::IsMember(names_of(net_kind_names())))
       ->capture_default_str();
   t->add_option("--input", o.input, "Network input")->check(CLI::IsMember(names_of(input_names())))->capture_default_str();
@@ -43,7 +44,10 @@ void add_train_command(CLI::App& app, TrainOptions& o) {
   t->add_option("--scene", o.scene, "Base scene (chaser, camera, episode rules)")->capture_default_str();
   t->add_option("--out", o.out, "Run folder")->capture_default_str();
   t->add_flag("--resume", o.resume, "Continue the run in --out from its checkpoint (the replay is refilled)");
-  // Paper Table 4 and SNCOAT.
+}
+
+// Paper Table 4 and SNCOAT.
+void add_paper_options(CLI::App* t, TrainOptions& o) {
   t->add_option("--episodes", o.episodes, "Training episodes")->check(CLI::Range(1, 1000000))->capture_default_str();
   t->add_option("--replay", o.replay_capacity, "Replay capacity (frames)")->check(CLI::Range(2, 10000000))
       ->capture_default_str();
@@ -61,7 +65,10 @@ void add_train_command(CLI::App& app, TrainOptions& o) {
       ->capture_default_str();
   t->add_option("--eps-decay", o.epsilon_decay_episodes, "Episodes of linear decay (0: half of --episodes)")
       ->check(CLI::Range(0, 1000000))->capture_default_str();
-  // CPU design.
+}
+
+// CPU design (agents/dqn/README.md).
+void add_cpu_options(CLI::App* t, TrainOptions& o) {
   t->add_option("--update-every", o.update_every, "Environment steps per Adam step")->check(CLI::Range(1, 1000))
       ->capture_default_str();
   t->add_option("--resolution", o.resolution, "Network input side in px (0: the network's default)")
@@ -70,7 +77,10 @@ void add_train_command(CLI::App& app, TrainOptions& o) {
   t->add_option("--threads", o.threads, "Torch threads (0: $AVT_TORCH_THREADS or 1; use 1 on a shared machine)")->check(CLI::Range(0, 64))
       ->capture_default_str();
   t->add_option("--loss", o.loss, "TD loss")->check(CLI::IsMember({"huber", "mse"}))->capture_default_str();
-  // Learner extensions.
+}
+
+// Learner extensions.
+void add_learner_options(CLI::App* t, TrainOptions& o) {
   t->add_flag("--double", o.double_dqn, "Double DQN: the online network picks the next action, the target values it");
   t->add_flag("--dueling", o.dueling, "Dueling ConvNet head: Q = V + A - mean(A)");
   t->add_option("--n-step", o.n_step, "Steps summed into each return")->check(CLI::Range(1, 100))->capture_default_str();
@@ -80,7 +90,10 @@ void add_train_command(CLI::App& app, TrainOptions& o) {
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   t->add_option("--augment-shift", o.augment_shift_px, "Random-shift augmentation of replayed states, px (0: off)")
       ->check(CLI::Range(0, 16))->capture_default_str();
-  // Bookkeeping.
+}
+
+// Bookkeeping: checkpoints, validation, budget, seed.
+void add_bookkeeping_options(CLI::App* t, TrainOptions& o) {
   t->add_option("--checkpoint-every", o.checkpoint_every, "Episodes between checkpoints")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   t->add_option("--eval-every", o.eval_every, "Episodes between validation runs (0: none)")
@@ -101,6 +114,17 @@ void add_train_command(CLI::App& app, TrainOptions& o) {
       ->check(CLI::Range(0.0, 1e6));
   t->add_option("--seed", o.seed, "Training seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   t->add_flag("--quiet", o.quiet, "No progress line");
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app, TrainOptions& o) {
+  CLI::App* t = app.add_subcommand("train", "Train a DQN agent (paper Table 4 defaults) -> model.avtdqn, logs, curves");
+  add_subject_options(t, o);
+  add_paper_options(t, o);
+  add_cpu_options(t, o);
+  add_learner_options(t, o);
+  add_bookkeeping_options(t, o);
 }
 
 int train_command(const TrainOptions& o) {

@@ -35,6 +35,13 @@ std::uint64_t training_seed(std::uint64_t base, std::uint64_t offset, long index
   return base * 1000003ULL + offset + static_cast<std::uint64_t>(index);
 }
 
+// Seed of warm-up episode `w` of a run resumed at `first_episode` (0 when fresh), and of
+// training episode `episode`.
+std::uint64_t warmup_seed(std::uint64_t base, long w, int first_episode) {
+  return training_seed(base, kWarmupSeedOffset, w + first_episode * 1000L);
+}
+std::uint64_t episode_seed(std::uint64_t base, int episode) { return training_seed(base, kTrainingSeedOffset, episode); }
+
 // Linear from epsilon_start at episode 0 to epsilon_end after the decay, then flat.
 double epsilon_at(const TrainOptions& o, int episode) {
   const int decay = o.epsilon_decay_episodes > 0 ? o.epsilon_decay_episodes : std::max(1, o.episodes / 2);
@@ -92,176 +99,266 @@ double per_beta_at(const TrainOptions& o, int episode) {
   return o.per_beta + (1.0 - o.per_beta) * std::min(1.0, static_cast<double>(episode) / std::max(1, o.episodes));
 }
 
-}  // namespace
+// Everything that can be a user's mistake, checked before any work.
+struct TrainingSetup {
+  std::vector<SceneSpec> scenes;  // cycled one episode each
+  NetworkSpec spec;
+  nlohmann::json trained_for;     // the scene requirements every model file records
+  LearnerConfig config;
+};
 
-TrainResult train_dqn(const TrainOptions& o) {
-  // Everything that can be a user's mistake is checked before any work.
-  const std::vector<SceneSpec> scenes = training_scenes(o);
-  const NetworkSpec spec = network_spec(o, scenes.front());
+TrainingSetup checked_setup(const TrainOptions& o) {
+  TrainingSetup setup;
+  setup.scenes = training_scenes(o);
+  setup.spec = network_spec(o, setup.scenes.front());
   // Every model file says which scene it fits (the training scenes share chaser and camera).
-  const nlohmann::json trained_for = to_json(requirements_of(scenes.front()));
-  const LearnerConfig config = learner_config(o);
+  setup.trained_for = to_json(requirements_of(setup.scenes.front()));
+  setup.config = learner_config(o);
   if (o.eval_every > 0) validation_targets(o.validate);  // a held-out target here is an error
-  if (o.replay_capacity < o.batch + 2 * spec.history)
+  if (o.replay_capacity < o.batch + 2 * setup.spec.history)
     throw InputError("command line", "--replay", "must hold at least batch + 2 x history frames");
   torch_module().configure_threads(o.threads);
-  const std::filesystem::path out(o.out);
-  const std::filesystem::path checkpoint = out / kCheckpointFile;
-  const std::filesystem::path model = out / kFinalModelFile;
-  if (o.resume && !std::filesystem::exists(checkpoint))
-    throw InputError(checkpoint.string(), "--resume", "no checkpoint to resume from");
+  if (o.resume && !std::filesystem::exists(std::filesystem::path(o.out) / kCheckpointFile))
+    throw InputError((std::filesystem::path(o.out) / kCheckpointFile).string(), "--resume", "no checkpoint to resume from");
+  return setup;
+}
 
-  // The learner, fresh or restored with its counters and exploration stream.
-  DqnLearner learner(spec, config, o.seed);
-  std::mt19937_64 rng(o.seed ^ 0x5DEECE66DULL);
-  Counters restored;
-  if (o.resume) {
-    const nlohmann::json state = learner.load_checkpoint(checkpoint);
-    restored = {state.at("episode").get<int>(), state.at("env_steps").get<long>(), state.at("updates").get<long>(),
-                state.at("wall_s").get<double>(), state.value("best_validation", nlohmann::json())};
-    std::istringstream(state.at("rng").get<std::string>()) >> rng;
-  }
+// The counters and exploration stream a checkpoint restores into `learner` and `rng`.
+Counters restored_counters(const TrainOptions& o, DqnLearner& learner, std::mt19937_64& rng) {
+  if (!o.resume) return {};
+  const nlohmann::json state = learner.load_checkpoint(std::filesystem::path(o.out) / kCheckpointFile);
+  Counters restored{state.at("episode").get<int>(), state.at("env_steps").get<long>(), state.at("updates").get<long>(),
+                    state.at("wall_s").get<double>(), state.value("best_validation", nlohmann::json())};
+  std::istringstream(state.at("rng").get<std::string>()) >> rng;
+  return restored;
+}
+
+// The run folder made ready (models/, command.txt) and SIGINT caught; the command it holds.
+std::string prepared_run_folder(const TrainOptions& o) {
+  const std::filesystem::path out(o.out);
   create_output_folder(out / "models");
   const std::string command = train_command_line(o);
   write_file_atomically(out / "command.txt", command + (o.resume ? " --resume" : "") + "\n");
   install_interrupt_handler();
+  return command;
+}
 
-  // Replay, acting history, the learning agent and the recorder that ties them together.
-  ReplayBuffer replay(spec, static_cast<std::size_t>(o.replay_capacity),
-                      ReplayOptions{o.n_step, o.gamma, o.prioritized, o.per_alpha});
-  FrameHistory history(spec);
-  EpsilonGreedyAgent agent(learner, history, rng);
-  ExperienceRecorder recorder(learner, history, replay, rng, o.update_every, o.batch);
-  recorder.restore_counts(restored.env_steps, restored.updates);
-  const auto observe = [&](const StepResult& r, const ChaserCommand* c) { recorder.observe(r, c); };
-  std::vector<std::unique_ptr<Environment>> envs(scenes.size());
-  const auto env_for = [&](long index) -> Environment& {
-    auto& env = envs[static_cast<std::size_t>(index) % envs.size()];
-    if (!env) env = std::make_unique<Environment>(scenes[static_cast<std::size_t>(index) % scenes.size()]);
-    return *env;
-  };
-  TrainingLog log(out, restored.episode);
-  const std::string title = o.net + " " + o.input + ", " + o.reward + " reward, targets " + o.targets;
-  const auto t0 = Clock::now();
-  const auto wall_s = [&] { return restored.wall_s + std::chrono::duration<double>(Clock::now() - t0).count(); };
+// One training run: the learner, replay and agent, stepped as warm-up, training episodes
+// (each with its validation and checkpoint) and the closing summary.
+class TrainingRun {
+ public:
+  TrainingRun(const TrainOptions& o, const TrainingSetup& setup);
+
+  // Fills the replay before learning.
+  void warm_up();
+  // Training episodes until the count, an interrupt or the wall budget ends them.
+  void train();
+  // The last checkpoint when interrupted, the held-out test if asked, summary.json.
+  TrainResult finish();
+
+ private:
+  // One episode and its bookkeeping; false when an interrupt cut it or its validation.
+  bool train_episode(ProgressLine& progress);
+  // Validation of the greedy policy (files under eval/epNNNN); the best one is the selected model.
+  void validate();
+  void save_checkpoint();
+  nlohmann::json summary(const TrainResult& result, const nlohmann::json& held_out) const;
+  Environment& env_for(long index);
+  double wall_s() const { return restored_.wall_s + std::chrono::duration<double>(Clock::now() - t0_).count(); }
+  // A wall-clock budget ends the run early, as a finished one: its last model is validated.
+  bool over_budget() const { return o_.wall_budget_min > 0 && wall_s() >= 60.0 * o_.wall_budget_min; }
+
+  const TrainOptions& o_;
+  const TrainingSetup& setup_;
+  const std::filesystem::path out_;
+  DqnLearner learner_;
+  std::mt19937_64 rng_;
+  const Counters restored_;
+  const std::string command_;
+  ReplayBuffer replay_;
+  FrameHistory history_;
+  EpsilonGreedyAgent agent_;
+  ExperienceRecorder recorder_;
+  std::vector<std::unique_ptr<Environment>> envs_;
+  TrainingLog log_;
+  const std::string title_;
+  const Clock::time_point t0_ = Clock::now();
+  int episode_ = 0;
+  nlohmann::json best_;
+  std::string last_eval_ = "-";
+  double agent_s_ = 0, env_s_ = 0;  // s, acting and env.step this run
+  bool stopped_by_budget_ = false;
+};
+
+TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
+    : o_(o),
+      setup_(setup),
+      out_(o.out),
+      learner_(setup.spec, setup.config, o.seed),
+      rng_(o.seed ^ 0x5DEECE66DULL),
+      restored_(restored_counters(o, learner_, rng_)),
+      command_(prepared_run_folder(o)),
+      replay_(setup.spec, static_cast<std::size_t>(o.replay_capacity),
+              ReplayOptions{o.n_step, o.gamma, o.prioritized, o.per_alpha}),
+      history_(setup.spec),
+      agent_(learner_, history_, rng_),
+      recorder_(learner_, history_, replay_, rng_, o.update_every, o.batch),
+      envs_(setup.scenes.size()),
+      log_(out_, restored_.episode),
+      title_(o.net + " " + o.input + ", " + o.reward + " reward, targets " + o.targets),
+      episode_(restored_.episode),
+      best_(restored_.best) {
+  recorder_.restore_counts(restored_.env_steps, restored_.updates);
   if (!o.quiet)
     std::fprintf(stderr, "train %s %s: %zu targets, replay %d frames = %.0f MB, input %dx%dx%d, %d threads%s\n",
-                 o.net.c_str(), o.input.c_str(), scenes.size(), o.replay_capacity, replay.memory_bytes() / 1e6,
-                 spec.input_channels(), spec.resolution_px, spec.resolution_px, torch_module().threads(),
-                 o.resume ? (", resuming at episode " + std::to_string(restored.episode)).c_str() : "");
+                 o.net.c_str(), o.input.c_str(), setup.scenes.size(), o.replay_capacity, replay_.memory_bytes() / 1e6,
+                 setup.spec.input_channels(), setup.spec.resolution_px, setup.spec.resolution_px,
+                 torch_module().threads(),
+                 o.resume ? (", resuming at episode " + std::to_string(restored_.episode)).c_str() : "");
+}
 
-  // Warm-up: fill the replay before learning (uniform actions; on resume the restored policy
-  // at its restored epsilon, since the replay itself is not saved).
-  agent.set_epsilon(o.resume ? epsilon_at(o, restored.episode) : 1.0);
-  for (long w = 0; static_cast<int>(replay.size()) < o.initial_experiences && !interrupted(); ++w)
-    run_headless_episode(env_for(w), agent, training_seed(o.seed, kWarmupSeedOffset, w + restored.episode * 1000L),
-                o.max_steps, observe);
-  recorder.set_learning(true);
+Environment& TrainingRun::env_for(long index) {
+  auto& env = envs_[static_cast<std::size_t>(index) % envs_.size()];
+  if (!env) env = std::make_unique<Environment>(setup_.scenes[static_cast<std::size_t>(index) % setup_.scenes.size()]);
+  return *env;
+}
 
-  // Training episodes: cycle the targets, decay epsilon, sync the target network, checkpoint.
-  ProgressLine progress("train " + o.net + " " + o.input, o.episodes - restored.episode, "episodes");
-  double agent_s = 0, env_s = 0;
-  int episode = restored.episode;
-  std::string last_eval = "-";
-  nlohmann::json best = restored.best;
-  const auto save_checkpoint = [&] {
-    learner.save_checkpoint(checkpoint, {{"episode", episode}, {"env_steps", recorder.env_steps()},
-                                         {"updates", recorder.updates()}, {"wall_s", wall_s()},
-                                         {"rng", (std::ostringstream() << rng).str()}, {"command", command},
-                                         {"best_validation", best}});
-    learner.save_model(model, {{"episodes", episode}, {"command", command}}, trained_for);
-    write_training_curves(log.curves(title), out / "curves.png");
-  };
-  // A wall-clock budget ends the run early, as a finished one: its last model is validated.
-  const auto over_budget = [&] { return o.wall_budget_min > 0 && wall_s() >= 60.0 * o.wall_budget_min; };
-  bool stopped_by_budget = false;
-  while (episode < o.episodes && !interrupted() && !stopped_by_budget) {
-    const double epsilon = epsilon_at(o, episode);
-    agent.set_epsilon(epsilon);
-    recorder.set_per_beta(per_beta_at(o, episode));
-    const EpisodeStats stats =
-        run_headless_episode(env_for(episode), agent, training_seed(o.seed, kTrainingSeedOffset, episode), o.max_steps, observe);
-    if (stats.interrupted) break;
-    agent_s += stats.agent_seconds;
-    env_s += stats.env_seconds;
-    log.write_episode({episode, target_label(scenes[episode % scenes.size()]), stats.length, stats.episode_return,
-                       agent.mean_max_q(), recorder.take_mean_loss(), epsilon, recorder.env_steps(), recorder.updates(),
-                       wall_s()});
-    ++episode;
-    if (episode % o.target_update_episodes == 0) learner.sync_target();
-    // Validation of the greedy policy (files under eval/epNNNN); the best one is the selected model.
-    if (o.eval_every > 0 && (episode % o.eval_every == 0 || episode == o.episodes || over_budget())) {
-      const std::filesystem::path snapshot = out / "models" / (episode_folder(episode) + ".avtdqn");
-      learner.save_model(snapshot, {{"episodes", episode}, {"command", command}}, trained_for);
-      const Aggregate validation = evaluate_validation(o, snapshot, out / "eval" / episode_folder(episode));
-      if (interrupted()) break;
-      log.write_eval(episode, validation, wall_s());
-      if (best.is_null() || better_validation(validation, Aggregate{0, best.at("ael"), best.at("aer")})) {
-        best = {{"episode", episode}, {"ael", validation.ael}, {"aer", validation.aer}, {"wall_s", wall_s()}};
-        copy_file_atomically(snapshot, out / kSelectedModelFile);
-        write_file_atomically(out / "selection.json",
-                              nlohmann::json{{"selected", best},
-                                             {"rule", "highest validation AEL, then AER, on training targets with "
-                                                      "seeds disjoint from every evaluation protocol"},
-                                             {"validate", o.validate},
-                                             {"validation_seed_base", kValidationSeedBase + o.seed}}
-                                      .dump(2) + "\n");
-      }
-      char text[64];
-      std::snprintf(text, sizeof text, "%.0f/%.0f", validation.ael, validation.aer);
-      last_eval = text;
-    }
-    if (episode % o.checkpoint_every == 0 || episode == o.episodes || over_budget()) save_checkpoint();
-    if (!o.quiet) {
-      char extra[160];
-      std::snprintf(extra, sizeof extra, "len %d ret %.0f eps %.2f Q %.1f steps %ld | validation AEL/AER %s",
-                    stats.length, stats.episode_return, epsilon, agent.mean_max_q(), recorder.env_steps(),
-                    last_eval.c_str());
-      progress.update(episode - restored.episode, extra);
-    }
-    stopped_by_budget = over_budget();
-  }
+void TrainingRun::warm_up() {
+  // Uniform actions; on resume the restored policy at its restored epsilon, since the replay
+  // itself is not saved.
+  agent_.set_epsilon(o_.resume ? epsilon_at(o_, restored_.episode) : 1.0);
+  const auto observe = [&](const StepResult& r, const ChaserCommand* c) { recorder_.observe(r, c); };
+  for (long w = 0; static_cast<int>(replay_.size()) < o_.initial_experiences && !interrupted(); ++w)
+    run_headless_episode(env_for(w), agent_, warmup_seed(o_.seed, w, restored_.episode), o_.max_steps, observe);
+  recorder_.set_learning(true);
+}
+
+void TrainingRun::train() {
+  // Cycle the targets, decay epsilon, sync the target network, validate, checkpoint.
+  ProgressLine progress("train " + o_.net + " " + o_.input, o_.episodes - restored_.episode, "episodes");
+  while (episode_ < o_.episodes && !interrupted() && !stopped_by_budget_)
+    if (!train_episode(progress)) break;
   progress.finish();
+}
 
+bool TrainingRun::train_episode(ProgressLine& progress) {
+  const double epsilon = epsilon_at(o_, episode_);
+  agent_.set_epsilon(epsilon);
+  recorder_.set_per_beta(per_beta_at(o_, episode_));
+  const auto observe = [&](const StepResult& r, const ChaserCommand* c) { recorder_.observe(r, c); };
+  const EpisodeStats stats =
+      run_headless_episode(env_for(episode_), agent_, episode_seed(o_.seed, episode_), o_.max_steps, observe);
+  if (stats.interrupted) return false;
+  agent_s_ += stats.agent_seconds;
+  env_s_ += stats.env_seconds;
+  log_.write_episode({episode_, target_label(setup_.scenes[episode_ % setup_.scenes.size()]), stats.length,
+                      stats.episode_return, agent_.mean_max_q(), recorder_.take_mean_loss(), epsilon,
+                      recorder_.env_steps(), recorder_.updates(), wall_s()});
+  ++episode_;
+  if (episode_ % o_.target_update_episodes == 0) learner_.sync_target();
+  if (o_.eval_every > 0 && (episode_ % o_.eval_every == 0 || episode_ == o_.episodes || over_budget())) {
+    validate();
+    if (interrupted()) return false;
+  }
+  if (episode_ % o_.checkpoint_every == 0 || episode_ == o_.episodes || over_budget()) save_checkpoint();
+  if (!o_.quiet) {
+    char extra[160];
+    std::snprintf(extra, sizeof extra, "len %d ret %.0f eps %.2f Q %.1f steps %ld | validation AEL/AER %s",
+                  stats.length, stats.episode_return, epsilon, agent_.mean_max_q(), recorder_.env_steps(),
+                  last_eval_.c_str());
+    progress.update(episode_ - restored_.episode, extra);
+  }
+  stopped_by_budget_ = over_budget();
+  return true;
+}
+
+void TrainingRun::validate() {
+  const std::filesystem::path snapshot = out_ / "models" / (episode_folder(episode_) + ".avtdqn");
+  learner_.save_model(snapshot, {{"episodes", episode_}, {"command", command_}}, setup_.trained_for);
+  const Aggregate validation = evaluate_validation(o_, snapshot, out_ / "eval" / episode_folder(episode_));
+  if (interrupted()) return;
+  log_.write_eval(episode_, validation, wall_s());
+  if (best_.is_null() || better_validation(validation, Aggregate{0, best_.at("ael"), best_.at("aer")})) {
+    best_ = {{"episode", episode_}, {"ael", validation.ael}, {"aer", validation.aer}, {"wall_s", wall_s()}};
+    copy_file_atomically(snapshot, out_ / kSelectedModelFile);
+    write_file_atomically(out_ / "selection.json",
+                          nlohmann::json{{"selected", best_},
+                                         {"rule", "highest validation AEL, then AER, on training targets with "
+                                                  "seeds disjoint from every evaluation protocol"},
+                                         {"validate", o_.validate},
+                                         {"validation_seed_base", kValidationSeedBase + o_.seed}}
+                                  .dump(2) + "\n");
+  }
+  char text[64];
+  std::snprintf(text, sizeof text, "%.0f/%.0f", validation.ael, validation.aer);
+  last_eval_ = text;
+}
+
+void TrainingRun::save_checkpoint() {
+  learner_.save_checkpoint(out_ / kCheckpointFile,
+                           {{"episode", episode_}, {"env_steps", recorder_.env_steps()},
+                            {"updates", recorder_.updates()}, {"wall_s", wall_s()},
+                            {"rng", (std::ostringstream() << rng_).str()}, {"command", command_},
+                            {"best_validation", best_}});
+  learner_.save_model(out_ / kFinalModelFile, {{"episodes", episode_}, {"command", command_}}, setup_.trained_for);
+  write_training_curves(log_.curves(title_), out_ / "curves.png");
+}
+
+TrainResult TrainingRun::finish() {
   // An interrupted run keeps what it finished: checkpoint at the last whole episode.
   TrainResult result;
   result.interrupted = interrupted();
-  if (result.interrupted && episode > restored.episode) save_checkpoint();
-  log.close();
-  result.episodes_done = episode;
-  result.env_steps = recorder.env_steps();
-  result.updates = recorder.updates();
+  if (result.interrupted && episode_ > restored_.episode) save_checkpoint();
+  log_.close();
+  result.episodes_done = episode_;
+  result.env_steps = recorder_.env_steps();
+  result.updates = recorder_.updates();
   result.wall_s = wall_s();
-  result.replay_bytes = replay.memory_bytes();
-  result.model = model;
+  result.replay_bytes = replay_.memory_bytes();
+  result.model = out_ / kFinalModelFile;
   // The held-out protocol, once, on the model chosen by validation alone.
   nlohmann::json held_out = nullptr;
-  if (o.test_selected && !result.interrupted && std::filesystem::exists(out / kSelectedModelFile)) {
-    const Aggregate test = evaluate_held_out_once(o, out / kSelectedModelFile, out / "heldout");
-    held_out = {{"model", (out / kSelectedModelFile).string()}, {"ael", test.ael}, {"aer", test.aer},
-                {"episodes", test.episodes}, {"report", (out / "heldout" / "report.md").string()}};
+  const std::filesystem::path selected = out_ / kSelectedModelFile;
+  if (o_.test_selected && !result.interrupted && std::filesystem::exists(selected)) {
+    const Aggregate test = evaluate_held_out_once(o_, selected, out_ / "heldout");
+    held_out = {{"model", selected.string()}, {"ael", test.ael}, {"aer", test.aer},
+                {"episodes", test.episodes}, {"report", (out_ / "heldout" / "report.md").string()}};
   }
-  const double run_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const nlohmann::json summary = {
-      {"command", command},
-      {"network", to_json(spec)},
+  write_file_atomically(out_ / "summary.json", summary(result, held_out).dump(2) + "\n");
+  return result;
+}
+
+nlohmann::json TrainingRun::summary(const TrainResult& result, const nlohmann::json& held_out) const {
+  const double run_s = std::chrono::duration<double>(Clock::now() - t0_).count();
+  return {
+      {"command", command_},
+      {"network", to_json(setup_.spec)},
       {"episodes_done", result.episodes_done},
       {"env_steps", result.env_steps},
       {"updates", result.updates},
       {"wall_s", result.wall_s},
       {"interrupted", result.interrupted},
       {"torch_threads", torch_module().threads()},
-      {"selected_by_validation", best},
-      {"stopped_by_wall_budget", stopped_by_budget},
+      {"selected_by_validation", best_},
+      {"stopped_by_wall_budget", stopped_by_budget_},
       {"held_out_test", held_out},
-      {"replay", {{"capacity_frames", o.replay_capacity}, {"frame_bytes", spec.frame_bytes()},
+      {"replay", {{"capacity_frames", o_.replay_capacity}, {"frame_bytes", setup_.spec.frame_bytes()},
                   {"memory_bytes", result.replay_bytes}}},
       // This part's wall time split: act (forward + epsilon), env.step, and the rest (encode,
       // replay, Adam steps, warm-up, logs, evaluations).
-      {"this_run_s", {{"total", run_s}, {"act", agent_s}, {"env", env_s}, {"learn_and_other", run_s - agent_s - env_s}}},
+      {"this_run_s",
+       {{"total", run_s}, {"act", agent_s_}, {"env", env_s_}, {"learn_and_other", run_s - agent_s_ - env_s_}}},
   };
-  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
-  return result;
+}
+
+}  // namespace
+
+TrainResult train_dqn(const TrainOptions& o) {
+  const TrainingSetup setup = checked_setup(o);
+  TrainingRun run(o, setup);
+  run.warm_up();
+  run.train();
+  return run.finish();
 }
 
 }  // namespace avt

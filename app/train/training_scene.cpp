@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "app/common/library_scene.h"
 #include "app/train/reward_variant.h"
 #include "engine/io/input_error.h"
 #include "engine/io/target_library.h"
@@ -32,15 +33,6 @@ std::vector<std::string> target_models(const std::string& choice) {
 
 std::string target_name(const TargetSpec& t) {
   return t.model.empty() ? std::filesystem::path(t.mesh_path).stem().string() : t.model;
-}
-
-SceneSpec scene_with_model(const SceneSpec& base, const std::string& model) {
-  SceneSpec scene = base;
-  scene.name = base.name + "_" + model;
-  scene.targets.resize(1);
-  scene.targets[0].model = model;
-  scene.targets[0].mesh_path.clear();
-  return scene;
 }
 
 std::vector<SceneSpec> training_scenes(const TrainOptions& o) {

@@ -18,7 +18,4 @@ std::vector<std::string> target_models(const std::string& choice);
 // The name a target goes by in file names and reports: its library model, or its mesh's stem.
 std::string target_name(const TargetSpec& target);
 
-// The base scene with library model `model` as its only target.
-SceneSpec scene_with_model(const SceneSpec& base, const std::string& model);
-
 }  // namespace avt

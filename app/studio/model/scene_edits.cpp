@@ -2,6 +2,7 @@
 
 #include "engine/io/input_error.h"
 #include "engine/scene/scene_json.h"
+#include "engine/scene/scene_validation.h"
 
 namespace avt {
 
@@ -12,10 +13,10 @@ constexpr double kSpacingM = 2.0;  // m, sideways gap between added targets in C
 }  // namespace
 
 std::string scene_refusal(const SceneSpec& scene) {
-  // The same parser the CLI runs on files, fed the edited fields.
+  // The field tables and rules the CLI's parser applies to files, on the edited fields.
   const std::string label = scene.source_file.empty() ? kUnsavedLabel : scene.source_file.string();
   try {
-    scene_from_json(scene_to_json(scene), label);
+    validate_scene(scene, label);
   } catch (const InputError& e) {
     return std::string("error: ") + e.what();
   }

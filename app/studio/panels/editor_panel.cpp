@@ -60,9 +60,9 @@ void EditorPanel::draw(const PanelContext& ctx, const PanelRect& rect) {
     return edited;
   });
   changed |= section("Perturbations", 0, [&] { return edit_perturbations(ctx.widgets, scene.perturbations); });
-  changed |= section("Chaser", 0, [&] { return edit_chaser(scene.chaser); });
-  changed |= section("Camera", 0, [&] { return edit_camera(scene.camera); });
-  changed |= section("Episode", 0, [&] { return edit_episode(scene.episode); });
+  changed |= section("Chaser", 0, [&] { return edit_chaser(ctx.widgets, scene.chaser); });
+  changed |= section("Camera", 0, [&] { return edit_camera(ctx.widgets, scene.camera); });
+  changed |= section("Episode", 0, [&] { return edit_episode(ctx.widgets, scene.episode); });
   ImGui::PopItemWidth();
   if (changed) ctx.emit(ui::EditScene{scene});
 }

@@ -2,58 +2,83 @@
 
 #include <imgui.h>
 
+#include <cmath>
+#include <string>
+#include <type_traits>
+
 #include "app/studio/panels/edit_fields.h"
 #include "app/studio/widgets/named_widgets.h"
+#include "engine/scene/enum_names.h"
+#include "engine/scene/scene_fields.h"
 
 namespace avt {
 
-bool edit_chaser(ChaserSpec& c) {
+namespace {
+
+// As many decimals as the drag step has: 0.5 -> "%.1f", 0.01 -> "%.2f", 1 -> "%.0f".
+std::string format_for(double step) {
+  const int decimals = step > 0 && step < 1 ? static_cast<int>(std::ceil(-std::log10(step) - 1e-9)) : 0;
+  return "%." + std::to_string(decimals) + "f";
+}
+
+// The script name of a field's checkbox: "editor/actuator-noise" for actuator_noise.
+std::string widget_name(const char* key) {
+  std::string name = std::string("editor/") + key;
+  for (char& c : name) c = c == '_' ? '-' : c;
+  return name;
+}
+
+// A choice as a combo of its enum's names.
+template <typename Enum>
+bool edit_choice(const char* label, Enum& value) {
   bool changed = false;
-  int mode = static_cast<int>(c.actuator);
-  if (ImGui::Combo("actuator", &mode, "force\0velocity\0position\0")) {
-    c.actuator = static_cast<ActuatorMode>(mode);
-    changed = true;
+  if (!ImGui::BeginCombo(label, name_of(value, enum_names(Enum{})))) return false;
+  for (const auto& [name, option] : enum_names(Enum{}))
+    if (ImGui::Selectable(name, option == value) && option != value) {
+      value = option;
+      changed = true;
+    }
+  ImGui::EndCombo();
+  return changed;
+}
+
+// One field's widget, labelled with its JSON key; the type of the member picks the widget.
+// Ranges are not clamped: the draft's validation (model/scene_edits.h) judges the values.
+template <typename S, typename T>
+bool edit_value(WidgetRegistry& widgets, const SpecField<S>& f, T& value) {
+  if constexpr (std::is_same_v<T, double>) {
+    return edit_number(f.key, value, f.step, format_for(f.step).c_str());
+  } else if constexpr (std::is_same_v<T, int>) {
+    // A small range (blur_level) is a slider; the others drag.
+    if (f.step <= 0) return ImGui::SliderInt(f.key, &value, static_cast<int>(f.min), static_cast<int>(f.max));
+    return edit_int(f.key, value, static_cast<float>(f.step));
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return named_checkbox(widgets, widget_name(f.key), f.key, &value);
+  } else if constexpr (std::is_same_v<T, Eigen::Vector3d>) {
+    return edit_vec3(f.key, value, f.step, format_for(f.step).c_str());
+  } else if constexpr (std::is_enum_v<T>) {
+    return edit_choice(f.key, value);
+  } else {
+    return false;  // strings and seeds have editors of their own (editor_panel.cpp)
   }
-  changed |= edit_number("mass kg", c.mass_kg, 0.5, "%.1f");
-  changed |= edit_number("max force N", c.max_force_n, 0.5, "%.1f");
-  changed |= edit_number("max speed m/s", c.max_speed_mps, 0.05, "%.2f");
-  changed |= edit_number("position step m", c.position_step_m, 0.01, "%.2f");
-  changed |= edit_vec3("size m", c.size_m, 0.01);
+}
+
+// Every field of S's table, in file order, with its help as the tooltip.
+template <typename S>
+bool edit_fields(WidgetRegistry& widgets, S& spec) {
+  bool changed = false;
+  for (const SpecField<S>& f : spec_fields<S>()) {
+    std::visit([&](auto member) { changed |= edit_value(widgets, f, spec.*member); }, f.member);
+    if (*f.help && ImGui::IsItemHovered()) ImGui::SetTooltip("%s [%s]", f.help, *f.unit ? f.unit : "-");
+  }
   return changed;
 }
 
-bool edit_camera(CameraSpec& k) {
-  bool changed = edit_int("width px", k.width_px);
-  changed |= edit_int("height px", k.height_px);
-  changed |= edit_number("fov x deg", k.fov_x_deg, 0.2, "%.1f");
-  changed |= edit_number("fov y deg", k.fov_y_deg, 0.2, "%.1f");
-  changed |= edit_number("near m", k.near_m, 0.01);
-  changed |= edit_number("far m", k.far_m, 0.1, "%.1f");
-  return changed;
-}
+}  // namespace
 
-bool edit_perturbations(WidgetRegistry& widgets, PerturbationSpec& p) {
-  bool changed = named_checkbox(widgets, "editor/actuator-noise", "actuator noise", &p.actuator_noise);
-  ImGui::SameLine();
-  changed |= edit_number("std##noise", p.noise_std, 0.01, "%.2f");
-  changed |= named_checkbox(widgets, "editor/time-delay", "time delay", &p.time_delay);
-  ImGui::SameLine();
-  changed |= edit_number("max s##delay", p.max_delay_s, 0.01, "%.2f");
-  changed |= ImGui::SliderInt("blur level", &p.blur_level, 0, 4);
-  return changed;
-}
-
-bool edit_episode(EpisodeSpec& e) {
-  bool changed = edit_vec3("r* m", e.r_star_m, 0.05);
-  changed |= edit_number("lambda 1/m", e.lambda, 0.01, "%.2f");
-  changed |= edit_number("in-view reward", e.in_view_reward, 0.1, "%.1f");
-  changed |= edit_number("out-of-view reward", e.out_of_view_reward, 0.1, "%.1f");
-  changed |= edit_number("lost distance m", e.lost_distance_m, 0.1, "%.1f");
-  changed |= edit_int("patience W steps", e.patience_steps, 0.1f);
-  changed |= edit_int("max steps", e.max_steps, 5.0f);
-  changed |= edit_number("control period s", e.control_period_s, 0.001);
-  changed |= edit_int("substeps", e.substeps, 0.2f);
-  return changed;
-}
+bool edit_chaser(WidgetRegistry& widgets, ChaserSpec& chaser) { return edit_fields(widgets, chaser); }
+bool edit_camera(WidgetRegistry& widgets, CameraSpec& camera) { return edit_fields(widgets, camera); }
+bool edit_perturbations(WidgetRegistry& widgets, PerturbationSpec& p) { return edit_fields(widgets, p); }
+bool edit_episode(WidgetRegistry& widgets, EpisodeSpec& episode) { return edit_fields(widgets, episode); }
 
 }  // namespace avt

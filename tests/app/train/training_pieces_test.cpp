@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/common/library_scene.h"
 #include "app/train/resumable_csv.h"
 #include "app/train/reward_variant.h"
 #include "app/train/training_scene.h"

@@ -1,0 +1,151 @@
+#include "app/eval/results_csv.h"
+
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "engine/io/atomic_file.h"
+#include "engine/io/csv_writer.h"
+#include "engine/io/input_error.h"
+
+namespace avt {
+
+namespace {
+
+// results.csv: ten columns of the episode, then (since the action statistics) the count of
+// each action in each phase; files of ten columns are read with zero counts.
+constexpr std::size_t kEpisodeColumns = 10;
+constexpr std::size_t kActionColumns = static_cast<std::size_t>(kPhaseCount * kActionCount);
+
+// The cells of one CSV line (cells hold no commas: names, numbers, flags).
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream split(line);
+  for (std::string cell; std::getline(split, cell, ',');) cells.push_back(cell);
+  return cells;
+}
+
+std::vector<std::string> traces_header() {
+  return {"episode", "label", "time_s", "error_m", "chaser_x_m", "chaser_y_m", "chaser_z_m",
+          "target_x_m", "target_y_m", "target_z_m"};
+}
+
+// One results.csv line's cells as an episode; nullopt when they do not form one.
+std::optional<EpisodeRow> parse_result_cells(const std::vector<std::string>& cells) {
+  if (cells.size() != kEpisodeColumns && cells.size() != kEpisodeColumns + kActionColumns) return std::nullopt;
+  try {
+    EpisodeRow row{cells[0], std::stoi(cells[1]), std::stoull(cells[2]), std::stoi(cells[3]), std::stod(cells[4]),
+                   std::stod(cells[5]), std::stod(cells[6]), cells[7] == "1", cells[8] == "1", std::stoi(cells[9]), {}};
+    if (cells.size() > kEpisodeColumns)
+      for (int p = 0; p < kPhaseCount; ++p)
+        for (int a = 0; a < kActionCount; ++a)
+          row.action_counts[p][a] = std::stoi(cells[kEpisodeColumns + static_cast<std::size_t>(p * kActionCount + a)]);
+    return row;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// One traces.csv line's cells appended to the trace of its episode (a new one when it starts).
+void append_trace_cells(const std::vector<std::string>& c, std::vector<EpisodeTrace>& traces) {
+  const int episode = std::stoi(c[0]);
+  if (traces.empty() || traces.back().episode != episode) traces.push_back(EpisodeTrace{episode, c[1], {}, {}, {}, {}});
+  EpisodeTrace& t = traces.back();
+  t.time_s.push_back(std::stod(c[2]));
+  t.error_m.push_back(std::stod(c[3]));
+  t.chaser_I.emplace_back(std::stod(c[4]), std::stod(c[5]), std::stod(c[6]));
+  t.target_I.emplace_back(std::stod(c[7]), std::stod(c[8]), std::stod(c[9]));
+}
+
+}  // namespace
+
+std::vector<std::string> results_header() {
+  std::vector<std::string> header = {"target", "repeat", "seed", "length", "return", "decisions_per_s",
+                                     "env_steps_per_s", "terminated", "truncated", "collisions"};
+  for (int p = 0; p < kPhaseCount; ++p)
+    for (int a = 0; a < kActionCount; ++a)
+      header.push_back(std::string(to_string(static_cast<EpisodePhase>(p))) + "_a" + std::to_string(a));
+  return header;
+}
+
+std::vector<std::string> results_cells(const EpisodeRow& r) {
+  std::vector<std::string> cells = {r.target, std::to_string(r.repeat), std::to_string(r.seed), std::to_string(r.length),
+                                    csv_number(r.episode_return), csv_number(r.decisions_per_s),
+                                    csv_number(r.env_steps_per_s), r.terminated ? "1" : "0", r.truncated ? "1" : "0",
+                                    std::to_string(r.collisions)};
+  for (const auto& phase : r.action_counts)
+    for (int n : phase) cells.push_back(std::to_string(n));
+  return cells;
+}
+
+std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), "results", "cannot be read");
+  std::string line;
+  std::getline(in, line);
+  std::vector<EpisodeRow> rows;
+  // Columns in results_header() order.
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = csv_cells(line);
+    if (cells.size() != kEpisodeColumns && cells.size() != kEpisodeColumns + kActionColumns)
+      throw InputError(path.string(), "line " + std::to_string(number), "has " + std::to_string(cells.size()) + " cells");
+    const std::optional<EpisodeRow> row = parse_result_cells(cells);
+    if (!row) throw InputError(path.string(), "line " + std::to_string(number), "holds a cell that is not a number");
+    rows.push_back(*row);
+  }
+  return rows;
+}
+
+void write_results_csv(const std::vector<EpisodeRow>& rows, const std::filesystem::path& path) {
+  CsvWriter csv(path, results_header());
+  for (const EpisodeRow& row : rows) csv.write_row(results_cells(row));
+  csv.close();
+}
+
+std::map<std::pair<std::string, int>, EpisodeRow> rows_left_in(const std::filesystem::path& out) {
+  std::map<std::pair<std::string, int>, EpisodeRow> rows;
+  for (const std::filesystem::path& path : {partial_path(out / "results.csv"), out / "results.csv"}) {
+    std::ifstream in(path);
+    std::string line;
+    for (std::getline(in, line); std::getline(in, line);) {
+      const std::optional<EpisodeRow> row = parse_result_cells(csv_cells(line));
+      if (!row) break;
+      rows[{row->target, row->repeat}] = *row;
+    }
+    if (!rows.empty()) break;
+  }
+  return rows;
+}
+
+void write_traces_csv(const std::vector<EpisodeTrace>& traces, const std::filesystem::path& path) {
+  CsvWriter csv(path, traces_header());
+  for (const EpisodeTrace& t : traces)
+    for (std::size_t k = 0; k < t.time_s.size(); ++k)
+      csv.write_row({std::to_string(t.episode), t.label, csv_number(t.time_s[k]), csv_number(t.error_m[k]),
+                     csv_number(t.chaser_I[k].x()), csv_number(t.chaser_I[k].y()), csv_number(t.chaser_I[k].z()),
+                     csv_number(t.target_I[k].x()), csv_number(t.target_I[k].y()), csv_number(t.target_I[k].z())});
+  csv.close();
+}
+
+std::vector<EpisodeTrace> read_traces_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), "traces", "cannot be read");
+  std::string line;
+  std::getline(in, line);
+  std::vector<EpisodeTrace> traces;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const std::vector<std::string> c = csv_cells(line);
+    if (c.size() != traces_header().size())
+      throw InputError(path.string(), "line " + std::to_string(number), "has " + std::to_string(c.size()) + " cells");
+    try {
+      append_trace_cells(c, traces);
+    } catch (const std::exception&) {
+      throw InputError(path.string(), "line " + std::to_string(number), "holds a cell that is not a number");
+    }
+  }
+  return traces;
+}
+
+}  // namespace avt
