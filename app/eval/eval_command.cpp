@@ -5,6 +5,7 @@
 
 #include "agents/registry.h"
 #include "app/eval/eval_merge.h"
+#include "app/eval/perturbation_list.h"
 #include "engine/io/input_error.h"
 #include "engine/scene/enum_names.h"
 
@@ -23,7 +24,7 @@ void add_eval_command(CLI::App& app, EvalCommandOptions& command) {
       ->capture_default_str();
   eval->add_option("--targets", o.targets, "Comma-separated library models (overrides --split)");
   eval->add_option("--repeats", o.repeats, "Repeats R per target")->check(CLI::Range(1, 100000))->capture_default_str();
-  eval->add_option("--perturb", o.perturb, "none, noise, delay, blur1..blur4, or a comma list")->capture_default_str();
+  eval->add_option("--perturb", o.perturb, perturbation_names() + ", or a comma list")->capture_default_str();
   eval->add_option("--seed", o.seed, "Base seed of the fixed episode seeds")->check(CLI::NonNegativeNumber)->capture_default_str();
   eval->add_option("--out", o.out, "Output folder")->capture_default_str();
   eval->add_option("--scene", o.scene, "Base scene (chaser, camera, episode rules)")->capture_default_str();

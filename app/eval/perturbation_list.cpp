@@ -7,10 +7,14 @@
 
 namespace avt {
 
+namespace {
+// blur1..blurN: the levels above off that the scene field allows.
+int max_blur() { return static_cast<int>(spec_field(&PerturbationSpec::blur_level).max); }
+}  // namespace
+
+std::string perturbation_names() { return "none, noise, delay, blur1..blur" + std::to_string(max_blur()); }
+
 PerturbationSpec parse_perturbations(const std::string& list, PerturbationSpec spec) {
-  // blur1..blurN: the levels above off that the scene field allows.
-  const int max_blur = static_cast<int>(spec_field(&PerturbationSpec::blur_level).max);
-  const std::string blur_names = "blur1..blur" + std::to_string(max_blur);
   std::stringstream stream(list);
   std::string item;
   while (std::getline(stream, item, ',')) {
@@ -19,11 +23,11 @@ PerturbationSpec parse_perturbations(const std::string& list, PerturbationSpec s
       spec.actuator_noise = true;
     } else if (item == "delay") {
       spec.time_delay = true;
-    } else if (item.size() == 5 && item.rfind("blur", 0) == 0 && item[4] >= '1' && item[4] - '0' <= max_blur) {
+    } else if (item.size() == 5 && item.rfind("blur", 0) == 0 && item[4] >= '1' && item[4] - '0' <= max_blur()) {
       spec.blur_level = item[4] - '0';
     } else {
       throw InputError("command line", "--perturb",
-                       "unknown perturbation \"" + item + "\" (valid: none, noise, delay, " + blur_names + ", comma-separated)");
+                       "unknown perturbation \"" + item + "\" (valid: " + perturbation_names() + ", comma-separated)");
     }
   }
   return spec;

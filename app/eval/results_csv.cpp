@@ -57,6 +57,18 @@ void append_trace_cells(const std::vector<std::string>& c, std::vector<EpisodeTr
   t.target_I.emplace_back(std::stod(c[7]), std::stod(c[8]), std::stod(c[9]));
 }
 
+// Each non-empty line after the header, as cells with its "line N" label for errors; a file
+// that cannot be read is an InputError naming `what`.
+template <typename OnLine>
+void for_each_line(const std::filesystem::path& path, const char* what, OnLine on_line) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), what, "cannot be read");
+  std::string line;
+  std::getline(in, line);
+  for (int number = 2; std::getline(in, line); ++number)
+    if (!line.empty()) on_line(csv_cells(line), "line " + std::to_string(number));
+}
+
 }  // namespace
 
 std::vector<std::string> results_header() {
@@ -79,21 +91,15 @@ std::vector<std::string> results_cells(const EpisodeRow& r) {
 }
 
 std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "results", "cannot be read");
-  std::string line;
-  std::getline(in, line);
   std::vector<EpisodeRow> rows;
   // Columns in results_header() order.
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = csv_cells(line);
+  for_each_line(path, "results", [&](const std::vector<std::string>& cells, const std::string& line) {
     if (cells.size() != kEpisodeColumns && cells.size() != kEpisodeColumns + kActionColumns)
-      throw InputError(path.string(), "line " + std::to_string(number), "has " + std::to_string(cells.size()) + " cells");
+      throw InputError(path.string(), line, "has " + std::to_string(cells.size()) + " cells");
     const std::optional<EpisodeRow> row = parse_result_cells(cells);
-    if (!row) throw InputError(path.string(), "line " + std::to_string(number), "holds a cell that is not a number");
+    if (!row) throw InputError(path.string(), line, "holds a cell that is not a number");
     rows.push_back(*row);
-  }
+  });
   return rows;
 }
 
@@ -129,22 +135,16 @@ void write_traces_csv(const std::vector<EpisodeTrace>& traces, const std::filesy
 }
 
 std::vector<EpisodeTrace> read_traces_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "traces", "cannot be read");
-  std::string line;
-  std::getline(in, line);
   std::vector<EpisodeTrace> traces;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    const std::vector<std::string> c = csv_cells(line);
-    if (c.size() != traces_header().size())
-      throw InputError(path.string(), "line " + std::to_string(number), "has " + std::to_string(c.size()) + " cells");
+  for_each_line(path, "traces", [&](const std::vector<std::string>& cells, const std::string& line) {
+    if (cells.size() != traces_header().size())
+      throw InputError(path.string(), line, "has " + std::to_string(cells.size()) + " cells");
     try {
-      append_trace_cells(c, traces);
+      append_trace_cells(cells, traces);
     } catch (const std::exception&) {
-      throw InputError(path.string(), "line " + std::to_string(number), "holds a cell that is not a number");
+      throw InputError(path.string(), line, "holds a cell that is not a number");
     }
-  }
+  });
   return traces;
 }
 

@@ -8,13 +8,11 @@
 
 namespace avt {
 
-namespace {
 std::string range_text(double min, double max) {
   char text[64];
   std::snprintf(text, sizeof text, "[%g, %g]", min, max);
   return text;
 }
-}  // namespace
 
 nlohmann::json read_json_file(const std::filesystem::path& path, const std::string& what) {
   const std::string label = path.string();

@@ -13,6 +13,9 @@
 
 namespace avt {
 
+// "[min, max]" as every range message prints it (%g).
+std::string range_text(double min, double max);
+
 // Parses a JSON file; a missing file, a folder or malformed JSON throws InputError naming it.
 nlohmann::json read_json_file(const std::filesystem::path& path, const std::string& what);
 

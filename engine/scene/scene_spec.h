@@ -1,6 +1,7 @@
 #pragma once
 // SceneSpec: the editable, serialisable description of a scenario (tier 1 of DESIGN.md).
-// Plain data with a default next to every field; validated by scene_json.cpp.
+// Plain data with a default next to every field. Each field's key, unit, range and help stand
+// in its struct's table in scene_fields.cpp, which reading, writing and validation walk.
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>

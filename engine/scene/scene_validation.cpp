@@ -1,24 +1,17 @@
 #include "engine/scene/scene_validation.h"
 
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <type_traits>
 
 #include "engine/io/input_error.h"
+#include "engine/io/json_reader.h"  // range_text: the reader's messages
 #include "engine/scene/enum_names.h"
 #include "engine/scene/scene_fields.h"
 
 namespace avt {
 
 namespace {
-
-// The messages of engine/io/json_reader.cpp, for a value that would be written as `json`.
-std::string range_text(double min, double max) {
-  char text[64];
-  std::snprintf(text, sizeof text, "[%g, %g]", min, max);
-  return text;
-}
 
 // A number out of its range, or not finite (which dumps as null), gives the reader's message.
 void check_number(const std::string& file, const std::string& path, double value, double min, double max) {

@@ -3,7 +3,7 @@
 #include <imgui.h>
 
 #include "app/studio/model/scene_edits.h"
-#include "app/studio/panels/edit_fields.h"
+#include "app/studio/panels/spec_field_widgets.h"
 #include "app/studio/widgets/named_widgets.h"
 
 namespace avt {
@@ -28,23 +28,23 @@ bool edit_motion(WidgetRegistry& widgets, TargetSpec& t) {
     }
     if (active) ImGui::PopStyleColor();
   }
-  changed |= edit_number("motion speed m/s", t.motion_speed_mps, 0.01);
+  changed |= edit_field(widgets, t, &TargetSpec::motion_speed_mps);
   return changed;
 }
 
 bool edit_initial_state(WidgetRegistry& widgets, InitialStateSpec& s) {
   bool changed = named_checkbox(widgets, "editor/random-initial", "random initial state", &s.random);
   if (s.random) {
-    changed |= edit_number("std x, y m", s.position_std_xy_m, 0.01);
-    changed |= edit_number("depth min m", s.depth_min_m, 0.05);
-    changed |= edit_number("depth max m", s.depth_max_m, 0.05);
-    changed |= edit_number("velocity std m/s", s.velocity_std_mps, 0.01);
-    changed |= edit_number("max spin deg/s", s.max_spin_degps, 0.1);
+    changed |= edit_field(widgets, s, &InitialStateSpec::position_std_xy_m);
+    changed |= edit_field(widgets, s, &InitialStateSpec::depth_min_m);
+    changed |= edit_field(widgets, s, &InitialStateSpec::depth_max_m);
+    changed |= edit_field(widgets, s, &InitialStateSpec::velocity_std_mps);
+    changed |= edit_field(widgets, s, &InitialStateSpec::max_spin_degps);
   } else {
-    changed |= edit_vec3("p_C_T m", s.p_C_T_m, 0.02);
-    changed |= edit_vec3("attitude deg", s.attitude_deg, 0.5, "%.1f");
-    changed |= edit_vec3("v_C_T m/s", s.v_C_T_mps, 0.005, "%.3f");
-    changed |= edit_vec3("spin w_T deg/s", s.w_T_degps, 0.1, "%.1f");
+    changed |= edit_field(widgets, s, &InitialStateSpec::p_C_T_m);
+    changed |= edit_field(widgets, s, &InitialStateSpec::attitude_deg);
+    changed |= edit_field(widgets, s, &InitialStateSpec::v_C_T_mps);
+    changed |= edit_field(widgets, s, &InitialStateSpec::w_T_degps);
   }
   return changed;
 }
@@ -54,8 +54,8 @@ bool edit_initial_state(WidgetRegistry& widgets, InitialStateSpec& s) {
 bool edit_target(WidgetRegistry& widgets, TargetSpec& t) {
   ImGui::Text("%s: %s", t.model.empty() ? "mesh" : "model", t.model.empty() ? t.mesh_path.c_str() : t.model.c_str());
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
-  bool changed = edit_number("scale", t.scale, 0.01);
-  changed |= edit_number("mass kg", t.mass_kg, 1.0, "%.1f");
+  bool changed = edit_field(widgets, t, &TargetSpec::scale);
+  changed |= edit_field(widgets, t, &TargetSpec::mass_kg);
   changed |= named_checkbox(widgets, "editor/tumble", "torque-free tumbling", &t.tumble);
   ImGui::TextUnformatted("motion preset");
   changed |= edit_motion(widgets, t);
