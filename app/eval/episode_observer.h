@@ -10,6 +10,7 @@
 #include "app/common/action_statistics.h"
 #include "app/eval/results_csv.h"
 #include "engine/env/environment.h"
+#include "engine/env/observer_camera.h"
 #include "engine/image/image.h"
 #include "engine/io/video_writer.h"
 
@@ -41,9 +42,9 @@ class EpisodeObserver {
   EpisodeRecording recording_;
   EpisodeTrace trace_;
   const Agent& agent_;
-  Environment& env_;
   ActionStatistics actions_;
   std::vector<cv::Mat> strip_candidates_;
+  std::unique_ptr<ObserverCamera> observer_;  // the video's third-person half
   std::unique_ptr<VideoWriter> video_;
   Image8u3 video_frame_;  // BGR
 };

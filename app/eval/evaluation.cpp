@@ -19,6 +19,7 @@
 #include "engine/io/csv_writer.h"
 #include "engine/io/input_error.h"
 #include "engine/io/target_library.h"
+#include "engine/env/episode_seeds.h"
 #include "engine/scene/enum_names.h"
 #include "engine/scene/scene_json.h"
 
@@ -63,10 +64,6 @@ std::string evaluation_fingerprint(const EvalOptions& requested) {
 
 long episode_unit(const EvalOptions& o, std::size_t target_index, int repeat) {
   return o.unit_offset + static_cast<long>(target_index) * o.repeats + repeat;
-}
-
-std::uint64_t episode_seed(std::uint64_t base, std::size_t target_index, int repeat) {
-  return base * 1000003ULL + target_index * 1000ULL + static_cast<std::uint64_t>(repeat);
 }
 
 EvalOptions resolved_options(EvalOptions o) {
@@ -175,7 +172,7 @@ void ProtocolRun::run_target(const SceneSpec& base, std::size_t t, const std::st
 bool ProtocolRun::run_episode(std::unique_ptr<Environment>& env, const SceneSpec& scene, std::size_t t,
                               const std::string& target, int repeat) {
   const int episode_index = static_cast<int>(t) * o_.repeats + repeat;
-  const std::uint64_t seed = episode_seed(o_.seed, t, repeat);
+  const std::uint64_t seed = evaluation_seed(o_.seed, t, repeat);
   // Optional per-episode extras: a trace for the plots, the strip frames, a video.
   EpisodeRecording recording{episode_index < o_.plot_episodes, episode_index == 0, {}};
   if (o_.video_every > 0 && episode_index % o_.video_every == 0)

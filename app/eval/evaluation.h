@@ -62,9 +62,6 @@ long episode_unit(const EvalOptions& options, std::size_t target_index, int repe
 // actuator, targets, repeats, perturbations, seed, scene file, step limit), not where they go.
 std::string evaluation_fingerprint(const EvalOptions& options);
 
-// Seed of episode (target index, repeat): fixed, so every run of the protocol is identical.
-std::uint64_t episode_seed(std::uint64_t base, std::size_t target_index, int repeat);
-
 // Runs the protocol (the episodes options.shard owns) and writes results.csv (row by row),
 // traces.csv, summary.json, report.md, plots and videos into options.out. With resume, the
 // episodes an earlier run of the same options finished there are kept, not rerun. Throws

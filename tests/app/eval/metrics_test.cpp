@@ -7,6 +7,7 @@
 
 #include "app/eval/evaluation.h"
 #include "app/eval/perturbation_list.h"
+#include "engine/env/episode_seeds.h"
 #include "engine/io/input_error.h"
 
 namespace avt {
@@ -76,9 +77,9 @@ TEST(Protocol, ResultsCsvReadsBackItsRows) {
 }
 
 TEST(Protocol, EpisodeSeedsAreFixedAndDistinct) {
-  EXPECT_EQ(episode_seed(0, 2, 5), 2005u);
-  EXPECT_NE(episode_seed(1, 0, 0), episode_seed(0, 0, 0));
-  EXPECT_NE(episode_seed(0, 1, 0), episode_seed(0, 0, 1));
+  EXPECT_EQ(evaluation_seed(0, 2, 5), 2005u);
+  EXPECT_NE(evaluation_seed(1, 0, 0), evaluation_seed(0, 0, 0));
+  EXPECT_NE(evaluation_seed(0, 1, 0), evaluation_seed(0, 0, 1));
 }
 
 TEST(Protocol, PerturbationListsParseAndRoundTrip) {
