@@ -851,6 +851,10 @@ TEST_F(AvtCli, HelpDocumentsEveryFlag) {
   const Result validate = avt({"scene", "validate", "--help"});
   EXPECT_EQ(validate.code, 0);
   EXPECT_NE(validate.out.find("file"), std::string::npos) << validate.out;
+
+  const Result docs = avt({"scene", "docs", "--help"});
+  EXPECT_EQ(docs.code, 0);
+  EXPECT_NE(docs.out.find("scene-format.md"), std::string::npos) << docs.out;
 }
 
 }  // namespace
