@@ -7,6 +7,7 @@
 
 #include "app/eval/evaluation.h"
 #include "app/eval/perturbation_list.h"
+#include "engine/env/episode_seeds.h"
 #include "engine/io/input_error.h"
 
 namespace avt {
