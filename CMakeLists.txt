@@ -66,6 +66,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# EGL's headers (libegl-dev): the default headless GL, opened at run time (engine/render/gl_backend.h).
+pkg_check_modules(EGL REQUIRED egl)
 # LibTorch (Debian's libtorch-dev, CPU). Linked only by targets that run a Q-network: its
 # headers are included only from agents/dqn/*.cpp and the tests of those files.
 find_package(Torch REQUIRED)

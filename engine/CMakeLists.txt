@@ -17,7 +17,10 @@ add_library(avt_engine
   physics/mass_properties.cpp
   physics/world.cpp
   render/intrinsics.cpp
+  render/gl_backend.cpp
   render/gl_context.cpp
+  render/egl_context.cpp
+  render/osmesa_context.cpp
   render/gpu_mesh.cpp
   render/render_target.cpp
   render/depth_conversion.cpp
@@ -47,9 +50,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(avt_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc ${BULLET_LIBRARIES} assimp::assimp PkgConfig::STB ${CMAKE_DL_LIBS})
-# OSMesa is not linked: engine/render/gl_context.cpp opens it on the first GL context (gl.h says
-# why). Its headers are still needed.
-target_include_directories(avt_engine PRIVATE ${OSMESA_INCLUDE_DIRS})
+# Neither EGL nor OSMesa is linked: engine/render/gl_context.cpp opens one of them on the first
+# GL context (gl.h says why). Their headers are still needed.
+target_include_directories(avt_engine PRIVATE ${OSMESA_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
 
 # The engine with its OpenCV bridge: for agents, app and tests that use OpenCV on engine images.
 add_library(avt_engine_cv INTERFACE)

@@ -5,7 +5,7 @@
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
-  libeigen3-dev libbullet-dev libosmesa6-dev libglfw3-dev libimgui-dev
+  libeigen3-dev libbullet-dev libegl-dev libegl-mesa0 libosmesa6-dev libglfw3-dev libimgui-dev
   libassimp-dev libopencv-dev libopencv-contrib-dev libtorch-dev libopenblas0-serial
   nlohmann-json3-dev libcli11-dev libgtest-dev libmeshoptimizer-dev libstb-dev
   ffmpeg gnuplot-nox
@@ -14,7 +14,7 @@ packages=(
 # The tests also drive the studio's window (Xvfb, xdotool) and a real single-node Slurm, and
 # build the sanitizer and fuzzer tree with clang (its ASan, UBSan and libFuzzer runtimes).
 if [ "${1:-}" != "--demo" ]; then
-  packages+=(xvfb xdotool slurm-wlm munge python3-pytest python3-torch clang libclang-rt-14-dev)
+  packages+=(xvfb xdotool slurm-wlm munge python3-pytest python3-torch python3-cloudpickle python3-typing-extensions clang libclang-rt-14-dev)
 fi
 # Only call apt when something is missing, so repeated runs are instant.
 missing=()

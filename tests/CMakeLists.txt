@@ -32,6 +32,7 @@ endfunction()
 # the studio's own GL code include, and the OpenCV bridge, which only code that uses OpenCV
 # includes. Generated, so a new header is checked without a listing.
 set(AVT_ENGINE_INTERNAL_HEADERS engine/render/gl.h engine/render/gl_object.h engine/render/gpu_mesh.h
+    engine/render/native_context.h
     engine/env/gpu_world.h engine/image/cv_image.h)
 file(GLOB_RECURSE avt_engine_headers RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/*.h)
 list(REMOVE_ITEM avt_engine_headers ${AVT_ENGINE_INTERNAL_HEADERS})
@@ -53,6 +54,7 @@ avt_test_module(engine_tests engine
     engine/render/intrinsics_test.cpp
     engine/render/camera_render_test.cpp
     engine/render/depth_conversion_test.cpp
+    engine/render/gl_backend_test.cpp
     engine/env/reward_test.cpp
     engine/env/perturbation_test.cpp
     engine/env/environment_test.cpp
@@ -71,11 +73,12 @@ avt_test_module(engine_tests engine
     engine/public_headers_test.cpp
   LIBS avt_engine_cv assimp::assimp opencv_videoio)
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# OSMesa is opened on the first GL context, never linked (engine/render/gl.h): no engine object
-# may reference a gl* or OSMesa* symbol, and the headless `avt` binary must not need the library.
+# EGL and OSMesa are opened on the first GL context, never linked (engine/render/gl.h): no
+# engine object may reference a gl*, egl* or OSMesa* symbol, and the headless `avt` binary must
+# not need either library.
 add_test(NAME Engine.GlIsOpenedNotLinked
   COMMAND ${CMAKE_COMMAND} -E env bash -c
-    "! nm -A -u $<TARGET_FILE:avt_engine> | grep -E ' U (gl[A-Z]|OSMesa)' && ! readelf -d $<TARGET_FILE:avt> | grep -E 'NEEDED.*(OSMesa|LLVM|libGL)'")
+    "! nm -A -u $<TARGET_FILE:avt_engine> | grep -E ' U (gl[A-Z]|egl[A-Z]|OSMesa)' && ! readelf -d $<TARGET_FILE:avt> | grep -E 'NEEDED.*(OSMesa|LLVM|libGL|libEGL)'")
 set_tests_properties(Engine.GlIsOpenedNotLinked PROPERTIES LABELS engine TIMEOUT 60)
 # A layer above can compile against every public engine header with only Eigen's include path:
 # OpenCV (/usr/include/opencv4) and Bullet (/usr/include/bullet) are not on it, so any include
@@ -183,8 +186,15 @@ if(TARGET _avt)
   # The Python package (tests/python mirrors python/), with pytest on Debian's interpreter.
   add_test(NAME Python.AvtPackage
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+  # The Gymnasium tests (tests/python/test_gymnasium.py, on the source copy in
+  # ../shared/third_party/gymnasium) skip with a reason when it does not import; in CI
+  # (CI=true when configured, as `make test` there does) AVT_REQUIRE_GYMNASIUM=1 makes that a failure.
+  set(avt_require_gymnasium 0)
+  if("$ENV{CI}" STREQUAL "true" OR "$ENV{CI}" STREQUAL "1")
+    set(avt_require_gymnasium 1)
+  endif()
   set_tests_properties(Python.AvtPackage PROPERTIES LABELS app TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;AVT_REQUIRE_GYMNASIUM=${avt_require_gymnasium}")
 endif()
 
 # libFuzzer harnesses (clang builds with AVT_FUZZ=ON; scripts/fuzz.sh runs them).

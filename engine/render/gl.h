@@ -1,14 +1,16 @@
 #pragma once
 // One place that pulls in OpenGL. The engine calls GL through a table of entry points that
-// libOSMesa is opened for (dlopen) when the first GlContext is made, instead of linking it:
-// libOSMesa brings LLVM (llvmpipe), libglapi, libGLX and X11, and loading them cost every
+// libEGL (or libOSMesa, per $AVT_GL: engine/render/gl_backend.h) is opened for (dlopen) when the
+// first GlContext is made, instead of linking it: either brings LLVM (llvmpipe), libglapi and
+// more (libOSMesa: libGLX and X11), and loading them cost every
 // `avt` command about 60 ms on a quiet machine and over 0.2 s on a loaded one, rendering or
 // not (`avt --help`, `avt scene validate`, `avt experiment status`). Commands that render pay
 // it once, when their first environment compiles its world.
 //
 // Rule: engine code calls gl().Name(...) (never a bare gl* function: nothing may bind to
-// libOSMesa at link time; the ctest Engine.GlIsOpenedNotLinked checks the engine library for
-// undefined gl* and OSMesa* symbols). The prototypes below are only used through decltype.
+// libEGL or libOSMesa at link time; the ctest Engine.GlIsOpenedNotLinked checks the engine
+// library for undefined gl*, egl* and OSMesa* symbols). The prototypes below are only used
+// through decltype.
 #ifndef GL_GLEXT_PROTOTYPES
 #define GL_GLEXT_PROTOTYPES 1
 #endif
@@ -39,7 +41,8 @@ namespace detail {
 extern GlFunctions gl_functions;  // filled by load_gl_functions(), then never written again
 }
 
-// Opens libOSMesa and resolves every entry point, once per process (thread-safe). Throws
+// Opens the backend $AVT_GL names (EGL, falling back to OSMesa with a notice) and resolves
+// every entry point, once per process (thread-safe). Throws InputError for a bad $AVT_GL and
 // std::runtime_error naming the library or the entry point that is missing.
 void load_gl_functions();
 

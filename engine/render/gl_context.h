@@ -1,13 +1,18 @@
 #pragma once
-// An offscreen OpenGL 3.3 core context on OSMesa (llvmpipe): no display needed.
+// An offscreen OpenGL 3.3 core context with no display: EGL (surfaceless or device platform)
+// or OSMesa, as $AVT_GL chooses (engine/render/gl_backend.h). The renderer draws into
+// framebuffer objects, so the context has no surface of its own.
 #include <memory>
-#include <vector>
 
 namespace avt {
 
+class NativeContext;  // engine/render/native_context.h, engine-internal
+
 class GlContext {
  public:
-  GlContext();  // throws std::runtime_error when OSMesa cannot create a core context
+  // Loads the backend on the first call of the process. Throws InputError for a bad $AVT_GL,
+  // std::runtime_error when no backend can create a core context.
+  GlContext();
   ~GlContext();
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
@@ -16,9 +21,7 @@ class GlContext {
   void make_current();
 
  private:
-  struct Handle;
-  std::unique_ptr<Handle> handle_;
-  std::vector<unsigned char> backing_;  // OSMesa's own (unused) framebuffer; we draw to FBOs
+  std::unique_ptr<NativeContext> native_;
 };
 
 }  // namespace avt

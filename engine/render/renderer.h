@@ -38,7 +38,7 @@ Eigen::Matrix4f projection_from_intrinsics(const Intrinsics& k);
 
 class Renderer {
  public:
-  Renderer();  // owns its OSMesa context
+  Renderer();  // owns its GL context (EGL or OSMesa)
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

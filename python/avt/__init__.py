@@ -25,10 +25,20 @@ ACTION_COUNT = 11
 
 try:  # pragma: no cover - depends on the machine
     import gymnasium as _gym
+    import gymnasium.vector as _gym_vector
     _EnvBase = _gym.Env
+    _VectorEnvBase = _gym_vector.VectorEnv
+    _NEXT_STEP = _gym_vector.AutoresetMode.NEXT_STEP
 except ImportError:  # pragma: no cover
     _gym = None
     _EnvBase = object
+    _VectorEnvBase = object
+    _NEXT_STEP = "next_step"
+
+# The scene avt.make() and gymnasium.make("AVT-v0") use when given none: the paper's protocol
+# (scenes/experiments/base.json, copied into the package by python/CMakeLists.txt), unless
+# $AVT_DEFAULT_SCENE names another.
+PROTOCOL_SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenes", "paper_protocol.json")
 
 
 def _overrides_json(overrides):
@@ -44,6 +54,29 @@ def _seed_stream(seed):
     rng = np.random.default_rng(seed)
     while True:
         yield int(rng.integers(0, 2**63 - 1))
+
+
+def _scene_file(scene_path):
+    """The scene file to open: the default one for None, else the path, which must name a
+    file (a ValueError naming it otherwise, rather than the core's message about an empty
+    name)."""
+    if scene_path is None:
+        scene_path = os.environ.get("AVT_DEFAULT_SCENE") or PROTOCOL_SCENE
+    path = os.fspath(scene_path)
+    if not path:
+        raise ValueError("scene_path is empty: give a scene file, or leave scene_path out for the paper's "
+                         f"protocol scene ({PROTOCOL_SCENE})")
+    if not os.path.isfile(path):
+        raise ValueError(f"scene_path {path!r}: no such scene file")
+    return path
+
+
+def _vector_info(info, num_envs):
+    """Gymnasium's vector form of info: each key paired with a mask `_key` of the
+    environments that report it (here every one, every step)."""
+    for key in list(info):
+        info["_" + key] = np.ones(num_envs, dtype=np.bool_)
+    return info
 
 
 def _check_seed(seed):
@@ -89,12 +122,12 @@ class Env(_SeededCore, _EnvBase):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
-    def __init__(self, scene_path, render_mode="rgb_array", **overrides):
+    def __init__(self, scene_path=None, render_mode="rgb_array", **overrides):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be 'rgb_array' or None (got {render_mode!r})")
-        self._core = _avt.Env(os.fspath(scene_path), _overrides_json(overrides))
+        self.scene_path = _scene_file(scene_path)
+        self._core = _avt.Env(self.scene_path, _overrides_json(overrides))
         self.render_mode = render_mode
-        self.scene_path = os.fspath(scene_path)
         self.spec_info = self._core.spec()
         self.observation_space, self.action_space = _spaces_for(self.spec_info)
         self.metadata = dict(Env.metadata, render_fps=round(1.0 / self.spec_info["control_period_s"]))
@@ -115,7 +148,7 @@ class Env(_SeededCore, _EnvBase):
         return self._core.render() if self.render_mode == "rgb_array" else None
 
 
-class VectorEnv(_SeededCore):
+class VectorEnv(_SeededCore, _VectorEnvBase):
     """num_envs environments sharing one compiled world (meshes and GPU buffers once), stepped
     in C++ without the GIL. Batched numpy arrays carry a leading N axis. Autoreset follows
     Gymnasium 1.x's next-step mode: after env i ends, the next step() resets it, ignores its
@@ -125,17 +158,22 @@ class VectorEnv(_SeededCore):
 
     batch_render=True draws the N cameras into tiles of one framebuffer with one read-back:
     faster for large N (README, "Vector environments"), with the same physics, rewards and
-    masks, but colours may differ by one level from a single environment's."""
+    masks, but colours may differ by one level from a single environment's.
 
-    metadata = {"autoreset_mode": "next_step", "render_modes": []}
+    With gymnasium importable it is a gymnasium.vector.VectorEnv (metadata["autoreset_mode"]
+    is AutoresetMode.NEXT_STEP, info keys come with their `_key` masks), so Gymnasium's vector
+    wrappers take it; without, the same attributes with avt's own spaces."""
 
-    def __init__(self, scene_path, num_envs, batch_render=False, **overrides):
+    metadata = {"autoreset_mode": _NEXT_STEP, "render_modes": []}
+    render_mode = None
+
+    def __init__(self, scene_path=None, num_envs=1, batch_render=False, **overrides):
         if not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive int (got {num_envs!r})")
         if not isinstance(batch_render, bool):
             raise TypeError(f"batch_render must be a bool (got {batch_render!r})")
-        self._core = _avt.VectorEnv(os.fspath(scene_path), int(num_envs), _overrides_json(overrides),
-                                    batch_render)
+        self.scene_path = _scene_file(scene_path)
+        self._core = _avt.VectorEnv(self.scene_path, int(num_envs), _overrides_json(overrides), batch_render)
         self.num_envs = int(num_envs)
         self.spec_info = self._core.spec()
         self.single_observation_space, self.single_action_space = _spaces_for(self.spec_info)
@@ -151,9 +189,13 @@ class VectorEnv(_SeededCore):
             self.action_space = spaces.MultiDiscrete(np.full(n, ACTION_COUNT))
         self._seeds = None
         self._closed = False
+        self.closed = False  # gymnasium.vector.VectorEnv's flag, kept beside ours
 
     def reset(self, *, seed=None, options=None):
-        return self._reset_core(seed)
+        if _gym is not None and seed is not None:
+            self._np_random, self._np_random_seed = _gym.utils.seeding.np_random(seed)  # as gymnasium's own
+        obs, info = self._reset_core(seed)
+        return obs, _vector_info(info, self.num_envs)
 
     def step(self, actions):
         self._check_open()
@@ -161,11 +203,17 @@ class VectorEnv(_SeededCore):
             actions = [int(a) if isinstance(a, (int, np.integer)) else a for a in np.asarray(actions).tolist()]
         else:
             actions = np.asarray(actions, dtype=np.float64)
-        return self._core.step(actions)
+        obs, rewards, terminated, truncated, info = self._core.step(actions)
+        return obs, rewards, terminated, truncated, _vector_info(info, self.num_envs)
+
+    def close(self, **kwargs):
+        _SeededCore.close(self)
+        self.closed = True
 
 
-def make(scene_path, **overrides):
-    """An Env for a scene file; keyword arguments are scene sections merged into it, e.g.
+def make(scene_path=None, **overrides):
+    """An Env for a scene file (default: the paper's protocol scene, PROTOCOL_SCENE); keyword
+    arguments are scene sections merged into it, e.g.
     make(path, chaser={"actuator": "position", "action_space": "continuous"})."""
     return Env(scene_path, **overrides)
 
@@ -228,14 +276,19 @@ def evaluate(agent, split="eval", repeats=20, seed=0, actuator="position", pertu
                              os.fspath(out) if out is not None else temporary, label)
 
 
-_DEFAULT_SCENE = os.environ.get("AVT_DEFAULT_SCENE", "")
-
-
 def register():
-    """Registers AVT-v0 (discrete) and AVT-Continuous-v0 with gymnasium, when it is present.
-    Both take scene_path= (default: $AVT_DEFAULT_SCENE) and scene-section overrides."""
+    """Registers AVT-v0 (discrete) and AVT-Continuous-v0 with gymnasium, when it is present
+    (done on import; calling it again changes nothing). Both take scene_path= (default:
+    $AVT_DEFAULT_SCENE, else the paper's protocol scene) and scene-section overrides."""
     if _gym is None:
         raise ImportError("avt.register() needs gymnasium; avt.make() works without it")
-    _gym.register(id="AVT-v0", entry_point="avt:Env", kwargs={"scene_path": _DEFAULT_SCENE})
-    _gym.register(id="AVT-Continuous-v0", entry_point="avt:Env",
-                  kwargs={"scene_path": _DEFAULT_SCENE, "chaser": {"action_space": "continuous"}})
+    # scene_path=None: the default is chosen when an environment is made, not at import.
+    if "AVT-v0" not in _gym.registry:
+        _gym.register(id="AVT-v0", entry_point="avt:Env", kwargs={"scene_path": None})
+    if "AVT-Continuous-v0" not in _gym.registry:
+        _gym.register(id="AVT-Continuous-v0", entry_point="avt:Env",
+                      kwargs={"scene_path": None, "chaser": {"action_space": "continuous"}})
+
+
+if _gym is not None:  # pragma: no cover - depends on the machine
+    register()

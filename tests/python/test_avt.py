@@ -140,7 +140,9 @@ class VectorEnvTest(unittest.TestCase):
         self.assertEqual(obs["rgb"].shape, (3, 256, 256, 3))
         self.assertEqual(obs["depth"].shape, (3, 256, 256))
         self.assertEqual(infos["p_C_T"].shape, (3, 3))
-        self.assertEqual(vec.metadata["autoreset_mode"], "next_step")
+        # Gymnasium's AutoresetMode.NEXT_STEP when gymnasium imports, else the string.
+        self.assertIn(getattr(vec.metadata["autoreset_mode"], "value", vec.metadata["autoreset_mode"]),
+                      ("next_step", "NextStep"))
         for _ in range(3):
             obs, rewards, terminated, truncated, infos = vec.step([0, 0, 0])
         self.assertTrue(truncated.all())
