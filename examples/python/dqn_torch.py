@@ -1,15 +1,18 @@
 """A small PyTorch DQN on avt.VectorEnv: learns to keep a slowly drifting satellite at r*.
 
 Double DQN with a target network, a uniform replay of uint8 frames and an epsilon-greedy
-schedule, on 32 x 32 RGB-D frames of N vector environments (next-step autoreset). It prints its
-progress (rate, time left, the mean return of recent episodes), then flies its greedy policy and
-the random agent on the same episode seeds, and writes both with its training curve to --out.
+schedule, on 32 x 32 RGB-D frames of N vector environments (next-step autoreset), rendered at
+that size. It prints its progress (rate, time left, the mean return of recent episodes), then
+flies its greedy policy and the random agent on the same episode seeds, and writes both with
+its training curve to --out.
 
     PYTHONPATH=build/python python3 examples/python/dqn_torch.py [--steps N] [--num-envs N] [--out FILE]
 
 The defaults (20,000 vector steps of 4 environments) take a few minutes on two cores. The
-scene, scenes/examples/python_dqn.json, is position mode with a 64 px camera and episodes of
-200 steps; any scene with discrete actions works (--scene).
+scene, scenes/examples/python_dqn.json, is position mode with episodes of 200 steps (its 64 px
+camera is set to 32 px here); any scene with discrete actions works (--scene). With gymnasium
+importable, the episode returns come from its gymnasium.wrappers.vector.RecordEpisodeStatistics
+around the vector environment; without, the script adds them up itself.
 """
 import argparse
 import json
@@ -23,14 +26,23 @@ from torch import nn
 
 import avt
 
+try:  # optional: Gymnasium's own episode statistics when it is installed
+    from gymnasium.wrappers.vector import RecordEpisodeStatistics
+except ImportError:
+    RecordEpisodeStatistics = None
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "scenes", "examples", "python_dqn.json")
-FRAME_PX = 32            # the network's input side; frames are average-pooled down to it
+FRAME_PX = 32            # px, the network's input side; the camera renders at it (CAMERA)
+# The scene's camera is set to the network's input size, so no rendered pixel is averaged away
+# (a 64 px render pooled to 32 px costs four pixels for each one the network reads).
+CAMERA = {"width_px": FRAME_PX, "height_px": FRAME_PX}
 REWARD_SCALE = 0.1       # rewards lie in about [-20, 1]; scaled for the Huber loss
 
 
 def frames(obs, far_m):
-    """(N, 4, FRAME_PX, FRAME_PX) uint8: RGB and depth (0..far_m -> 0..255), pooled."""
+    """(N, 4, FRAME_PX, FRAME_PX) uint8: RGB and depth (0..far_m -> 0..255), pooled when the
+    frames are larger (a --scene whose camera was not resized)."""
     rgb = torch.from_numpy(obs["rgb"]).permute(0, 3, 1, 2).float()
     depth = torch.from_numpy(obs["depth"]).unsqueeze(1) * (255.0 / far_m)
     stacked = torch.cat([rgb, depth], dim=1)
@@ -96,7 +108,7 @@ def update(online, target, optimiser, batch, gamma):
 def first_episode_returns(scene, policy, episodes, seed, far_m):
     """The return of each environment's first episode under `policy` (frames -> actions), on
     the episode seeds that reset(seed) gives: the same seeds for every policy."""
-    vec = avt.VectorEnv(scene, episodes)
+    vec = avt.VectorEnv(scene, episodes, camera=CAMERA)
     obs, _ = vec.reset(seed=seed)
     returns, finished = np.zeros(episodes), np.zeros(episodes, dtype=bool)
     while not finished.all():
@@ -138,10 +150,11 @@ def main():
     torch.manual_seed(args.seed)
     torch.set_num_threads(args.threads)
     rng = np.random.default_rng(args.seed)
-    vec = avt.VectorEnv(args.scene, args.num_envs)
-    if vec.spec_info["action_space"] != "discrete":
+    core = avt.VectorEnv(args.scene, args.num_envs, camera=CAMERA)
+    if core.spec_info["action_space"] != "discrete":
         parser.error(f"{args.scene}: dqn_torch.py needs chaser.action_space \"discrete\"")
-    actions, far_m, n = vec.single_action_space.n, vec.spec_info["far_m"], args.num_envs
+    actions, far_m, n = core.single_action_space.n, core.spec_info["far_m"], args.num_envs
+    vec = RecordEpisodeStatistics(core) if RecordEpisodeStatistics is not None else core
     online, target = QNetwork(actions), QNetwork(actions)
     target.load_state_dict(online.state_dict())
     optimiser = torch.optim.Adam(online.parameters(), lr=args.lr)
@@ -159,15 +172,17 @@ def main():
             greedy = online(x).argmax(dim=1).numpy()
         explore = rng.random(n) < eps
         action = np.where(explore, rng.integers(0, actions, n), greedy)
-        obs, reward, terminated, truncated, _ = vec.step(action)
+        obs, reward, terminated, truncated, info = vec.step(action)
         next_x = frames(obs, far_m)
         for i in np.nonzero(~was_done)[0]:  # autoreset steps carry no transition
             replay.add(x[i], action[i], reward[i], next_x[i], terminated[i])
             running[i] += reward[i]
         done = (terminated | truncated) & ~was_done
-        for i in np.nonzero(done)[0]:
-            episode_returns.append(float(running[i]))
-            running[i] = 0.0
+        if "episode" in info:  # RecordEpisodeStatistics: returns of the episodes that just ended
+            episode_returns += [float(r) for r in info["episode"]["r"][info["_episode"]]]
+        else:
+            episode_returns += [float(running[i]) for i in np.nonzero(done)[0]]
+        running[done] = 0.0
         was_done, x = done, next_x
 
         if replay.size >= args.initial:
