@@ -215,7 +215,14 @@ def make(scene_path=None, **overrides):
     """An Env for a scene file (default: the paper's protocol scene, PROTOCOL_SCENE); keyword
     arguments are scene sections merged into it, e.g.
     make(path, chaser={"actuator": "position", "action_space": "continuous"})."""
-    return Env(scene_path, **overrides)
+    env = Env(scene_path, **overrides)
+    if _gym is not None:
+        # The spec gymnasium.make would give, so Gymnasium's tools (check_env's render-mode
+        # check, spec.make) can build the same environment again.
+        env_id = "AVT-Continuous-v0" if env.spec_info["action_space"] == "continuous" else "AVT-v0"
+        env.spec = _gym.envs.registration.EnvSpec(id=env_id, entry_point="avt:Env",
+                                                  kwargs={"scene_path": env.scene_path, **overrides})
+    return env
 
 
 _BASE_SCENE = os.path.join(_avt.source_dir, "scenes", "experiments", "base.json")

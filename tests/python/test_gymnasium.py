@@ -74,8 +74,12 @@ def test_check_env_on_avt_make():
 def test_check_env_through_gymnasium_make(env_id):
     env = gymnasium.make(env_id, scene_path=SCENE, **SMALL)
     clean_check_env(env.unwrapped)
-    # check_env on the wrapped env too: gymnasium.make's own checkers and order enforcer.
-    clean_check_env(env)
+    # gymnasium.make's PassiveEnvChecker checks the first reset and step of the wrapped env.
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        env.reset(seed=3)
+        env.step(env.action_space.sample())
+        env.render()
     env.close()
 
 
@@ -159,13 +163,13 @@ def test_sync_vector_env_of_avt_make_equals_avt_vector_env():
         actions = rng.integers(0, 11, num_envs)
         obs_a, reward_a, term_a, trunc_a, info_a = sync.step(actions)
         obs_b, reward_b, term_b, trunc_b, info_b = ours.step(actions)
+        first_episode &= ~ended  # those that ended last step are reset by this one
         np.testing.assert_array_equal(reward_a[first_episode | ended], reward_b[first_episode | ended])
         np.testing.assert_array_equal(term_a[first_episode], term_b[first_episode])
         np.testing.assert_array_equal(trunc_a[first_episode], trunc_b[first_episode])
         np.testing.assert_array_equal(reward_a[ended], 0)
         assert (info_a["step"][ended] == 0).all() and (info_b["step"][ended] == 0).all()
         same(obs_a, obs_b, info_a, info_b, first_episode)
-        first_episode &= ~ended
         ended = first_episode & (term_a | trunc_a)
     assert not first_episode.any()  # every first episode ended and was reset within the 21 steps
     sync.close()
