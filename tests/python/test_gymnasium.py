@@ -132,11 +132,11 @@ def test_dict_info_to_list_and_clip_reward_over_the_vector_env():
     wrapped.close()
 
 
-# issue 28 makes avt.VectorEnv(scene, n).reset(seed=s) seed environment i with s + i, as
-# SyncVectorEnv does; the C++ change lands in main separately. Strict: once it is merged this
-# xfail turns into a failure, and the marker must go.
-@pytest.mark.xfail(strict=True, reason="needs issue 28's VectorEnv seeding (environment i gets seed + i)")
 def test_sync_vector_env_of_avt_make_equals_avt_vector_env():
+    """Same seed, same actions: Gymnasium's SyncVectorEnv of four avt.make and avt.VectorEnv(4)
+    give the same observations, rewards, ends and infos, through two episodes of each
+    environment and the next-step autoresets between them (environment i is seeded with
+    seed + i in both, and its later episodes follow the same seed stream)."""
     num_envs, seed = 4, 11
     sync = gymnasium.vector.SyncVectorEnv([lambda: avt.make(SCENE, **SMALL)] * num_envs)
     ours = avt.VectorEnv(SCENE, num_envs, **SMALL)
@@ -145,32 +145,24 @@ def test_sync_vector_env_of_avt_make_equals_avt_vector_env():
     obs_b, info_b = ours.reset(seed=seed)
     rng = np.random.default_rng(0)
 
-    def same(a, b, info_a, info_b, envs):
-        np.testing.assert_array_equal(a["rgb"][envs], b["rgb"][envs])
-        np.testing.assert_array_equal(a["depth"][envs], b["depth"][envs])
+    def same(a, b, info_a, info_b):
+        np.testing.assert_array_equal(a["rgb"], b["rgb"])
+        np.testing.assert_array_equal(a["depth"], b["depth"])
         for key in ("p_C_T", "error_m", "in_view", "collision", "step"):
-            np.testing.assert_array_equal(info_a[key][envs], info_b[key][envs], err_msg=key)
+            np.testing.assert_array_equal(info_a[key], info_b[key], err_msg=key)
             np.testing.assert_array_equal(info_a["_" + key], info_b["_" + key], err_msg="_" + key)
 
-    every = np.ones(num_envs, dtype=bool)
-    same(obs_a, obs_b, info_a, info_b, every)
-    # Each environment's first episode (at most 20 steps) and the next-step autoreset after it,
-    # which gives reward 0 and the first observation of a new episode in both. That episode's
-    # seed comes from each environment's own seed stream in SyncVectorEnv, so from there on
-    # only the structure is compared.
-    first_episode, ended = every.copy(), np.zeros(num_envs, dtype=bool)
-    for _ in range(21):
+    same(obs_a, obs_b, info_a, info_b)
+    autoresets = 0
+    for _ in range(42):  # 20-step episodes: two of them and the autoresets after each
         actions = rng.integers(0, 11, num_envs)
         obs_a, reward_a, term_a, trunc_a, info_a = sync.step(actions)
         obs_b, reward_b, term_b, trunc_b, info_b = ours.step(actions)
-        first_episode &= ~ended  # those that ended last step are reset by this one
-        np.testing.assert_array_equal(reward_a[first_episode | ended], reward_b[first_episode | ended])
-        np.testing.assert_array_equal(term_a[first_episode], term_b[first_episode])
-        np.testing.assert_array_equal(trunc_a[first_episode], trunc_b[first_episode])
-        np.testing.assert_array_equal(reward_a[ended], 0)
-        assert (info_a["step"][ended] == 0).all() and (info_b["step"][ended] == 0).all()
-        same(obs_a, obs_b, info_a, info_b, first_episode)
-        ended = first_episode & (term_a | trunc_a)
-    assert not first_episode.any()  # every first episode ended and was reset within the 21 steps
+        np.testing.assert_array_equal(reward_a, reward_b)
+        np.testing.assert_array_equal(term_a, term_b)
+        np.testing.assert_array_equal(trunc_a, trunc_b)
+        same(obs_a, obs_b, info_a, info_b)
+        autoresets += int((info_b["step"] == 0).sum())
+    assert autoresets >= 2 * num_envs  # each environment went through at least two autoresets
     sync.close()
     ours.close()

@@ -102,7 +102,8 @@ TEST(GlBackendChild, RenderFramesToFile) {
       }
   };
   write(env.reset(7));
-  for (int k = 1; k < kSteps; ++k) write(env.step(command_from_action(k % kActionCount, env.scene().chaser)));
+  const ChaserSpec& chaser = env.world()->scene().chaser;
+  for (int k = 1; k < kSteps; ++k) write(env.step(command_from_action(k % kActionCount, chaser)));
   ASSERT_TRUE(out.good());
 }
 
