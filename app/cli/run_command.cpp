@@ -39,6 +39,33 @@ void add_run_command(CLI::App& app, RunOptions& o) {
                 "Run an agent built for another actuator or camera than the scene's (logged in summary.json)");
 }
 
+namespace {
+
+// summary.json: what ran, how it ended and how fast, written atomically.
+void write_run_summary(const RunOptions& o, std::uint64_t seed, const EpisodeStats& stats, int video_frames,
+                       const ActionStatistics& actions, const std::vector<std::string>& mismatches,
+                       const std::filesystem::path& path) {
+  nlohmann::json summary = {
+      {"scene", o.scene},
+      {"agent", o.agent},
+      {"seed", seed},
+      {"steps", stats.length},
+      {"return", stats.episode_return},
+      {"terminated", stats.terminated},
+      {"truncated", stats.truncated},
+      {"interrupted", stats.interrupted},
+      {"collision_steps", stats.collisions},
+      {"env_steps_per_s", stats.env_steps_per_s()},
+      {"agent_decisions_per_s", stats.decisions_per_s()},
+      {"video_frames", video_frames},
+      {"actions", actions.summary()},
+  };
+  if (!mismatches.empty()) summary["allowed_mismatches"] = mismatches;
+  write_file_atomically(path, summary.dump(2) + "\n");
+}
+
+}  // namespace
+
 int run_command(const RunOptions& o) {
   SceneSpec scene = load_scene(o.scene);
   std::unique_ptr<Agent> agent = make_agent(o.agent);
@@ -91,23 +118,7 @@ int run_command(const RunOptions& o) {
     plot_action_histogram(actions, scene.name + ": actions of " + o.agent + " (seed " + std::to_string(seed) + ")",
                           out / "actions.png");
 
-  nlohmann::json summary = {
-      {"scene", o.scene},
-      {"agent", o.agent},
-      {"seed", seed},
-      {"steps", stats.length},
-      {"return", stats.episode_return},
-      {"terminated", stats.terminated},
-      {"truncated", stats.truncated},
-      {"interrupted", stats.interrupted},
-      {"collision_steps", stats.collisions},
-      {"env_steps_per_s", stats.env_steps_per_s()},
-      {"agent_decisions_per_s", stats.decisions_per_s()},
-      {"video_frames", video ? video->frames_written() : 0},
-      {"actions", actions.summary()},
-  };
-  if (!mismatches.empty()) summary["allowed_mismatches"] = mismatches;
-  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  write_run_summary(o, seed, stats, video ? video->frames_written() : 0, actions, mismatches, out / "summary.json");
   std::printf("%s: %d steps, return %.2f, %s, %.0f env steps/s -> %s\n", scene.name.c_str(), stats.length,
               stats.episode_return, stats.terminated ? "terminated" : (stats.truncated ? "truncated" : "stopped"),
               stats.env_steps_per_s(), out.string().c_str());

@@ -86,14 +86,10 @@ void require_trainings(const Experiment& experiment, const std::vector<const Exp
   }
 }
 
-int run_experiment(const ExperimentOptions& o, const Experiment& experiment, const std::filesystem::path& out) {
-  const bool sharded = !o.shard.empty();
-  const ShardSpec shard = sharded ? parse_shard(o.shard) : ShardSpec{};
-  if (!o.row_group.empty() && o.row_group != kUntrainedGroup) training_job(experiment, o.row_group, "--row-group");
-  if (!o.train_job.empty() && !o.row_group.empty())
-    throw InputError("command line", "--train-job", "runs one training only: give it without --row-group");
-
-  // Which trainings and rows this invocation runs.
+// The trainings this invocation runs: one --train-job, or this shard's share of all of them
+// (none for a --row-group, whose trainings must have finished).
+std::vector<TrainingJob> selected_trainings(const ExperimentOptions& o, const Experiment& experiment,
+                                            const ShardSpec& shard) {
   std::vector<TrainingJob> trainings;
   if (!o.train_job.empty()) {
     trainings.push_back(training_job(experiment, o.train_job, "--train-job"));
@@ -101,9 +97,26 @@ int run_experiment(const ExperimentOptions& o, const Experiment& experiment, con
     for (std::size_t j = 0; j < experiment.training.size(); ++j)
       if (shard.owns(static_cast<long>(j))) trainings.push_back(experiment.training[j]);
   }
+  return trainings;
+}
+
+// The rows this invocation runs: none for a --train-job, one group's for a --row-group.
+std::vector<const ExperimentRow*> selected_rows(const ExperimentOptions& o, const Experiment& experiment) {
   std::vector<const ExperimentRow*> rows;
   for (const ExperimentRow& row : experiment.rows)
     if (o.train_job.empty() && (o.row_group.empty() || row_group(row) == o.row_group)) rows.push_back(&row);
+  return rows;
+}
+
+int run_experiment(const ExperimentOptions& o, const Experiment& experiment, const std::filesystem::path& out) {
+  const bool sharded = !o.shard.empty();
+  const ShardSpec shard = sharded ? parse_shard(o.shard) : ShardSpec{};
+  if (!o.row_group.empty() && o.row_group != kUntrainedGroup) training_job(experiment, o.row_group, "--row-group");
+  if (!o.train_job.empty() && !o.row_group.empty())
+    throw InputError("command line", "--train-job", "runs one training only: give it without --row-group");
+
+  const std::vector<TrainingJob> trainings = selected_trainings(o, experiment, shard);
+  const std::vector<const ExperimentRow*> rows = selected_rows(o, experiment);
   require_trainings(experiment, rows, shard, o.row_group.empty() && o.train_job.empty());
 
   create_output_folder(out);
