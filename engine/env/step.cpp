@@ -33,7 +33,7 @@ void sync_physics(const EpisodeState& state, StepScratch& scratch) {
 
 // After Bullet moved: the state takes its bodies and becomes a new moment.
 void record_physics(EpisodeState& state, StepScratch& scratch) {
-  state.physics = scratch.physics.state();
+  scratch.physics.read_state(state.physics);
   state.moment = new_moment();
   scratch.synced_moment = state.moment;
 }

@@ -130,11 +130,16 @@ void PhysicsWorld::restore(const PhysicsState& state) {
 }
 
 PhysicsState PhysicsWorld::state() const {
-  assert(bullet_->chaser && "reset() must run before state()");
   PhysicsState s;
-  s.chaser = exact_state(*bullet_->chaser);
-  for (const auto& body : bullet_->targets) s.targets.push_back(exact_state(*body));
+  read_state(s);
   return s;
+}
+
+void PhysicsWorld::read_state(PhysicsState& out) const {
+  assert(bullet_->chaser && "reset() must run before state()");
+  out.chaser = exact_state(*bullet_->chaser);
+  out.targets.resize(bullet_->targets.size());
+  for (std::size_t i = 0; i < bullet_->targets.size(); ++i) out.targets[i] = exact_state(*bullet_->targets[i]);
 }
 
 void PhysicsWorld::set_target(std::size_t i, const BodyState& target) {

@@ -74,6 +74,8 @@ class PhysicsWorld {
   // manifolds and their warm-start impulses are not part of the state).
   void restore(const PhysicsState& state);
   PhysicsState state() const;
+  // The same into `out`, reusing its storage: what the step calls every period.
+  void read_state(PhysicsState& out) const;
   // Sets target i's state (body frame T), leaving every other body's bits as they are.
   void set_target(std::size_t i, const BodyState& target);
   // Advances `duration_s` in substeps of `substep_s` (the last one may be shorter).
