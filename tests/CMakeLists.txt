@@ -140,6 +140,7 @@ avt_test_module(app_tests app
     app/eval/eval_report_test.cpp
     app/eval/eval_command_test.cpp
     app/eval/shard_merge_test.cpp
+    app/experiment/experiment_conditions_test.cpp
     app/train/train_command_test.cpp
     app/train/training_pieces_test.cpp
     app/train/training_jobs_test.cpp

@@ -44,6 +44,10 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
     JsonReader run(*element, file.string(), path);
     ExperimentRow row;
     run.string("label", row.label);
+    // A run may fly its own scene (a lighting condition, say); the condition names it in the table.
+    std::string run_scene = scene;
+    run.string("scene", run_scene);
+    run.string("condition", row.condition);
     run.string("agent", row.eval.agent);
     run.string("actuator", row.eval.actuator);
     run.string("perturb", row.eval.perturb);
@@ -59,13 +63,14 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
     run.integer("repeats", run_repeats, 1, 100000);
     run.reject_unknown_keys();
     row.eval.split = split;
-    row.eval.scene = scene;
+    row.eval.scene = run_scene;
     row.eval.repeats = o.quick ? std::min(quick_repeats, run_repeats) : run_repeats;
     if (o.max_repeats > 0) row.eval.repeats = std::min(row.eval.repeats, o.max_repeats);
     row.eval.max_steps = o.quick ? quick_max_steps : 0;
     char prefix[32];
     std::snprintf(prefix, sizeof prefix, "%02d_", index++);
-    std::string slug = row.eval.agent + "_" + row.eval.actuator + "_" + row.eval.perturb;
+    std::string slug = row.eval.agent + "_" + row.eval.actuator + "_" + row.eval.perturb +
+                       (row.condition.empty() ? "" : "_" + row.condition);
     for (char& c : slug)
       if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     row.folder = prefix + slug;
@@ -88,9 +93,13 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
       next += row.units;
     }
   }
-  const nlohmann::json inputs = {{"name", o.name}, {"file", stable_digest(file_bytes(file))},
-                                 {"scene", stable_digest(file_bytes(scene))}, {"quick", o.quick},
-                                 {"max_repeats", o.max_repeats}};
+  nlohmann::json inputs = {{"name", o.name}, {"file", stable_digest(file_bytes(file))},
+                           {"scene", stable_digest(file_bytes(scene))}, {"quick", o.quick},
+                           {"max_repeats", o.max_repeats}};
+  // Runs with their own scenes: their digests too (the base scene's key stays as it was, so
+  // the fingerprints of existing experiments, and their shard markers, are unchanged).
+  for (const ExperimentRow& row : experiment.rows)
+    if (row.eval.scene != scene) inputs["run_scenes"][row.folder] = stable_digest(file_bytes(row.eval.scene));
   experiment.fingerprint = stable_digest(inputs.dump());
   return experiment;
 }

@@ -16,6 +16,7 @@ namespace avt {
 
 struct ExperimentRow {
   std::string label;                  // row name in the table
+  std::string condition;              // the run's condition column ("" : its perturbations), e.g. "back-lit"
   EvalOptions eval;                   // the evaluation it runs (eval.out: OUT/folder)
   std::string study;                  // "" (evaluation) or "motion" (paper Fig. 16, same agent and targets)
   std::optional<PaperFigure> paper;   // the file's paper_ael/paper_aer, else the built-in tables

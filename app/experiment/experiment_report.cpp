@@ -69,7 +69,9 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
   if (motion_only) {
     write_motion_rows(md, experiment, summaries);
   } else {
-    md << "| row | actuator | perturbations | episodes | AEL | AER | decisions/s | env steps/s | paper AEL | paper AER |\n"
+    const bool has_conditions = std::any_of(experiment.rows.begin(), experiment.rows.end(),
+                                            [](const ExperimentRow& r) { return !r.condition.empty(); });
+    md << "| row | actuator | " << (has_conditions ? "condition" : "perturbations") << " | episodes | AEL | AER | decisions/s | env steps/s | paper AEL | paper AER |\n"
        << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < summaries.size(); ++i) {
       const ExperimentRow& row = experiment.rows[i];
@@ -77,10 +79,11 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
       const nlohmann::json& s = summaries[i];
       const nlohmann::json& a = s.at("overall");
       const std::string perturbations = s.at("perturbations");
+      const std::string condition = row.condition.empty() ? perturbations : row.condition + ", " + perturbations;
       const std::optional<PaperFigure> paper =
           row.paper ? row.paper
                     : paper_reference(row.eval.agent, s.value("agent_name", ""), row.eval.actuator, perturbations);
-      md << "| " << row.label << " | " << row.eval.actuator << " | " << perturbations << " | "
+      md << "| " << row.label << " | " << row.eval.actuator << " | " << condition << " | "
          << a.at("episodes").get<int>() << " | " << markdown_number(a.at("ael")) << " | "
          << markdown_number(a.at("aer")) << " | " << markdown_number(a.at("decisions_per_s"), 0) << " | "
          << markdown_number(a.at("env_steps_per_s"), 0) << " | " << (paper ? markdown_number(paper->ael) : "-")

@@ -1,0 +1,39 @@
+// An experiment whose runs fly their own scenes (the illumination experiment's conditions):
+// each run gets its own folder and evaluates its own scene, and the report names the condition.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "tests/app/avt_command.h"
+#include "tests/app/eval/merged_output.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using avt::testing::read_json;
+using avt::testing::read_text;
+
+TEST(ExperimentConditions, EachRunEvaluatesItsOwnScene) {
+  const fs::path dir = avt::testing::fresh_dir("experiment_conditions");
+  const fs::path log = dir / "log.txt";
+  ASSERT_EQ(avt::testing::run_avt("experiment tiny_conditions --folder tests/testdata/experiments --quick --out " +
+                                      dir.string(),
+                                  log),
+            0)
+      << read_text(log);
+  const fs::path base = dir / "00_random_force_none_base", reward2 = dir / "01_random_force_none_reward2";
+  ASSERT_TRUE(fs::exists(base / "summary.json"));
+  ASSERT_TRUE(fs::exists(reward2 / "summary.json"));
+  // The second scene pays 2 instead of 1 per step in view; the random agent flies the same
+  // episodes (same seeds), so its return is higher by one per step in view, and its length equal.
+  const nlohmann::json base_overall = read_json(base / "summary.json")["overall"];
+  const nlohmann::json reward2_overall = read_json(reward2 / "summary.json")["overall"];
+  EXPECT_EQ(reward2_overall["ael"], base_overall["ael"]);
+  EXPECT_GT(reward2_overall["aer"].get<double>(), base_overall["aer"].get<double>());
+  const std::string report = read_text(dir / "report.md");
+  EXPECT_NE(report.find("| condition |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| reward2, none |"), std::string::npos) << report;
+}
+
+}  // namespace
