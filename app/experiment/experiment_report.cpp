@@ -48,6 +48,20 @@ void write_motion_rows(std::ostringstream& md, const Experiment& experiment, con
         "actions_by_pattern.png, agreement.png.\n";
 }
 
+// One frame strip per condition (each condition's first row's first episode), so a reader sees
+// what the trackers saw under each sky.
+void write_condition_strips(std::ostringstream& md, const Experiment& experiment) {
+  std::vector<std::string> shown;
+  for (const ExperimentRow& row : experiment.rows) {
+    if (row.condition.empty() || row.study == "motion") continue;
+    if (std::find(shown.begin(), shown.end(), row.condition) != shown.end()) continue;
+    if (shown.empty()) md << "\n## Frames per condition\n\nThe first episode of each condition's first row (" << row.label << ").\n";
+    shown.push_back(row.condition);
+    md << "\n**" << row.condition << "** (" << row.label << ")\n\n![" << row.condition << "](" << row.folder
+       << "/frames.png)\n";
+  }
+}
+
 }  // namespace
 
 void write_experiment_report(const ExperimentOptions& o, const Experiment& experiment,
@@ -92,6 +106,7 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
     for (std::size_t i = 0; experiment.per_target && i < summaries.size(); ++i)
       if (experiment.rows[i].study.empty())
         write_per_target(md, experiment.rows[i], summaries[i], experiment.paper_per_target);
+    write_condition_strips(md, experiment);
     md << "\nPaper references: Table 2 rows for Random and PBVS (KCF); PBVS rows of other trackers and all "
           "Table 3 rows are set beside the paper's PBVS (SiamRPN) figures, the nearest it publishes; rows of "
           "trained agents carry the figures their experiment file gives. The paper's PBVS AER values exceed "

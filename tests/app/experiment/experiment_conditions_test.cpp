@@ -34,6 +34,12 @@ TEST(ExperimentConditions, EachRunEvaluatesItsOwnScene) {
   const std::string report = read_text(dir / "report.md");
   EXPECT_NE(report.find("| condition |"), std::string::npos) << report;
   EXPECT_NE(report.find("| reward2, none |"), std::string::npos) << report;
+  // One frame strip per condition, each pointing at a file that exists.
+  for (const fs::path& row : {base, reward2}) {
+    const std::string link = "(" + row.filename().string() + "/frames.png)";
+    EXPECT_NE(report.find(link), std::string::npos) << link;
+    EXPECT_TRUE(fs::exists(row / "frames.png"));
+  }
 }
 
 }  // namespace
