@@ -1,4 +1,5 @@
-# avt_asset_generator: writes the deterministic 18-target library and the chaser model.
+# avt_asset_generator: writes the deterministic 18-target library, the chaser model and the
+# Earth's texture.
 #   stand-alone: cmake -S assets/generator -B /tmp/gen-build && cmake --build /tmp/gen-build
 #   regenerate:  /tmp/gen-build/avt_asset_generator assets
 # Also usable through add_subdirectory(assets/generator) from the top-level project.
@@ -31,6 +32,7 @@ add_executable(avt_asset_generator
   satellite.cpp
   station.cpp
   chaser.cpp
+  earth_texture.cpp
 )
 target_compile_features(avt_asset_generator PRIVATE cxx_std_20)
 set_target_properties(avt_asset_generator PROPERTIES CXX_EXTENSIONS OFF)
@@ -42,9 +44,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(avt_asset_generator PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off)
 endif()
 
-# Rewrites the committed assets in the source tree (assets/targets, assets/chaser).
+# Rewrites the committed assets in the source tree (assets/targets, assets/chaser, assets/earth).
 add_custom_target(avt_assets_regenerate
   COMMAND avt_asset_generator ${CMAKE_CURRENT_SOURCE_DIR}/..
   DEPENDS avt_asset_generator
-  COMMENT "Regenerating assets/targets and assets/chaser"
+  COMMENT "Regenerating assets/targets, assets/chaser and assets/earth"
   VERBATIM)

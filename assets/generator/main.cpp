@@ -1,8 +1,8 @@
 // avt_asset_generator OUT_DIR
 //
 // Writes the 18-target library to OUT_DIR/targets/<name>/ plus OUT_DIR/targets/manifest.json,
-// and the chaser to OUT_DIR/chaser/. Output is byte-identical across runs; every model passes
-// mesh_check (closed outward parts, triangle budget, size) before it is written.
+// the chaser to OUT_DIR/chaser/ and the Earth's texture to OUT_DIR/earth/earth.png. Output is
+// byte-identical across runs; every model passes mesh_check (closed outward parts, triangle budget, size) before it is written.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "catalog.h"
+#include "earth_texture.h"
 #include "manifest.h"
 #include "mesh_check.h"
 #include "model_builders.h"
@@ -55,6 +56,10 @@ void generate(const std::filesystem::path& out) {
   writeModel(chaser, out / "chaser");
   std::printf("%-14s %-9s %-5s %9zu %7.3f %6zu\n", "chaser", "chaser", "-",
               chaser.mesh.triangles.size(), largestExtent(chaser.mesh), chaser.mesh.shells.size());
+
+  // The Earth behind the targets: an albedo map, no mesh (the renderer ray-casts the sphere).
+  writeEarthTexture(out);
+  std::printf("%-14s written\n", "earth.png");
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -113,12 +112,7 @@ void writeModel(const Model& model, const std::filesystem::path& folder) {
   writeFileAtomically(folder / (model.name + ".obj"), objText(model));
   writeFileAtomically(folder / (model.name + ".mtl"), mtlText(model));
 
-  // cv::imwrite picks the codec from the extension, so the temporary name ends in .png.
-  const std::filesystem::path png = folder / (model.name + ".png");
-  const std::filesystem::path temporary = folder / (model.name + ".tmp.png");
-  if (!cv::imwrite(temporary.string(), model.atlas.image(), {cv::IMWRITE_PNG_COMPRESSION, 9}))
-    throw std::runtime_error("cannot write " + temporary.string());
-  std::filesystem::rename(temporary, png);
+  writePngAtomically(folder / (model.name + ".png"), model.atlas.image());
 }
 
 }  // namespace avt::assets
