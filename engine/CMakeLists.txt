@@ -27,6 +27,9 @@ add_library(avt_engine
   render/gpu_mesh.cpp
   render/render_target.cpp
   render/depth_conversion.cpp
+  render/gl_program.cpp
+  render/star_field.cpp
+  render/earth_background.cpp
   render/renderer.cpp
   orbit/two_body.cpp
   orbit/lvlh.cpp

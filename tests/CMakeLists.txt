@@ -31,7 +31,7 @@ endfunction()
 # The public engine headers: every header but the GL internals, which only engine/*.cpp and
 # the studio's own GL code include, and the OpenCV bridge, which only code that uses OpenCV
 # includes. Generated, so a new header is checked without a listing.
-set(AVT_ENGINE_INTERNAL_HEADERS engine/render/gl.h engine/render/gl_object.h engine/render/gpu_mesh.h
+set(AVT_ENGINE_INTERNAL_HEADERS engine/render/gl.h engine/render/gl_object.h engine/render/gl_program.h engine/render/gpu_mesh.h
     engine/render/native_context.h
     engine/env/gpu_scene.h engine/image/cv_image.h)
 file(GLOB_RECURSE avt_engine_headers RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/*.h)

@@ -1,10 +1,8 @@
 #include "engine/render/renderer.h"
 
 #include "engine/render/gl_object.h"
+#include "engine/render/gl_program.h"
 #include "engine/render/gpu_mesh.h"
-
-#include <stdexcept>
-#include <string>
 
 namespace avt {
 
@@ -44,36 +42,6 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum kind, const char* source) {
-  const GLuint shader = gl().CreateShader(kind);
-  gl().ShaderSource(shader, 1, &source, nullptr);
-  gl().CompileShader(shader);
-  GLint ok = 0;
-  gl().GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    gl().GetShaderInfoLog(shader, sizeof log, nullptr, log);
-    gl().DeleteShader(shader);
-    throw std::runtime_error(std::string("shader compile failed: ") + log);
-  }
-  return shader;
-}
-
-GLuint link_program() {
-  const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fragment = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  const GLuint program = gl().CreateProgram();
-  gl().AttachShader(program, vertex);
-  gl().AttachShader(program, fragment);
-  gl().LinkProgram(program);
-  gl().DeleteShader(vertex);
-  gl().DeleteShader(fragment);
-  GLint ok = 0;
-  gl().GetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("shader link failed");
-  return program;
-}
-
 }  // namespace
 
 Eigen::Matrix4f projection_from_intrinsics(const Intrinsics& k) {
@@ -91,7 +59,7 @@ Eigen::Matrix4f projection_from_intrinsics(const Intrinsics& k) {
 }
 
 struct Renderer::Program {
-  GlProgram program{link_program()};
+  GlProgram program{link_program(kVertexShader, kFragmentShader)};
   GLint mvp_location = gl().GetUniformLocation(program.get(), "mvp");
   GLint normal_matrix_location = gl().GetUniformLocation(program.get(), "normal_matrix");
   GLint sun_location = gl().GetUniformLocation(program.get(), "sun_C");
@@ -143,6 +111,8 @@ void Renderer::begin_frame(RenderTarget& target) {
 }
 
 void Renderer::draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting) {
+  // The Earth and the stars first, behind everything, writing neither depth nor object id.
+  if (lighting.earth.visible || lighting.earth.stars) draw_background(k, lighting);
   const Eigen::Vector3f sun = lighting.sun_direction_C.normalized().cast<float>();
   gl().Uniform3fv(program_->sun_location, 1, sun.data());
   gl().Uniform1f(program_->ambient_location, static_cast<float>(lighting.ambient));
@@ -155,6 +125,12 @@ void Renderer::draw_items(const Intrinsics& k, const std::vector<DrawItem>& item
     gl().Uniform1f(program_->id_location, item.id / 255.0f);
     item.mesh->draw();
   }
+}
+
+void Renderer::draw_background(const Intrinsics& k, const Lighting& lighting) {
+  if (!background_) background_ = std::make_unique<EarthBackground>();  // first use: compiles its shaders
+  background_->draw(k, lighting.earth, lighting.sun_direction_C);
+  gl().UseProgram(program_->program.get());
 }
 
 }  // namespace avt

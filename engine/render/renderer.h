@@ -1,12 +1,14 @@
 #pragma once
 // Draws meshes seen from a pinhole camera (OpenCV frame: x right, y down, z forward) into a
-// RenderTarget. Lighting is a directional sun plus a little ambient, over a black sky.
+// RenderTarget. Lighting is a directional sun plus a little ambient, over a black sky or, when
+// Lighting::earth asks, the Earth and the stars (engine/render/earth_background.h).
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "engine/io/mesh_data.h"
+#include "engine/render/earth_background.h"
 #include "engine/render/gl_context.h"
 #include "engine/render/intrinsics.h"
 #include "engine/render/render_target.h"
@@ -24,6 +26,7 @@ struct DrawItem {
 struct Lighting {
   Eigen::Vector3d sun_direction_C{0.3, 0.5, 1.0};  // direction the light travels, in C
   double ambient = 0.12;                           // unitless share of unlit brightness
+  EarthView earth;                                 // the Earth and stars behind the targets (off)
 };
 
 // One camera view of a batch: its tile of the target and what it sees, lit in its own C.
@@ -57,11 +60,13 @@ class Renderer {
  private:
   void begin_frame(RenderTarget& target);  // binds and clears the whole target
   void draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting);
+  void draw_background(const Intrinsics& k, const Lighting& lighting);  // the Earth and stars
   struct Program;  // the shader and its uniform locations, in renderer.cpp (GL)
   GlContext context_;  // first member: current before the program and meshes exist
   std::unique_ptr<Program> program_;
   std::vector<std::unique_ptr<GpuMesh>> meshes_;
   std::uint64_t draw_count_ = 0;
+  std::unique_ptr<EarthBackground> background_;  // made on the first visible Earth or stars
 };
 
 }  // namespace avt

@@ -1,0 +1,167 @@
+#include "engine/render/earth_background.h"
+
+#include <cmath>
+
+#include "engine/image/cv_image.h"
+#include "engine/io/image_file.h"
+#include "engine/io/input_error.h"
+#include "engine/io/target_library.h"
+#include "engine/render/gl_object.h"
+#include "engine/render/gl_program.h"
+#include "engine/render/star_field.h"
+
+namespace avt {
+
+namespace {
+
+constexpr double kGlowScaleHeightM = 25e3;  // m, how fast the limb glow fades above the surface
+
+// A triangle that covers the viewport, carrying each corner's pixel coordinates in the view
+// (image row 0 is GL row 0, as projection_from_intrinsics puts it). The fragment snaps them to
+// its pixel's centre, so its ray is the same whatever the viewport's offset in the target.
+const char* kEarthVertexShader = R"(#version 330 core
+uniform vec2 size;  // W, H in px
+out vec2 pixel;
+void main() {
+  vec2 ndc = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  pixel = (ndc + 1.0) * 0.5 * size;
+  gl_Position = vec4(ndc, 0.0, 1.0);
+}
+)";
+
+// Lengths in units of the distance to the Earth's centre, R + h, so that float keeps the
+// limb's angle exact. On the disc the output is opaque (alpha 1 replaces the stars); outside
+// it, the limb glow is added (alpha 0). Blending never writes alpha, so the mask stays 0.
+const char* kEarthFragmentShader = R"(#version 330 core
+in vec2 pixel;
+uniform vec4 focal_centre;  // fx, fy, cx, cy in px
+uniform vec3 nadir_C;       // unit, towards the Earth's centre
+uniform float radius;       // R / (R + h)
+uniform float glow_height;  // glow scale height / (R + h)
+uniform vec3 sun_C;         // unit, the direction sunlight travels
+uniform mat3 R_E_C;
+uniform float irradiance;
+uniform sampler2D albedo_map;
+out vec4 out_color;
+const float kPi = 3.14159265;
+const vec3 kAirGlow = vec3(0.35, 0.55, 1.0);
+void main() {
+  vec2 centre_px = floor(pixel) + 0.5;
+  vec3 d = normalize(vec3((centre_px - focal_centre.zw) / focal_centre.xy, 1.0));
+  float b = dot(d, nadir_C);           // distance along the ray to the closest approach
+  float miss2 = max(1.0 - b * b, 0.0); // squared closest-approach distance from the centre
+  // The surface point (the nearest one for rays that miss, so derivatives exist everywhere).
+  float t = b - sqrt(max(radius * radius - miss2, 0.0));
+  vec3 normal_C = normalize(t * d - nadir_C);
+  vec3 n_E = R_E_C * normal_C;
+  vec2 uv = vec2(atan(n_E.y, n_E.x) / (2.0 * kPi) + 0.5, 0.5 - asin(clamp(n_E.z, -1.0, 1.0)) / kPi);
+  // The longitude wraps at the date line: take the short way round for the mip level.
+  vec2 du = dFdx(uv), dv = dFdy(uv);
+  du.x -= round(du.x);
+  dv.x -= round(dv.x);
+  if (b > 0.0 && miss2 < radius * radius) {
+    vec3 albedo = textureGrad(albedo_map, uv, du, dv).rgb;
+    float mu = dot(normal_C, -sun_C);
+    float day = smoothstep(-0.10, 0.10, mu);                      // soft terminator (twilight)
+    float light = irradiance * (0.85 * max(mu, 0.0) + 0.15 * day);
+    float rim = pow(1.0 - max(dot(normal_C, -d), 0.0), 3.0);      // thicker air towards the limb
+    vec3 colour = mix(albedo, kAirGlow, 0.45 * rim) * light;
+    out_color = vec4(clamp(colour, 0.0, 1.0), 1.0);
+    return;
+  }
+  // Beyond the limb: the air above the tangent point glows where the sun lights it.
+  if (b <= 0.0) discard;
+  float height = sqrt(miss2) - radius;
+  vec3 tangent_C = normalize(b * d - nadir_C);
+  float glow = 0.3 * irradiance * exp(-height / glow_height) * smoothstep(-0.15, 0.15, dot(tangent_C, -sun_C));
+  if (glow < 0.5 / 255.0) discard;
+  out_color = vec4(kAirGlow * glow, 0.0);
+}
+)";
+
+// The albedo map, mip-mapped; rows run north to south, as the image does (row 0: t = 0).
+GlTexture load_earth_texture() {
+  const std::filesystem::path path = asset_dir() / "earth" / "earth.png";
+  const Image8u3 image = read_image_rgb(path);
+  if (image.empty())
+    throw InputError(path.string(), "", "the Earth's texture is missing or unreadable (assets/generator writes it)");
+  const Image8u3 packed = image.is_packed() ? image : image.clone();
+  GlTexture texture(gl_generate(gl().GenTextures));
+  gl().BindTexture(GL_TEXTURE_2D, texture.get());
+  gl().PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl().TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, packed.width_px(), packed.height_px(), 0, GL_RGB, GL_UNSIGNED_BYTE,
+                  packed.data());
+  gl().GenerateMipmap(GL_TEXTURE_2D);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return texture;
+}
+
+}  // namespace
+
+double earth_angular_radius_rad(double altitude_m) { return std::asin(kEarthRadiusM / (kEarthRadiusM + altitude_m)); }
+
+struct EarthBackground::Gl {
+  GlProgram program{link_program(kEarthVertexShader, kEarthFragmentShader)};
+  GLint focal_centre_location = gl().GetUniformLocation(program.get(), "focal_centre");
+  GLint size_location = gl().GetUniformLocation(program.get(), "size");
+  GLint nadir_location = gl().GetUniformLocation(program.get(), "nadir_C");
+  GLint radius_location = gl().GetUniformLocation(program.get(), "radius");
+  GLint glow_height_location = gl().GetUniformLocation(program.get(), "glow_height");
+  GLint sun_location = gl().GetUniformLocation(program.get(), "sun_C");
+  GLint R_E_C_location = gl().GetUniformLocation(program.get(), "R_E_C");
+  GLint irradiance_location = gl().GetUniformLocation(program.get(), "irradiance");
+  GlVertexArray empty{gl_generate(gl().GenVertexArrays)};  // core profile: a draw needs one bound
+  GlTexture texture;                                    // loaded on the first visible Earth
+};
+
+EarthBackground::EarthBackground() : gl_(std::make_unique<Gl>()) {
+  gl().UseProgram(gl_->program.get());
+  gl().Uniform1i(gl().GetUniformLocation(gl_->program.get(), "albedo_map"), 0);
+}
+
+EarthBackground::~EarthBackground() = default;
+
+void EarthBackground::draw(const Intrinsics& k, const EarthView& view, const Eigen::Vector3d& sun_direction_C) {
+  // Behind everything and at no depth: no depth test or write, and both faces of the passes.
+  gl().Disable(GL_DEPTH_TEST);
+  gl().DepthMask(GL_FALSE);
+  gl().Disable(GL_CULL_FACE);
+  if (view.stars) {
+    if (!stars_) stars_ = std::make_unique<StarField>();
+    stars_->draw(k, view.R_C_I, view.star_brightness);
+  }
+  if (view.visible) draw_earth(k, view, sun_direction_C);
+  gl().DepthMask(GL_TRUE);
+  gl().Enable(GL_DEPTH_TEST);
+  gl().Enable(GL_CULL_FACE);
+}
+
+void EarthBackground::draw_earth(const Intrinsics& k, const EarthView& view, const Eigen::Vector3d& sun_direction_C) {
+  if (!gl_->texture.get()) gl_->texture = load_earth_texture();
+  const double centre_m = kEarthRadiusM + view.altitude_m;
+  const Eigen::Vector3f nadir = view.nadir_C.normalized().cast<float>();
+  const Eigen::Vector3f sun = sun_direction_C.normalized().cast<float>();
+  const Eigen::Matrix3f R_E_C = view.R_C_E.transpose().cast<float>();
+  gl().UseProgram(gl_->program.get());
+  gl().Uniform4f(gl_->focal_centre_location, float(k.fx), float(k.fy), float(k.cx), float(k.cy));
+  gl().Uniform2f(gl_->size_location, float(k.width_px), float(k.height_px));
+  gl().Uniform3fv(gl_->nadir_location, 1, nadir.data());
+  gl().Uniform1f(gl_->radius_location, float(kEarthRadiusM / centre_m));
+  gl().Uniform1f(gl_->glow_height_location, float(kGlowScaleHeightM / centre_m));
+  gl().Uniform3fv(gl_->sun_location, 1, sun.data());
+  gl().UniformMatrix3fv(gl_->R_E_C_location, 1, GL_FALSE, R_E_C.data());  // column-major, as GL
+  gl().Uniform1f(gl_->irradiance_location, float(view.irradiance));
+  gl().ActiveTexture(GL_TEXTURE0);
+  gl().BindTexture(GL_TEXTURE_2D, gl_->texture.get());
+  // Opaque on the disc, added beyond it; the alpha channel (object id) is never written.
+  gl().Enable(GL_BLEND);
+  gl().BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  gl().BindVertexArray(gl_->empty.get());
+  gl().DrawArrays(GL_TRIANGLES, 0, 3);
+  gl().Disable(GL_BLEND);
+}
+
+}  // namespace avt
