@@ -29,6 +29,7 @@ add_library(avt_engine
   render/depth_conversion.cpp
   render/gl_program.cpp
   render/star_field.cpp
+  render/cube_faces.cpp
   render/earth_background.cpp
   render/renderer.cpp
   orbit/two_body.cpp

@@ -57,6 +57,7 @@ avt_test_module(engine_tests engine
     engine/render/depth_conversion_test.cpp
     engine/render/gl_backend_test.cpp
     engine/render/earth_background_test.cpp
+    engine/render/cube_faces_test.cpp
     engine/env/reward_test.cpp
     engine/env/episode_seeds_test.cpp
     engine/orbit/two_body_test.cpp

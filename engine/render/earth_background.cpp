@@ -1,11 +1,12 @@
 #include "engine/render/earth_background.h"
 
+#include <array>
 #include <cmath>
 
-#include "engine/image/cv_image.h"
 #include "engine/io/image_file.h"
 #include "engine/io/input_error.h"
 #include "engine/io/target_library.h"
+#include "engine/render/cube_faces.h"
 #include "engine/render/gl_object.h"
 #include "engine/render/gl_program.h"
 #include "engine/render/star_field.h"
@@ -30,8 +31,9 @@ void main() {
 )";
 
 // Lengths in units of the distance to the Earth's centre, R + h, so that float keeps the
-// limb's angle exact. On the disc the output is opaque (alpha 1 replaces the stars); outside
-// it, the limb glow is added (alpha 0). Blending never writes alpha, so the mask stays 0.
+// limb's angle exact. The disc is opaque; beyond it the limb glow fades out (alpha 0 there
+// too, so the mask stays 0). llvmpipe runs this for every pixel: no trigonometry, and the
+// texture is a cube map sampled by the surface normal.
 const char* kEarthFragmentShader = R"(#version 330 core
 in vec2 pixel;
 uniform vec4 focal_centre;  // fx, fy, cx, cy in px
@@ -41,61 +43,56 @@ uniform float glow_height;  // glow scale height / (R + h)
 uniform vec3 sun_C;         // unit, the direction sunlight travels
 uniform mat3 R_E_C;
 uniform float irradiance;
-uniform sampler2D albedo_map;
+uniform samplerCube albedo_map;
 out vec4 out_color;
-const float kPi = 3.14159265;
 const vec3 kAirGlow = vec3(0.35, 0.55, 1.0);
 void main() {
   vec2 centre_px = floor(pixel) + 0.5;
   vec3 d = normalize(vec3((centre_px - focal_centre.zw) / focal_centre.xy, 1.0));
   float b = dot(d, nadir_C);           // distance along the ray to the closest approach
   float miss2 = max(1.0 - b * b, 0.0); // squared closest-approach distance from the centre
-  // The surface point (the nearest one for rays that miss, so derivatives exist everywhere).
+  // The surface point (the nearest one for rays that miss, so the texture's derivatives
+  // exist over every 2x2 quad).
   float t = b - sqrt(max(radius * radius - miss2, 0.0));
   vec3 normal_C = normalize(t * d - nadir_C);
-  vec3 n_E = R_E_C * normal_C;
-  vec2 uv = vec2(atan(n_E.y, n_E.x) / (2.0 * kPi) + 0.5, 0.5 - asin(clamp(n_E.z, -1.0, 1.0)) / kPi);
-  // The longitude wraps at the date line: take the short way round for the mip level.
-  vec2 du = dFdx(uv), dv = dFdy(uv);
-  du.x -= round(du.x);
-  dv.x -= round(dv.x);
+  vec3 albedo = texture(albedo_map, R_E_C * normal_C).rgb;
   if (b > 0.0 && miss2 < radius * radius) {
-    vec3 albedo = textureGrad(albedo_map, uv, du, dv).rgb;
     float mu = dot(normal_C, -sun_C);
     float day = smoothstep(-0.10, 0.10, mu);                      // soft terminator (twilight)
     float light = irradiance * (0.85 * max(mu, 0.0) + 0.15 * day);
-    float rim = pow(1.0 - max(dot(normal_C, -d), 0.0), 3.0);      // thicker air towards the limb
-    vec3 colour = mix(albedo, kAirGlow, 0.45 * rim) * light;
-    out_color = vec4(clamp(colour, 0.0, 1.0), 1.0);
+    float edge = 1.0 - max(dot(normal_C, -d), 0.0);
+    float rim = edge * edge * edge;                               // thicker air towards the limb
+    out_color = vec4(clamp(mix(albedo, kAirGlow, 0.45 * rim) * light, 0.0, 1.0), 0.0);
     return;
   }
   // Beyond the limb: the air above the tangent point glows where the sun lights it.
   if (b <= 0.0) discard;
   float height = sqrt(miss2) - radius;
-  vec3 tangent_C = normalize(b * d - nadir_C);
+  vec3 tangent_C = (b * d - nadir_C) / sqrt(miss2);
   float glow = 0.3 * irradiance * exp(-height / glow_height) * smoothstep(-0.15, 0.15, dot(tangent_C, -sun_C));
   if (glow < 0.5 / 255.0) discard;
   out_color = vec4(kAirGlow * glow, 0.0);
 }
 )";
 
-// The albedo map, mip-mapped; rows run north to south, as the image does (row 0: t = 0).
+constexpr int kCubeFacePx = 256;  // px: the 1024-px map's equator is 4 faces of 256 px
+
+// The albedo map as a mip-mapped cube map (engine/render/cube_faces.h).
 GlTexture load_earth_texture() {
   const std::filesystem::path path = asset_dir() / "earth" / "earth.png";
   const Image8u3 image = read_image_rgb(path);
   if (image.empty())
     throw InputError(path.string(), "", "the Earth's texture is missing or unreadable (assets/generator writes it)");
-  const Image8u3 packed = image.is_packed() ? image : image.clone();
+  const std::array<Image8u3, 6> faces = cube_faces_from_equirect(image, kCubeFacePx);
   GlTexture texture(gl_generate(gl().GenTextures));
-  gl().BindTexture(GL_TEXTURE_2D, texture.get());
+  gl().BindTexture(GL_TEXTURE_CUBE_MAP, texture.get());
   gl().PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl().TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, packed.width_px(), packed.height_px(), 0, GL_RGB, GL_UNSIGNED_BYTE,
-                  packed.data());
-  gl().GenerateMipmap(GL_TEXTURE_2D);
-  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  for (int face = 0; face < 6; ++face)
+    gl().TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGB8, kCubeFacePx, kCubeFacePx, 0, GL_RGB,
+                    GL_UNSIGNED_BYTE, faces[face].data());
+  gl().GenerateMipmap(GL_TEXTURE_CUBE_MAP);
+  gl().TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  gl().TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   return texture;
 }
 
@@ -129,11 +126,13 @@ void EarthBackground::draw(const Intrinsics& k, const EarthView& view, const Eig
   gl().Disable(GL_DEPTH_TEST);
   gl().DepthMask(GL_FALSE);
   gl().Disable(GL_CULL_FACE);
+  if (view.visible) draw_earth(k, view, sun_direction_C);
   if (view.stars) {
     if (!stars_) stars_ = std::make_unique<StarField>();
-    stars_->draw(k, view.R_C_I, view.star_brightness);
+    // Added over the glow; those behind the disc are not drawn (StarField::draw).
+    const double cos_disc = view.visible ? std::cos(earth_angular_radius_rad(view.altitude_m)) : 2.0;
+    stars_->draw(k, view.R_C_I, view.star_brightness, view.nadir_C.normalized(), cos_disc);
   }
-  if (view.visible) draw_earth(k, view, sun_direction_C);
   gl().DepthMask(GL_TRUE);
   gl().Enable(GL_DEPTH_TEST);
   gl().Enable(GL_CULL_FACE);
@@ -155,13 +154,11 @@ void EarthBackground::draw_earth(const Intrinsics& k, const EarthView& view, con
   gl().UniformMatrix3fv(gl_->R_E_C_location, 1, GL_FALSE, R_E_C.data());  // column-major, as GL
   gl().Uniform1f(gl_->irradiance_location, float(view.irradiance));
   gl().ActiveTexture(GL_TEXTURE0);
-  gl().BindTexture(GL_TEXTURE_2D, gl_->texture.get());
-  // Opaque on the disc, added beyond it; the alpha channel (object id) is never written.
-  gl().Enable(GL_BLEND);
-  gl().BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  gl().BindTexture(GL_TEXTURE_CUBE_MAP, gl_->texture.get());
+  gl().Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // filter across face edges
   gl().BindVertexArray(gl_->empty.get());
   gl().DrawArrays(GL_TRIANGLES, 0, 3);
-  gl().Disable(GL_BLEND);
+  gl().Disable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 }
 
 }  // namespace avt

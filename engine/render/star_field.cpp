@@ -13,18 +13,21 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Each star's direction is projected through the intrinsics here, not through a clip matrix,
-// so no near or far plane can cut it; stars behind the camera land outside the clip volume.
+// so no near or far plane can cut it; stars behind the camera or behind the Earth's disc land
+// outside the clip volume.
 const char* kStarVertexShader = R"(#version 330 core
 layout(location = 0) in vec4 star_I;  // xyz: unit direction in I; w: brightness
 uniform mat3 R_C_I;
 uniform vec4 focal_centre;  // fx, fy, cx, cy in px
 uniform vec2 size;          // W, H in px
 uniform float grey;
+uniform vec3 nadir_C;      // unit, towards the Earth's centre
+uniform float cos_disc;    // cos of the Earth's angular radius (> 1: no Earth)
 out float level;
 void main() {
   vec3 d = R_C_I * star_I.xyz;
   level = grey * star_I.w;
-  if (d.z <= 1e-3) {
+  if (d.z <= 1e-3 || dot(d, nadir_C) > cos_disc) {
     gl_Position = vec4(2.0, 2.0, 0.0, 1.0);
     return;
   }
@@ -65,6 +68,8 @@ struct StarField::Gl {
   GLint focal_centre_location = gl().GetUniformLocation(program.get(), "focal_centre");
   GLint size_location = gl().GetUniformLocation(program.get(), "size");
   GLint grey_location = gl().GetUniformLocation(program.get(), "grey");
+  GLint nadir_location = gl().GetUniformLocation(program.get(), "nadir_C");
+  GLint cos_disc_location = gl().GetUniformLocation(program.get(), "cos_disc");
   GlVertexArray vertex_array{gl_generate(gl().GenVertexArrays)};
   GlBuffer points{gl_generate(gl().GenBuffers)};
   GLsizei count = 0;
@@ -84,15 +89,23 @@ StarField::StarField() : gl_(std::make_unique<Gl>()) {
 
 StarField::~StarField() = default;
 
-void StarField::draw(const Intrinsics& k, const Eigen::Matrix3d& R_C_I, double grey) {
+void StarField::draw(const Intrinsics& k, const Eigen::Matrix3d& R_C_I, double grey, const Eigen::Vector3d& nadir_C,
+                     double cos_disc) {
   gl().UseProgram(gl_->program.get());
   const Eigen::Matrix3f rotation = R_C_I.cast<float>();
   gl().UniformMatrix3fv(gl_->R_C_I_location, 1, GL_FALSE, rotation.data());  // column-major, as GL
   gl().Uniform4f(gl_->focal_centre_location, float(k.fx), float(k.fy), float(k.cx), float(k.cy));
   gl().Uniform2f(gl_->size_location, float(k.width_px), float(k.height_px));
   gl().Uniform1f(gl_->grey_location, float(grey));
+  const Eigen::Vector3f nadir = nadir_C.cast<float>();
+  gl().Uniform3fv(gl_->nadir_location, 1, nadir.data());
+  gl().Uniform1f(gl_->cos_disc_location, float(cos_disc));
+  // Added to what is there (the limb glow); the alpha channel (object id) is kept.
+  gl().Enable(GL_BLEND);
+  gl().BlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
   gl().BindVertexArray(gl_->vertex_array.get());
   gl().DrawArrays(GL_POINTS, 0, gl_->count);
+  gl().Disable(GL_BLEND);
 }
 
 }  // namespace avt

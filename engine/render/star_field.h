@@ -26,9 +26,11 @@ class StarField {
   ~StarField();
   StarField(const StarField&) = delete;
   StarField& operator=(const StarField&) = delete;
-  // Points into the current viewport, neither depth-tested nor depth-writing, alpha (the
-  // object id) 0. grey: the brightest star's level in [0, 1].
-  void draw(const Intrinsics& k, const Eigen::Matrix3d& R_C_I, double grey);
+  // Points added into the current viewport (the caller turns depth off), alpha (the object
+  // id) kept. grey: the brightest star's level in [0, 1]. Stars within the Earth's disc
+  // (angle to nadir_C below acos(cos_disc); cos_disc > 1 for no Earth) are not drawn.
+  void draw(const Intrinsics& k, const Eigen::Matrix3d& R_C_I, double grey, const Eigen::Vector3d& nadir_C,
+            double cos_disc);
 
  private:
   struct Gl;
