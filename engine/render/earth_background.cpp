@@ -155,10 +155,9 @@ void EarthBackground::draw_earth(const Intrinsics& k, const EarthView& view, con
   gl().Uniform1f(gl_->irradiance_location, float(view.irradiance));
   gl().ActiveTexture(GL_TEXTURE0);
   gl().BindTexture(GL_TEXTURE_CUBE_MAP, gl_->texture.get());
-  gl().Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // filter across face edges
+  gl().Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // filter across face edges (only cube maps heed it)
   gl().BindVertexArray(gl_->empty.get());
   gl().DrawArrays(GL_TRIANGLES, 0, 3);
-  gl().Disable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 }
 
 }  // namespace avt

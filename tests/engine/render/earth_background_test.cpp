@@ -368,7 +368,13 @@ TEST(EarthBackground, DISABLED_Cost) {
   both.earth.stars = true;
   Lighting stars = sky;
   stars.earth.stars = true;
-  const std::vector<std::pair<const char*, const Lighting*>> variants{{"black sky", &sky}, {"stars", &stars}, {"earth", &earth}, {"earth+stars", &both}};
+  Lighting filling = sky;  // nadir on the axis: the disc fills the view
+  filling.earth = earth_lighting({0, 0, 1}, 500e3).earth;
+  Lighting behind = sky;  // the Earth behind the camera: every fragment discarded
+  behind.earth = earth_lighting({0, 0, -1}, 500e3).earth;
+  const std::vector<std::pair<const char*, const Lighting*>> variants{
+      {"black sky", &sky}, {"stars", &stars}, {"earth (70%)", &earth}, {"earth+stars", &both},
+      {"earth (100%)", &filling}, {"earth (0%)", &behind}};
   renderer.context().make_current();
   RenderTarget target(k.width_px, k.height_px);
   CameraImages images;
