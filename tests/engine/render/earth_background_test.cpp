@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -351,51 +350,6 @@ TEST(EarthBackground, WritesAPreview) {
   const std::filesystem::path out = std::filesystem::path(AVT_BINARY_DIR) / "earth_background_preview.png";
   write_image_rgb(images.rgb, out);
   EXPECT_TRUE(std::filesystem::exists(out));
-}
-
-// Not a timed test (disabled; prints only): the pass's cost per 256x256 frame, drawn, read
-// back and converted as a step does, alternating blocks with and without the background.
-//   build/bin/engine_tests --gtest_also_run_disabled_tests --gtest_filter='*DISABLED_Cost*'
-TEST(EarthBackground, DISABLED_Cost) {
-  Renderer renderer;
-  const Intrinsics k = camera_256();
-  const GpuMesh& satellite = renderer.upload(load_mesh(TargetLibrary::shipped().entries().at(12).file, 1.0));
-  const std::vector<DrawItem> items{{&satellite, pose({0.2, 0.1, 6}, {1, 0, 1}, 0.8), 1}};
-  Lighting sky;
-  Lighting earth = sky;
-  earth.earth = earth_lighting(off_axis(70), 500e3).earth;
-  Lighting both = earth;
-  both.earth.stars = true;
-  Lighting stars = sky;
-  stars.earth.stars = true;
-  Lighting filling = sky;  // nadir on the axis: the disc fills the view
-  filling.earth = earth_lighting({0, 0, 1}, 500e3).earth;
-  Lighting behind = sky;  // the Earth behind the camera: every fragment discarded
-  behind.earth = earth_lighting({0, 0, -1}, 500e3).earth;
-  const std::vector<std::pair<const char*, const Lighting*>> variants{
-      {"black sky", &sky}, {"stars", &stars}, {"earth (70%)", &earth}, {"earth+stars", &both},
-      {"earth (100%)", &filling}, {"earth (0%)", &behind}};
-  renderer.context().make_current();
-  RenderTarget target(k.width_px, k.height_px);
-  CameraImages images;
-  std::vector<std::vector<double>> rates(variants.size());
-  constexpr int kFrames = 200, kRounds = 7;
-  for (int round = 0; round < kRounds; ++round)
-    for (std::size_t i = 0; i < variants.size(); ++i) {
-      const auto start = std::chrono::steady_clock::now();
-      for (int frame = 0; frame < kFrames; ++frame) {
-        renderer.draw(target, k, items, *variants[i].second);
-        target.read_back(k, images);
-      }
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (round > 0) rates[i].push_back(kFrames / seconds);  // round 0 warms up
-    }
-  for (std::size_t i = 0; i < variants.size(); ++i) {
-    std::sort(rates[i].begin(), rates[i].end());
-    const double median = rates[i][rates[i].size() / 2];
-    std::printf("%-12s %7.0f frames/s median (%.0f-%.0f), %6.1f us/frame\n", variants[i].first, median, rates[i].front(),
-                rates[i].back(), 1e6 / median);
-  }
 }
 
 }  // namespace
