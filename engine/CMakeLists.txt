@@ -31,6 +31,7 @@ add_library(avt_engine
   render/star_field.cpp
   render/cube_faces.cpp
   render/earth_background.cpp
+  render/background_cache.cpp
   render/renderer.cpp
   orbit/two_body.cpp
   orbit/lvlh.cpp

@@ -33,8 +33,7 @@ struct ObserverCamera::Gl {
   RenderTarget target;
   std::vector<DrawItem> items;  // reused every frame
   explicit Gl(const CompiledWorld& w)
-      : target((w.gpu().renderer.context().make_current(), w.observer_intrinsics().width_px),
-               w.observer_intrinsics().height_px) {}
+      : target(w.gpu().renderer.context(), w.observer_intrinsics().width_px, w.observer_intrinsics().height_px) {}
 };
 
 ObserverCamera::ObserverCamera(std::shared_ptr<const CompiledWorld> world)

@@ -49,7 +49,7 @@ struct VectorEnv::Batch {
 
   Batch(const CompiledWorld& world, int n)
       : cols(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))))),
-        target((world.gpu().renderer.context().make_current(), cols * world.intrinsics().width_px),
+        target(world.gpu().renderer.context(), cols * world.intrinsics().width_px,
                ((n + cols - 1) / cols) * world.intrinsics().height_px),
         items(static_cast<std::size_t>(n)),
         views(static_cast<std::size_t>(n)) {}

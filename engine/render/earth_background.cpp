@@ -2,8 +2,10 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "engine/io/image_file.h"
+#include "engine/render/background_cache.h"
 #include "engine/io/input_error.h"
 #include "engine/io/target_library.h"
 #include "engine/render/cube_faces.h"
@@ -96,6 +98,21 @@ GlTexture load_earth_texture() {
   return texture;
 }
 
+// Everything the background's pixels depend on, so equal keys give equal images.
+std::vector<float> background_key(const Intrinsics& k, const EarthView& view, const Eigen::Vector3d& sun_C) {
+  std::vector<float> key{float(k.fx), float(k.fy), float(k.cx), float(k.cy), float(k.width_px), float(k.height_px),
+                         float(view.visible), float(view.stars), float(view.altitude_m), float(view.irradiance),
+                         float(view.star_brightness)};
+  const auto add = [&](const auto& m) {
+    for (int i = 0; i < m.size(); ++i) key.push_back(float(m.data()[i]));
+  };
+  add(view.nadir_C);
+  add(view.R_C_E);
+  add(view.R_C_I);
+  add(sun_C);
+  return key;
+}
+
 }  // namespace
 
 double earth_angular_radius_rad(double altitude_m) { return std::asin(kEarthRadiusM / (kEarthRadiusM + altitude_m)); }
@@ -114,7 +131,7 @@ struct EarthBackground::Gl {
   GlTexture texture;                                    // loaded on the first visible Earth
 };
 
-EarthBackground::EarthBackground() : gl_(std::make_unique<Gl>()) {
+EarthBackground::EarthBackground() : gl_(std::make_unique<Gl>()), cache_(std::make_unique<BackgroundCache>()) {
   gl().UseProgram(gl_->program.get());
   gl().Uniform1i(gl().GetUniformLocation(gl_->program.get(), "albedo_map"), 0);
 }
@@ -122,6 +139,20 @@ EarthBackground::EarthBackground() : gl_(std::make_unique<Gl>()) {
 EarthBackground::~EarthBackground() = default;
 
 void EarthBackground::draw(const Intrinsics& k, const EarthView& view, const Eigen::Vector3d& sun_direction_C) {
+  // Drawn into the cache at its origin, then copied into this view's tile of the frame.
+  GLint framebuffer = 0, viewport[4] = {0, 0, 0, 0};
+  gl().GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+  gl().GetIntegerv(GL_VIEWPORT, viewport);
+  const std::vector<float> key = background_key(k, view, sun_direction_C);
+  if (!cache_->holds(key, viewport[2], viewport[3])) {
+    cache_->begin(key, viewport[2], viewport[3]);
+    draw_passes(k, view, sun_direction_C);
+  }
+  cache_->blit_into(static_cast<GLuint>(framebuffer), viewport[0], viewport[1]);
+  gl().Viewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+}
+
+void EarthBackground::draw_passes(const Intrinsics& k, const EarthView& view, const Eigen::Vector3d& sun_direction_C) {
   // Behind everything and at no depth: no depth test or write, and both faces of the passes.
   gl().Disable(GL_DEPTH_TEST);
   gl().DepthMask(GL_FALSE);

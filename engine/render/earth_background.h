@@ -31,6 +31,7 @@ struct EarthView {
 double earth_angular_radius_rad(double altitude_m);
 
 class StarField;
+class BackgroundCache;
 
 // Draws an EarthView into the bound framebuffer's current viewport (engine-internal: needs
 // the renderer's current GL context). Compiles its shaders when made; reads the Earth's
@@ -46,10 +47,12 @@ class EarthBackground {
   void draw(const Intrinsics& k, const EarthView& view, const Eigen::Vector3d& sun_direction_C);
 
  private:
+  void draw_passes(const Intrinsics& k, const EarthView& view, const Eigen::Vector3d& sun_direction_C);
   void draw_earth(const Intrinsics& k, const EarthView& view, const Eigen::Vector3d& sun_direction_C);
   struct Gl;  // the Earth's program, its texture and an empty vertex array (GL)
   std::unique_ptr<Gl> gl_;
   std::unique_ptr<StarField> stars_;
+  std::unique_ptr<BackgroundCache> cache_;  // the last image, blitted while its inputs stay the same
 };
 
 }  // namespace avt

@@ -57,7 +57,11 @@ class OsMesaContext final : public NativeContext {
     context_ = osmesa.CreateContextAttribs(attributes, nullptr);
     if (!context_) throw std::runtime_error("OSMesa could not create a GL 3.3 core context");
   }
-  ~OsMesaContext() override { osmesa.DestroyContext(context_); }
+  ~OsMesaContext() override {
+    // Released first when current here, so no thread is left with a destroyed context.
+    if (osmesa.GetCurrentContext() == context_) osmesa.MakeCurrent(nullptr, nullptr, 0, 0, 0);
+    osmesa.DestroyContext(context_);
+  }
 
   void make_current() override {
     if (osmesa.GetCurrentContext() == context_) return;

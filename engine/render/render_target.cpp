@@ -28,12 +28,15 @@ struct RenderTarget::Gl {
   GlRenderbuffer depth{generate_renderbuffer()};
 };
 
-RenderTarget::~RenderTarget() = default;
+RenderTarget::~RenderTarget() {
+  if (gl_) context_->make_current();  // a moved-from target holds nothing
+}
 RenderTarget::RenderTarget(RenderTarget&&) noexcept = default;
 RenderTarget& RenderTarget::operator=(RenderTarget&&) noexcept = default;
 
-RenderTarget::RenderTarget(int width_px, int height_px)
-    : width_(width_px),
+RenderTarget::RenderTarget(GlContext& context, int width_px, int height_px)
+    : context_((context.make_current(), &context)),
+      width_(width_px),
       height_(height_px),
       gl_(std::make_unique<Gl>()),
       rgba_(width_px, height_px),

@@ -4,13 +4,16 @@
 #include <memory>
 
 #include "engine/render/camera_images.h"
+#include "engine/render/gl_context.h"
 #include "engine/render/intrinsics.h"
 
 namespace avt {
 
 class RenderTarget {
  public:
-  RenderTarget(int width_px, int height_px);  // needs a current GL context
+  // Made in `context` (made current here), and freed in it: GL names are per context, so a
+  // target freed while another context is current would delete that context's objects.
+  RenderTarget(GlContext& context, int width_px, int height_px);
   ~RenderTarget();
   RenderTarget(RenderTarget&&) noexcept;
   RenderTarget& operator=(RenderTarget&&) noexcept;
@@ -27,6 +30,7 @@ class RenderTarget {
 
  private:
   struct Gl;  // the framebuffer and its renderbuffers, in render_target.cpp (GL)
+  GlContext* context_;  // not owned: the context its GL objects belong to
   int width_;
   int height_;
   std::unique_ptr<Gl> gl_;

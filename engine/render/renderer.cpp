@@ -72,8 +72,9 @@ Renderer::Renderer() : program_(std::make_unique<Program>()) {
   gl().Uniform1i(gl().GetUniformLocation(program_->program.get(), "diffuse"), 0);
 }
 
-// Meshes and the program go before the context (reverse member order).
-Renderer::~Renderer() = default;
+// Meshes and the program go before the context (reverse member order), freed in this context:
+// GL names are per context, so freeing them while another is current would delete its objects.
+Renderer::~Renderer() { context_.make_current(); }
 
 const GpuMesh& Renderer::upload(const MeshData& mesh) {
   context_.make_current();

@@ -54,6 +54,18 @@ class EnvTest(unittest.TestCase):
         env.step(5)
         np.testing.assert_array_equal(obs["rgb"], kept)
 
+    def test_dropping_an_environment_leaves_the_others_rendering(self):
+        # GL names are per context: an environment freed while another's context was current
+        # once deleted that one's framebuffer, and its next frames came out black.
+        a = avt.make(SCENE)
+        expected, _ = a.reset(seed=1)
+        expected = expected["rgb"].copy()
+        b = avt.make(SCENE)
+        del a
+        obs, _ = b.reset(seed=1)
+        self.assertGreater(obs["rgb"].max(), 0)
+        np.testing.assert_array_equal(obs["rgb"], expected)
+
     def test_same_seed_same_trajectory(self):
         actions = [1, 5, 5, 0, 3, 10, 2]
         a, b = avt.make(SCENE), avt.make(SCENE)

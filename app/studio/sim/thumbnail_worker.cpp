@@ -48,7 +48,7 @@ void ThumbnailWorker::run(std::vector<LibraryEntry> entries, int size_px) {
   // context) lives on this thread only.
   lower_thread_priority();
   Renderer renderer;
-  RenderTarget target(size_px, size_px);
+  RenderTarget target(renderer.context(), size_px, size_px);
   CameraSpec camera;
   camera.width_px = camera.height_px = size_px;
   camera.fov_x_deg = camera.fov_y_deg = kFovDeg;

@@ -53,7 +53,7 @@ Eigen::Isometry3d pose(const Eigen::Vector3d& p_C_M_m, const Eigen::Vector3d& ax
 
 CameraImages render(Renderer& renderer, const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting) {
   renderer.context().make_current();  // the target belongs to this renderer's context
-  RenderTarget target(k.width_px, k.height_px);
+  RenderTarget target(renderer.context(), k.width_px, k.height_px);
   renderer.draw(target, k, items, lighting);
   CameraImages images;
   target.read_back(k, images);
@@ -75,7 +75,7 @@ TEST(EarthBackground, HiddenBackgroundKeepsMainsImages) {
   hashes.push_back(images_hash(render(renderer, k, {{&box, pose({0.5, -0.3, 4}, {0, 1, 0}, 0.4), 1},
                                                     {&satellite, pose({-0.8, 0.4, 9}, {1, 0, 1}, 1.1), 2}}, side)));
   // Two tiles of one target, as the batch renderer draws them.
-  RenderTarget tiles(2 * k.width_px, k.height_px);
+  RenderTarget tiles(renderer.context(), 2 * k.width_px, k.height_px);
   const std::vector<DrawItem> left{{&satellite, pose({0, 0, 7}, {0, 0, 1}, 0.3), 1}};
   const std::vector<DrawItem> right{{&box, pose({0.2, 0.1, 6}, {1, 1, 0}, 2.0), 1}};
   renderer.draw_tiles(tiles, k, {TiledView{0, 0, &left, Lighting{}}, TiledView{k.width_px, 0, &right, side}});
@@ -287,7 +287,7 @@ TEST(EarthBackground, TilesKeepTheirOwnBackground) {
   Renderer renderer;
   const Intrinsics k = camera_256();
   const std::vector<DrawItem> none;
-  RenderTarget tiles(2 * k.width_px, k.height_px);
+  RenderTarget tiles(renderer.context(), 2 * k.width_px, k.height_px);
   renderer.draw_tiles(tiles, k, {TiledView{0, 0, &none, Lighting{}}, TiledView{k.width_px, 0, &none, earth_lighting(off_axis(60), 500e3)}});
   CameraImages both;
   tiles.read_back(k, both);
@@ -309,6 +309,24 @@ TEST(EarthBackground, DeterministicAcrossRenderers) {
   const std::uint64_t a = images_hash(render(first, k, {}, lighting));
   EXPECT_EQ(a, images_hash(render(second, k, {}, lighting)));
   EXPECT_EQ(a, images_hash(render(first, k, {}, lighting)));
+}
+
+// The background is drawn once and then copied while its inputs stay the same: a changed sun
+// or view must draw it anew, and every copy must equal what a fresh renderer draws.
+TEST(EarthBackground, CachedBackgroundFollowsEveryChangeOfItsInputs) {
+  const Intrinsics k = camera_256();
+  Lighting first = earth_lighting(off_axis(60), 500e3);
+  first.earth.stars = true;
+  Lighting sun_moved = first;
+  sun_moved.sun_direction_C = Eigen::Vector3d(-0.7, 0.2, 0.3).normalized();
+  Lighting view_moved = first;
+  view_moved.earth.nadir_C = off_axis(40);
+  Renderer cached;
+  for (const Lighting* lighting : {&first, &first, &sun_moved, &view_moved, &first}) {
+    Renderer fresh;
+    EXPECT_EQ(images_hash(render(cached, k, {}, *lighting)), images_hash(render(fresh, k, {}, *lighting)));
+  }
+  EXPECT_NE(images_hash(render(cached, k, {}, first)), images_hash(render(cached, k, {}, sun_moved)));
 }
 
 TEST(EarthBackground, MissingTextureIsAnInputErrorNamingTheFile) {
