@@ -32,6 +32,10 @@ add_library(avt_engine
   orbit/lvlh.cpp
   orbit/hcw.cpp
   orbit/propellant.cpp
+  sensors/sensor_state.cpp
+  sensors/noise_field.cpp
+  sensors/camera_model.cpp
+  sensors/depth_model.cpp
   env/action_set.cpp
   env/reward.cpp
   env/perturbation.cpp
@@ -50,6 +54,10 @@ target_include_directories(avt_engine PUBLIC ${CMAKE_SOURCE_DIR})
 # that no code reads floating-point exception flags, GCC keeps it a branch and does not
 # vectorise it. The values are the same either way (tests/engine/render/depth_conversion_test.cpp).
 set_source_files_properties(render/depth_conversion.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# The camera model's per-value square root: without the promise that no code reads errno,
+# GCC keeps a call per value and does not vectorise the noise loop. sqrt's argument is never
+# negative there, so the values are the same either way.
+set_source_files_properties(sensors/camera_model.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_compile_options(avt_engine PRIVATE ${AVT_WARNINGS})
 avt_unity_build(avt_engine)
 target_compile_definitions(avt_engine PRIVATE AVT_DEFAULT_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")

@@ -66,6 +66,11 @@ avt_test_module(engine_tests engine
     engine/env/episode_state_test.cpp
     engine/env/step_test.cpp
     engine/env/vector_env_test.cpp
+    engine/env/sensor_readout_test.cpp
+    engine/sensors/sensor_state_test.cpp
+    engine/sensors/noise_field_test.cpp
+    engine/sensors/camera_model_test.cpp
+    engine/sensors/depth_model_test.cpp
     engine/io/target_library_test.cpp
     engine/io/mesh_loader_test.cpp
     engine/io/isolated_mesh_import_test.cpp

@@ -10,6 +10,7 @@
 #include "app/common/episode_runner.h"
 #include "app/cli/soak_bench.h"
 #include "app/cli/vector_bench.h"
+#include "app/eval/perturbation_list.h"
 #include "app/train/network_bench.h"
 
 #include "engine/env/action_set.h"
@@ -53,6 +54,10 @@ void add_bench_command(CLI::App& app, BenchOptions& o) {
       ->check(CLI::Range(1, 10000000));
   bench->add_option("--soak-steps", o.soak_steps, "Control steps per soak episode")
       ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  bench->add_option("--perturb", o.perturb,
+                    "Also measure every target with these perturbations (" + perturbation_names() +
+                        "), alternating with the plain scene in the same run")
       ->capture_default_str();
   bench->add_flag("--dqn", o.dqn,
                   "Instead, measure each Q-network at its default resolution: forward and update ms, decisions/s");
@@ -111,6 +116,57 @@ int bench_dqn(const BenchOptions& o) {
   return 0;
 }
 
+// Steps/s of one scene: reset, warm-up, then the measured idle steps.
+double steps_per_s(const SceneSpec& scene, const BenchOptions& o) {
+  Environment env(scene);
+  env.reset(1);
+  const ChaserCommand idle = command_from_action(0, scene.chaser);
+  for (int i = 0; i < o.warmup; ++i) env.step(idle);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < o.steps; ++i) env.step(idle);
+  return o.steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Every library target's steps/s; with --perturb, the perturbed scene right after the plain
+// one, so both columns see the same load of this shared machine.
+int bench_environment(const BenchOptions& o) {
+  const bool compare = o.perturb != "none";
+  // Parsed before any measurement, so a typo fails at once (InputError naming --perturb).
+  const std::string perturb_text = describe_perturbations(with_perturbations(o.perturb, SceneSpec{}));
+  nlohmann::json per_target = nlohmann::json::object(), perturbed_per_target = nlohmann::json::object();
+  std::vector<double> rates, perturbed_rates;
+  if (!o.json) std::printf("%-14s %9s %12s%s\n", "target", "triangles", "steps/s", compare ? "   perturbed" : "");
+  for (const LibraryEntry& entry : TargetLibrary::shipped().entries()) {
+    const SceneSpec scene = bench_scene(entry.name);
+    const double rate = steps_per_s(scene, o);
+    rates.push_back(rate);
+    per_target[entry.name] = rate;
+    if (!o.json) std::printf("%-14s %9d %12.0f", entry.name.c_str(), entry.triangles, rate);
+    if (compare) {
+      const double perturbed = steps_per_s(with_perturbations(o.perturb, scene), o);
+      perturbed_rates.push_back(perturbed);
+      perturbed_per_target[entry.name] = perturbed;
+      if (!o.json) std::printf(" %11.0f", perturbed);
+    }
+    if (!o.json) std::printf("\n");
+    std::fflush(stdout);
+  }
+  if (o.json) {
+    nlohmann::json out = {{"targets", per_target}, {"median_steps_per_s", median(rates)}};
+    if (compare) {
+      out["perturb"] = perturb_text;
+      out["perturbed_targets"] = perturbed_per_target;
+      out["median_perturbed_steps_per_s"] = median(perturbed_rates);
+    }
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    std::printf("%-14s %9s %12.0f", "median", "", median(rates));
+    if (compare) std::printf(" %11.0f  (%s)", median(perturbed_rates), perturb_text.c_str());
+    std::printf("\n");
+  }
+  return 0;
+}
+
 }  // namespace
 
 int bench_command(const BenchOptions& o) {
@@ -118,30 +174,7 @@ int bench_command(const BenchOptions& o) {
   if (o.vector) return bench_vector(o);
   if (o.soak > 0) return bench_soak({o.soak, o.soak_steps, std::min(100, o.soak / 10), o.json});
   if (!o.agents.empty()) return bench_agents(o);
-  nlohmann::json per_target = nlohmann::json::object();
-  std::vector<double> rates;
-  if (!o.json) std::printf("%-14s %9s %12s\n", "target", "triangles", "steps/s");
-  for (const LibraryEntry& entry : TargetLibrary::shipped().entries()) {
-    const SceneSpec scene = bench_scene(entry.name);
-    Environment env(scene);
-    env.reset(1);
-    const ChaserCommand idle = command_from_action(0, scene.chaser);
-    for (int i = 0; i < o.warmup; ++i) env.step(idle);
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < o.steps; ++i) env.step(idle);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double rate = o.steps / seconds;
-    rates.push_back(rate);
-    per_target[entry.name] = rate;
-    if (!o.json) std::printf("%-14s %9d %12.0f\n", entry.name.c_str(), entry.triangles, rate);
-  }
-  const double median_rate = median(rates);
-  if (o.json) {
-    std::printf("%s\n", nlohmann::json{{"targets", per_target}, {"median_steps_per_s", median_rate}}.dump(2).c_str());
-  } else {
-    std::printf("%-14s %9s %12.0f\n", "median", "", median_rate);
-  }
-  return 0;
+  return bench_environment(o);
 }
 
 }  // namespace avt

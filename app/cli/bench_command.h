@@ -18,6 +18,7 @@ struct BenchOptions {
   bool vector = false; // measure VectorEnv's aggregate steps/s for N = 1..16 instead
   int soak = 0;        // > 0: run this many short episodes and report memory and descriptors
   int soak_steps = 5;  // steps per soak episode
+  std::string perturb = "none";  // --perturb list: when not none, each target is measured with and without it
 };
 
 // The paper's default scene with library model `model` held at r*, slowly spinning, so every

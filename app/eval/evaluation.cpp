@@ -88,7 +88,7 @@ using EpisodeKey = std::pair<std::string, int>;  // (target, repeat)
 SceneSpec protocol_scene(const EvalOptions& o) {
   SceneSpec base = load_scene(o.scene);
   base.chaser.actuator = parse_actuator(o.actuator, "command line", "--actuator");
-  base.perturbations = parse_perturbations(o.perturb, base.perturbations);
+  base = with_perturbations(o.perturb, base);
   if (o.max_steps > 0) base.episode.max_steps = o.max_steps;
   return base;
 }
@@ -220,7 +220,7 @@ EvalResult run_evaluation(EvalOptions o, Agent& agent) {
   result.allowed_mismatches = check_agent_fits(agent, base, o.allow_mismatch);
   result.options = o;
   result.agent_name = agent.name();
-  result.perturbations = describe_perturbations(base.perturbations);
+  result.perturbations = describe_perturbations(base);
   for (std::size_t t = 0; t < targets.size(); ++t)
     for (int repeat = 0; repeat < o.repeats; ++repeat) result.planned_episodes += o.shard.owns(episode_unit(o, t, repeat));
   const std::filesystem::path out(o.out);

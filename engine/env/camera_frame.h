@@ -9,6 +9,8 @@ struct CameraFrame {
   CameraImages raw;           // this moment's render, before blur (mask included)
   Image8u3 blurred_rgb;       // H x W, the observation's colour when blur is on
   Image32f1 blurred_depth_m;  // m, H x W, the observation's depth when blur is on
+  Image8u3 sensed_rgb;        // H x W, the camera model's read-out when sensors.camera is on
+  Image32f1 sensed_depth_m;   // m, H x W, the depth model's read-out (0 = no return) when sensors.depth is on
 
   CameraFrame() = default;
   CameraFrame(const CameraFrame& other);

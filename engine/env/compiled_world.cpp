@@ -62,6 +62,7 @@ StepConstants compile_constants(const SceneSpec& scene) {
   k.control_period_s = e.control_period_s;
   k.substep_s = e.control_period_s / e.substeps;
   k.perturbations = PerturbationModel::from(scene.perturbations);
+  k.sensors = scene.sensors;
   k.reward = RewardRule::from(e);
   k.ending = EndingRule::from(e);
   return k;

@@ -25,6 +25,7 @@ struct StepConstants {
   double control_period_s = 0.1;    // s, nominal period of one step
   double substep_s = 0.01;          // s, Bullet's fixed substep
   PerturbationModel perturbations;  // actuator noise, delay and blur frame count
+  SensorsSpec sensors;              // camera and depth models and their randomisation (plain numbers)
   RewardRule reward;                // r_vis - lambda * e, and r*
   EndingRule ending;                // delayed ending and truncation
 };

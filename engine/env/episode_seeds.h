@@ -20,6 +20,11 @@ std::uint64_t evaluation_seed(std::uint64_t base, std::size_t target_index, int 
 // Episode k of a run reset with `first_seed`: k = 0 is first_seed itself, later episodes are
 // splitmix64 mixes of the two, so runs from neighbouring seeds do not share episodes.
 std::uint64_t stream_seed(std::uint64_t first_seed, std::uint64_t k);
+// The sensor stream of the episode reset with `episode_seed`: stream_seed's mix with a
+// constant no run reaches as an episode index, so the camera and depth noise draw nothing
+// from the episode's own generator (actuator noise, delay) and vice versa.
+inline constexpr std::uint64_t kSensorStreamIndex = 0x53454e534f52ULL;  // "SENSOR"
+inline std::uint64_t sensor_seed(std::uint64_t episode_seed) { return stream_seed(episode_seed, kSensorStreamIndex); }
 // Environment i of a vector reset with `seed` starts from seed + i, as Gymnasium's vector
 // environments seed theirs, so avt.VectorEnv equals a SyncVectorEnv of avt.make.
 inline std::uint64_t vector_env_seed(std::uint64_t seed, int env) { return seed + static_cast<std::uint64_t>(env); }

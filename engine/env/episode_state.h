@@ -11,12 +11,14 @@
 #include "engine/env/chaser_command.h"
 #include "engine/env/perturbation.h"
 #include "engine/physics/physics_world.h"
+#include "engine/sensors/sensor_state.h"
 
 namespace avt {
 
 struct EpisodeState {
   PhysicsState physics;        // chaser and targets, exactly as Bullet holds them
-  std::mt19937_64 rng;         // the episode's only generator (initial state, perturbations)
+  std::mt19937_64 rng;         // the episode's generator (initial state, perturbations)
+  SensorState sensors;         // the sensor models' own stream, drawn values and exposure gain
   int lost_steps = 0;          // steps, consecutive lost count of the delayed ending
   FrameBlur<Image8u3> rgb_blur;    // blur history of the camera colour (deep copies)
   FrameBlur<Image32f1> depth_blur; // blur history of the camera depth

@@ -5,6 +5,7 @@
 
 #include "engine/env/gpu_scene.h"
 #include "engine/env/view_constants.h"
+#include "engine/env/episode_seeds.h"
 #include "engine/env/initial_state.h"
 #include "engine/image/cv_image.h"
 #include "engine/io/input_error.h"
@@ -54,11 +55,32 @@ void blur_frame(const StepConstants& k, EpisodeState& state, bool first_frame) {
   state.depth_blur.push(f.raw.depth_m, f.blurred_depth_m);
 }
 
-// At blur level 0 the observation is the render itself.
+// The images that reach the sensors: the render, or its blur (the exposure's integration).
+const Image8u3& exposed_rgb(const StepConstants& k, const EpisodeState& state) {
+  return k.perturbations.blur_frames > 1 ? state.frame.blurred_rgb : state.frame.raw.rgb;
+}
+const Image32f1& exposed_depth_m(const StepConstants& k, const EpisodeState& state) {
+  return k.perturbations.blur_frames > 1 ? state.frame.blurred_depth_m : state.frame.raw.depth_m;
+}
+
+// The sensor models read out the exposed images, drawing from the state's sensor stream only.
+// A first frame (reset, placement) has no time since the last one: auto-exposure holds.
+void read_out_sensors(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, bool first_frame) {
+  const StepConstants& k = world.constants();
+  if (k.sensors.camera.enabled) {
+    const double dt_s = first_frame ? 0.0 : k.control_period_s + state.delay_s;
+    apply_camera_model(k.sensors.camera, state.sensors, dt_s, exposed_rgb(k, state), state.frame.sensed_rgb,
+                       scratch.camera_model);
+  }
+  if (k.sensors.depth.enabled)
+    apply_depth_model(k.sensors.depth, state.sensors, world.intrinsics(), exposed_rgb(k, state),
+                      exposed_depth_m(k, state), state.frame.sensed_depth_m, scratch.depth_model);
+}
+
+// Without blur or sensor models the observation is the render itself.
 void point_observation(const StepConstants& k, const EpisodeState& state, Observation& obs) {
-  const bool blurred = k.perturbations.blur_frames > 1;
-  obs.rgb = blurred ? state.frame.blurred_rgb : state.frame.raw.rgb;
-  obs.depth_m = blurred ? state.frame.blurred_depth_m : state.frame.raw.depth_m;
+  obs.rgb = k.sensors.camera.enabled ? state.frame.sensed_rgb : exposed_rgb(k, state);
+  obs.depth_m = k.sensors.depth.enabled ? state.frame.sensed_depth_m : exposed_depth_m(k, state);
 }
 
 // Ground truth of the current moment, from the (synced) physics and the state's frame.
@@ -118,6 +140,7 @@ Eigen::Isometry3d camera_pose_I(const CompiledWorld& world, const BodyState& cha
 void reset_physics(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, std::uint64_t seed) {
   const SceneSpec& scene = world.scene();
   state.rng.seed(seed);
+  reset_sensor_state(world.constants().sensors, sensor_seed(seed), state.sensors);
   // The chaser starts at rest at the origin, B aligned with I.
   BodyState chaser;
   const Eigen::Isometry3d T_I_C0 = Eigen::Translation3d(world.p_B_C()) * Eigen::Isometry3d::Identity();
@@ -206,6 +229,7 @@ const StepResult& finish_frame(const CompiledWorld& world, EpisodeState& state, 
   // The converted images land in the state's own buffers, never a batch's staging buffers.
   target.convert(world.intrinsics(), tile_px, state.frame.raw);
   blur_frame(k, state, first_frame);
+  read_out_sensors(world, state, scratch, first_frame);
   StepResult& r = scratch.result;
   point_observation(k, state, r.observation);
   fill_info(world, state, scratch);

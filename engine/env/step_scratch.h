@@ -11,6 +11,8 @@
 #include "engine/physics/physics_world.h"
 #include "engine/render/render_target.h"
 #include "engine/render/renderer.h"
+#include "engine/sensors/camera_model.h"
+#include "engine/sensors/depth_model.h"
 
 namespace avt {
 
@@ -21,6 +23,8 @@ struct StepScratch {
   RenderTarget camera_target;      // this scratch's camera framebuffer
   std::vector<DrawItem> draw_items;  // reused every frame: no per-frame allocation
   StepResult result;               // views into the state's frame, and its ground truth
+  CameraModelScratch camera_model; // the sensor models' float buffers, reused every frame
+  DepthModelScratch depth_model;
   std::uint64_t synced_moment = 0; // EpisodeState::moment that `physics` holds (0: none)
 };
 

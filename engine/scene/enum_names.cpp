@@ -24,6 +24,11 @@ const NameTable<ActionSpace>& action_space_names() {
   return names;
 }
 
+const NameTable<ExposureMode>& exposure_names() {
+  static const NameTable<ExposureMode> names = {{"fixed", ExposureMode::Fixed}, {"auto", ExposureMode::Auto}};
+  return names;
+}
+
 std::string name_list(const std::vector<std::string>& names) {
   std::string text;
   for (std::size_t i = 0; i < names.size(); ++i)

@@ -15,12 +15,14 @@ using NameTable = std::vector<std::pair<const char*, Enum>>;
 const NameTable<ActuatorMode>& actuator_names();  // force, velocity, position
 const NameTable<MotionPreset>& motion_names();    // none, left, ..., tumble
 const NameTable<ActionSpace>& action_space_names();  // discrete, continuous
+const NameTable<ExposureMode>& exposure_names();     // fixed, auto
 
 // The table of each scene enum by its type, for code generic over a spec's fields
 // (engine/scene/spec_field.h).
 inline const NameTable<ActuatorMode>& enum_names(ActuatorMode) { return actuator_names(); }
 inline const NameTable<MotionPreset>& enum_names(MotionPreset) { return motion_names(); }
 inline const NameTable<ActionSpace>& enum_names(ActionSpace) { return action_space_names(); }
+inline const NameTable<ExposureMode>& enum_names(ExposureMode) { return exposure_names(); }
 
 // The names alone, in table order (for a command line's choice check and for messages).
 template <typename Enum>

@@ -82,6 +82,9 @@ std::string section_table(const std::string& section) {
   if (section == "targets") return table<TargetSpec>("$.targets[i]");
   if (section == "initial") return table<InitialStateSpec>("$.targets[i].initial");
   if (section == "perturbations") return table<PerturbationSpec>("$.perturbations");
+  if (section == "sensors.camera") return table<CameraSensorSpec>("$.sensors.camera");
+  if (section == "sensors.depth") return table<DepthSensorSpec>("$.sensors.depth");
+  if (section == "sensors.randomise") return table<SensorRandomiseSpec>("$.sensors.randomise");
   if (section == "episode") return table<EpisodeSpec>("$.episode");
   if (section == "mesh_import") return table<MeshImportLimits>("$.mesh_import");
   throw std::runtime_error("unknown scene-fields section \"" + section + "\"");

@@ -18,6 +18,9 @@ using Target = TargetSpec;
 using Initial = InitialStateSpec;
 using Perturb = PerturbationSpec;
 using Episode = EpisodeSpec;
+using CameraSensor = CameraSensorSpec;
+using DepthSensor = DepthSensorSpec;
+using Randomise = SensorRandomiseSpec;
 using Mesh = MeshImportLimits;
 
 // $: the scene's label and default seed (the nested objects follow in scene_json.cpp).
@@ -126,6 +129,89 @@ constexpr std::array<SpecField<Perturb>, 5> kPerturb = {{
              "(at reset the history is filled with the first frame)"},
 }};
 
+// $.sensors.camera: the camera model, applied at read-out after the blur (exposure integration).
+constexpr std::array<SpecField<CameraSensor>, 12> kCameraSensor = {{
+    {.key = "enabled", .member = &CameraSensor::enabled, .unit = "",
+     .help = "apply the camera model to the observation's colour; `--perturb camera_noise` turns it on with "
+             "this block's values. Its draws come from the episode's sensor stream, never the actuator's"},
+    {.key = "exposure", .member = &CameraSensor::exposure, .unit = "",
+     .help = "`fixed`: signal = `gain` x rendered level. `auto`: each frame the gain moves towards "
+             "`target_level / mean rendered level` by `1 - exp(-dt / time_constant_s)` (first order, starting "
+             "from `gain` at reset)"},
+    {.key = "gain", .member = &CameraSensor::gain, .unit = "", .min = 0.0, .max = 64.0,
+     .help = "exposure gain (fixed), or the gain at reset (auto)", .step = 0.01},
+    {.key = "target_level", .member = &CameraSensor::target_level, .unit = "levels", .min = 1.0, .max = 255.0,
+     .help = "auto: the mean image level (before noise and clipping) the gain converges to", .step = 0.5},
+    {.key = "time_constant_s", .member = &CameraSensor::time_constant_s, .unit = "s", .min = 0.001, .max = 100.0,
+     .help = "auto: time constant of the gain loop; 63 % of a step in brightness is corrected after it",
+     .step = 0.01},
+    {.key = "min_gain", .member = &CameraSensor::min_gain, .unit = "", .min = 0.0, .max = 64.0,
+     .help = "auto: lower bound of the gain", .step = 0.01},
+    {.key = "max_gain", .member = &CameraSensor::max_gain, .unit = "", .min = 0.0, .max = 64.0,
+     .help = "auto: upper bound of the gain (a black frame leaves the gain where it is)", .step = 0.01},
+    {.key = "saturation_level", .member = &CameraSensor::saturation_level, .unit = "levels", .min = 1.0,
+     .max = 255.0, .help = "full well: a pixel's signal clips here (255: the 8-bit top)", .step = 0.5},
+    {.key = "bloom_fraction", .member = &CameraSensor::bloom_fraction, .unit = "", .min = 0.0, .max = 1.0,
+     .help = "share of the charge above saturation that spills into the same column, half up and half down, "
+             "filling each neighbour to saturation before passing on (CCD-style blooming; 0: none)",
+     .step = 0.01},
+    {.key = "shot_noise", .member = &CameraSensor::shot_noise, .unit = "",
+     .help = "photon shot noise: a level s reads `s + sqrt(s / electrons_per_level) N(0, 1)` (Poisson's normal "
+             "approximation)"},
+    {.key = "electrons_per_level", .member = &CameraSensor::electrons_per_level, .unit = "e-/level", .min = 0.01,
+     .max = 1e6, .help = "photo-electron scale: the shot-noise variance at level s is `s / electrons_per_level` "
+                         "levels^2 (full well = saturation_level x this)",
+     .step = 0.1},
+    {.key = "read_noise_levels", .member = &CameraSensor::read_noise_levels, .unit = "levels", .min = 0.0,
+     .max = 64.0, .help = "sigma of the read-out noise, added with the shot noise before clipping and rounding "
+                          "to 8 bits",
+     .step = 0.01},
+}};
+
+// $.sensors.depth: the depth model, applied to the observation's depth after the blur.
+constexpr std::array<SpecField<DepthSensor>, 6> kDepthSensor = {{
+    {.key = "enabled", .member = &DepthSensor::enabled, .unit = "",
+     .help = "apply the depth model; `--perturb depth_model` turns it on with this block's values. Dropped pixels "
+             "read 0, the render's own \"no return\""},
+    {.key = "noise_floor_m", .member = &DepthSensor::noise_floor_m, .unit = "m", .min = 0.0, .max = 10.0,
+     .help = "sigma0: a pixel at depth z reads `z + (sigma0 + k z^2) N(0, 1)`", .step = 0.0005},
+    {.key = "noise_k_per_m", .member = &DepthSensor::noise_k_per_m, .unit = "1/m", .min = 0.0, .max = 1.0,
+     .help = "k of the range noise; the sigma at 1 m is `sigma0 + k`", .step = 0.0001},
+    {.key = "min_brightness", .member = &DepthSensor::min_brightness, .unit = "levels", .min = 0.0, .max = 255.0,
+     .help = "a pixel whose rendered colour (mean of R, G, B, before the camera model) is darker than this reads "
+             "0",
+     .step = 0.5},
+    {.key = "max_incidence_deg", .member = &DepthSensor::max_incidence_deg, .unit = "deg", .min = 0.0, .max = 90.0,
+     .help = "a pixel whose surface (normal from the depth image's neighbours) meets its ray at more than this "
+             "angle from the normal reads 0 (grazing incidence)",
+     .step = 0.5},
+    {.key = "max_range_m", .member = &DepthSensor::max_range_m, .unit = "m", .min = 0.01, .max = 10000.0,
+     .help = "a pixel deeper than this reads 0", .step = 0.1},
+}};
+
+// $.sensors.randomise: domain randomisation of the sensors for training, drawn at each reset.
+constexpr std::array<SpecField<Randomise>, 9> kRandomise = {{
+    {.key = "enabled", .member = &Randomise::enabled, .unit = "",
+     .help = "at each reset draw the exposure gain, read noise, shot-noise scale and depth k uniformly from the "
+             "ranges below (from the episode's sensor stream), in place of the camera and depth blocks' values"},
+    {.key = "gain_min", .member = &Randomise::gain_min, .unit = "", .min = 0.0, .max = 64.0,
+     .help = "lower bound of the exposure gain", .step = 0.01},
+    {.key = "gain_max", .member = &Randomise::gain_max, .unit = "", .min = 0.0, .max = 64.0,
+     .help = "upper bound of the exposure gain", .step = 0.01},
+    {.key = "read_noise_min_levels", .member = &Randomise::read_noise_min_levels, .unit = "levels", .min = 0.0,
+     .max = 64.0, .help = "lower bound of the read-noise sigma", .step = 0.01},
+    {.key = "read_noise_max_levels", .member = &Randomise::read_noise_max_levels, .unit = "levels", .min = 0.0,
+     .max = 64.0, .help = "upper bound of the read-noise sigma", .step = 0.01},
+    {.key = "electrons_per_level_min", .member = &Randomise::electrons_per_level_min, .unit = "e-/level",
+     .min = 0.01, .max = 1e6, .help = "lower bound of the shot-noise scale", .step = 0.1},
+    {.key = "electrons_per_level_max", .member = &Randomise::electrons_per_level_max, .unit = "e-/level",
+     .min = 0.01, .max = 1e6, .help = "upper bound of the shot-noise scale", .step = 0.1},
+    {.key = "depth_k_min_per_m", .member = &Randomise::depth_k_min_per_m, .unit = "1/m", .min = 0.0, .max = 1.0,
+     .help = "lower bound of the depth noise's k", .step = 0.0001},
+    {.key = "depth_k_max_per_m", .member = &Randomise::depth_k_max_per_m, .unit = "1/m", .min = 0.0, .max = 1.0,
+     .help = "upper bound of the depth noise's k", .step = 0.0001},
+}};
+
 // $.episode: paper §II-C, the reward and the delayed ending.
 constexpr std::array<SpecField<Episode>, 9> kEpisode = {{
     {.key = "control_period_s", .member = &Episode::control_period_s, .unit = "s", .min = 0.001, .max = 10.0,
@@ -164,6 +250,18 @@ constexpr std::array<SpecField<Mesh>, 3> kMesh = {{
 constexpr std::array<SpecRule<Camera>, 1> kCameraRules = {{
     {"far_m", "far_m", "must be greater than near_m", [](const Camera& c) { return c.far_m > c.near_m; }},
 }};
+constexpr std::array<SpecRule<CameraSensor>, 1> kCameraSensorRules = {{
+    {"max_gain", "max_gain", "must be >= min_gain", [](const CameraSensor& c) { return c.max_gain >= c.min_gain; }},
+}};
+constexpr std::array<SpecRule<Randomise>, 4> kRandomiseRules = {{
+    {"gain_max", "gain_max", "must be >= gain_min", [](const Randomise& r) { return r.gain_max >= r.gain_min; }},
+    {"read_noise_max_levels", "read_noise_max_levels", "must be >= read_noise_min_levels",
+     [](const Randomise& r) { return r.read_noise_max_levels >= r.read_noise_min_levels; }},
+    {"electrons_per_level_max", "electrons_per_level_max", "must be >= electrons_per_level_min",
+     [](const Randomise& r) { return r.electrons_per_level_max >= r.electrons_per_level_min; }},
+    {"depth_k_max_per_m", "depth_k_max_per_m", "must be >= depth_k_min_per_m",
+     [](const Randomise& r) { return r.depth_k_max_per_m >= r.depth_k_min_per_m; }},
+}};
 constexpr std::array<SpecRule<Target>, 1> kTargetRules = {{
     {"mesh_path", "model", "give exactly one of \"model\" (a library name) or \"mesh_path\"",
      [](const Target& t) { return t.model.empty() != t.mesh_path.empty(); }},
@@ -182,6 +280,9 @@ template <> std::span<const SpecField<Target>> spec_fields<Target>() { return kT
 template <> std::span<const SpecField<Initial>> spec_fields<Initial>() { return kInitial; }
 template <> std::span<const SpecField<Perturb>> spec_fields<Perturb>() { return kPerturb; }
 template <> std::span<const SpecField<Episode>> spec_fields<Episode>() { return kEpisode; }
+template <> std::span<const SpecField<CameraSensor>> spec_fields<CameraSensor>() { return kCameraSensor; }
+template <> std::span<const SpecField<DepthSensor>> spec_fields<DepthSensor>() { return kDepthSensor; }
+template <> std::span<const SpecField<Randomise>> spec_fields<Randomise>() { return kRandomise; }
 template <> std::span<const SpecField<Mesh>> spec_fields<Mesh>() { return kMesh; }
 
 template <> std::span<const SpecRule<Top>> spec_rules<Top>() { return {}; }
@@ -191,6 +292,9 @@ template <> std::span<const SpecRule<Target>> spec_rules<Target>() { return kTar
 template <> std::span<const SpecRule<Initial>> spec_rules<Initial>() { return kInitialRules; }
 template <> std::span<const SpecRule<Perturb>> spec_rules<Perturb>() { return {}; }
 template <> std::span<const SpecRule<Episode>> spec_rules<Episode>() { return {}; }
+template <> std::span<const SpecRule<CameraSensor>> spec_rules<CameraSensor>() { return kCameraSensorRules; }
+template <> std::span<const SpecRule<DepthSensor>> spec_rules<DepthSensor>() { return {}; }
+template <> std::span<const SpecRule<Randomise>> spec_rules<Randomise>() { return kRandomiseRules; }
 template <> std::span<const SpecRule<Mesh>> spec_rules<Mesh>() { return {}; }
 
 }  // namespace avt

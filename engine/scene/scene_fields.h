@@ -24,6 +24,9 @@ template <> std::span<const SpecField<TargetSpec>> spec_fields<TargetSpec>();
 template <> std::span<const SpecField<InitialStateSpec>> spec_fields<InitialStateSpec>();
 template <> std::span<const SpecField<PerturbationSpec>> spec_fields<PerturbationSpec>();
 template <> std::span<const SpecField<EpisodeSpec>> spec_fields<EpisodeSpec>();
+template <> std::span<const SpecField<CameraSensorSpec>> spec_fields<CameraSensorSpec>();
+template <> std::span<const SpecField<DepthSensorSpec>> spec_fields<DepthSensorSpec>();
+template <> std::span<const SpecField<SensorRandomiseSpec>> spec_fields<SensorRandomiseSpec>();
 template <> std::span<const SpecField<MeshImportLimits>> spec_fields<MeshImportLimits>();
 
 template <> std::span<const SpecRule<SceneSpec>> spec_rules<SceneSpec>();
@@ -33,6 +36,9 @@ template <> std::span<const SpecRule<TargetSpec>> spec_rules<TargetSpec>();
 template <> std::span<const SpecRule<InitialStateSpec>> spec_rules<InitialStateSpec>();
 template <> std::span<const SpecRule<PerturbationSpec>> spec_rules<PerturbationSpec>();
 template <> std::span<const SpecRule<EpisodeSpec>> spec_rules<EpisodeSpec>();
+template <> std::span<const SpecRule<CameraSensorSpec>> spec_rules<CameraSensorSpec>();
+template <> std::span<const SpecRule<DepthSensorSpec>> spec_rules<DepthSensorSpec>();
+template <> std::span<const SpecRule<SensorRandomiseSpec>> spec_rules<SensorRandomiseSpec>();
 template <> std::span<const SpecRule<MeshImportLimits>> spec_rules<MeshImportLimits>();
 
 // The row of one member, e.g. spec_field(&PerturbationSpec::blur_level).max, for code that

@@ -84,6 +84,16 @@ nlohmann::json fields_json(const S& spec) {
   return object;
 }
 
+// $.sensors: three optional objects, no fields of its own.
+SensorsSpec read_sensors(JsonReader in) {
+  SensorsSpec s;
+  if (auto c = in.object("camera")) read_object(*c, s.camera);
+  if (auto d = in.object("depth")) read_object(*d, s.depth);
+  if (auto r = in.object("randomise")) read_object(*r, s.randomise);
+  in.reject_unknown_keys();
+  return s;
+}
+
 }  // namespace
 
 SceneSpec scene_from_json(const nlohmann::json& document, const std::string& file_label) {
@@ -96,6 +106,7 @@ SceneSpec scene_from_json(const nlohmann::json& document, const std::string& fil
     scene.targets.push_back(read_target(JsonReader(*element, file_label, path)));
   if (scene.targets.empty()) in.fail("targets", "needs at least one target");
   if (auto p = in.object("perturbations")) read_object(*p, scene.perturbations);
+  if (auto s = in.object("sensors")) scene.sensors = read_sensors(*s);
   if (auto e = in.object("episode")) read_object(*e, scene.episode);
   if (auto m = in.object("mesh_import")) read_object(*m, scene.mesh_import);
   in.reject_unknown_keys();
@@ -114,6 +125,9 @@ nlohmann::json scene_to_json(const SceneSpec& s) {
   scene["camera"] = fields_json(s.camera);
   scene["targets"] = targets;
   scene["perturbations"] = fields_json(s.perturbations);
+  scene["sensors"] = {{"camera", fields_json(s.sensors.camera)},
+                      {"depth", fields_json(s.sensors.depth)},
+                      {"randomise", fields_json(s.sensors.randomise)}};
   scene["episode"] = fields_json(s.episode);
   scene["mesh_import"] = fields_json(s.mesh_import);
   return scene;

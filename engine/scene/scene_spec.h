@@ -83,6 +83,59 @@ struct PerturbationSpec {
   int blur_level = 0;            // 0 (off) .. 4; observation = mean of last level+1 frames
 };
 
+// How the camera model sets its gain: a fixed value, or a first-order loop towards a target
+// mean level (auto-exposure).
+enum class ExposureMode { Fixed, Auto };
+
+// $.sensors.camera: exposure, full well, blooming, shot and read noise, applied to the
+// rendered (and blurred) colour at read-out (engine/sensors/camera_model.h).
+struct CameraSensorSpec {
+  bool enabled = false;                    // apply the model (`--perturb camera_noise` sets it)
+  ExposureMode exposure = ExposureMode::Fixed;
+  double gain = 1.0;                       // unitless, signal = gain x rendered level; auto: the gain at reset
+  double target_level = 110;               // levels (0..255), auto: mean level the loop drives towards
+  double time_constant_s = 0.5;            // s, auto: first-order time constant of the gain
+  double min_gain = 0.0625;                // unitless, auto: lower bound of the gain
+  double max_gain = 16;                    // unitless, auto: upper bound of the gain
+  double saturation_level = 255;           // levels, full well: charge above it clips and may bloom
+  double bloom_fraction = 0.5;             // unitless, share of the charge above saturation that spills along the column
+  bool shot_noise = true;                  // Poisson photo-electron noise (normal approximation)
+  double electrons_per_level = 20;         // e-/level, photo-electron scale: shot variance = level / this, in levels^2
+  double read_noise_levels = 2.0;          // levels, sigma of the read-out noise
+};
+
+// $.sensors.depth: range noise, dropouts and a maximum range, applied to the observation's
+// depth (engine/sensors/depth_model.h). A dropped pixel reads 0, the render's "no return".
+struct DepthSensorSpec {
+  bool enabled = false;                    // apply the model (`--perturb depth_model` sets it)
+  double noise_floor_m = 0.001;            // m, sigma0 of sigma(z) = sigma0 + k z^2
+  double noise_k_per_m = 0.0015;           // 1/m, k of sigma(z); sigma at 1 m = sigma0 + k
+  double min_brightness = 8;               // levels, mean RGB of the render below this: no return
+  double max_incidence_deg = 75;           // deg, angle between the ray and the surface normal above this: no return
+  double max_range_m = 15;                 // m, depth beyond this: no return
+};
+
+// $.sensors.randomise: per-episode uniform draws for training, from the sensor stream at reset.
+struct SensorRandomiseSpec {
+  bool enabled = false;                    // draw the four values below at each reset
+  double gain_min = 0.7;                   // unitless, exposure gain (auto: the gain at reset)
+  double gain_max = 1.4;                   // unitless
+  double read_noise_min_levels = 0.5;      // levels, read-noise sigma
+  double read_noise_max_levels = 4.0;      // levels
+  double electrons_per_level_min = 5;      // e-/level, shot-noise scale
+  double electrons_per_level_max = 50;     // e-/level
+  double depth_k_min_per_m = 0.0005;       // 1/m, k of the depth noise
+  double depth_k_max_per_m = 0.005;        // 1/m
+};
+
+// $.sensors: the camera and depth sensor models; without the block (or with both off) the
+// observation is the render itself.
+struct SensorsSpec {
+  CameraSensorSpec camera;
+  DepthSensorSpec depth;
+  SensorRandomiseSpec randomise;
+};
+
 struct EpisodeSpec {
   double control_period_s = 0.1;               // s, one camera frame per control step
   int substeps = 10;                           // physics substeps per control period
@@ -102,6 +155,7 @@ struct SceneSpec {
   CameraSpec camera;
   std::vector<TargetSpec> targets;    // the first one is the tracked target
   PerturbationSpec perturbations;
+  SensorsSpec sensors;                // camera and depth sensor models (off by default)
   EpisodeSpec episode;
   MeshImportLimits mesh_import;       // bounds of the child process that imports user meshes
   std::filesystem::path source_file;  // the scene file it was loaded from; names it in errors (not saved)

@@ -63,6 +63,9 @@ void validate_scene(const SceneSpec& scene, const std::string& file) {
   }
   if (scene.targets.empty()) throw InputError(file, "$.targets", "needs at least one target");
   check_fields(file, "$.perturbations", scene.perturbations);
+  check_fields(file, "$.sensors.camera", scene.sensors.camera);
+  check_fields(file, "$.sensors.depth", scene.sensors.depth);
+  check_fields(file, "$.sensors.randomise", scene.sensors.randomise);
   check_fields(file, "$.episode", scene.episode);
   check_fields(file, "$.mesh_import", scene.mesh_import);
 }

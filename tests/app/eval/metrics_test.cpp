@@ -77,14 +77,31 @@ TEST(Protocol, ResultsCsvReadsBackItsRows) {
 }
 
 TEST(Protocol, PerturbationListsParseAndRoundTrip) {
-  const PerturbationSpec all = parse_perturbations("noise,delay,blur3");
-  EXPECT_TRUE(all.actuator_noise);
-  EXPECT_TRUE(all.time_delay);
-  EXPECT_EQ(all.blur_level, 3);
+  const SceneSpec all = with_perturbations("noise,delay,blur3", SceneSpec{});
+  EXPECT_TRUE(all.perturbations.actuator_noise);
+  EXPECT_TRUE(all.perturbations.time_delay);
+  EXPECT_EQ(all.perturbations.blur_level, 3);
+  EXPECT_FALSE(all.sensors.camera.enabled);
+  EXPECT_FALSE(all.sensors.depth.enabled);
   EXPECT_EQ(describe_perturbations(all), "noise+delay+blur3");
-  EXPECT_EQ(describe_perturbations(parse_perturbations("none")), "none");
-  EXPECT_THROW(parse_perturbations("blur5"), InputError);
-  EXPECT_THROW(parse_perturbations("wind"), InputError);
+  EXPECT_EQ(describe_perturbations(with_perturbations("none", SceneSpec{})), "none");
+  EXPECT_THROW(with_perturbations("blur5", SceneSpec{}), InputError);
+  EXPECT_THROW(with_perturbations("wind", SceneSpec{}), InputError);
+}
+
+TEST(Protocol, SensorPerturbationsKeepTheScenesValues) {
+  // camera_noise and depth_model switch the models on with whatever the scene says.
+  SceneSpec scene;
+  scene.sensors.camera.read_noise_levels = 7;
+  scene.sensors.depth.max_range_m = 9;
+  const SceneSpec sensed = with_perturbations("camera_noise,depth_model", scene);
+  EXPECT_TRUE(sensed.sensors.camera.enabled);
+  EXPECT_TRUE(sensed.sensors.depth.enabled);
+  EXPECT_EQ(sensed.sensors.camera.read_noise_levels, 7);
+  EXPECT_EQ(sensed.sensors.depth.max_range_m, 9);
+  EXPECT_EQ(describe_perturbations(sensed), "camera_noise+depth_model");
+  EXPECT_EQ(describe_perturbations(with_perturbations("blur1,depth_model", SceneSpec{})), "blur1+depth_model");
+  EXPECT_NE(perturbation_names().find("camera_noise, depth_model"), std::string::npos);
 }
 
 }  // namespace

@@ -60,8 +60,12 @@ TEST(SceneFields, EachSavedKeyHasOneTableRow) {
   SceneSpec s = one_target_scene();
   s.targets[0].mesh_path = "m.obj";  // both strings set, so both are written
   const nlohmann::json j = scene_to_json(s);
-  EXPECT_EQ(json_keys(j, {"chaser", "camera", "targets", "perturbations", "episode", "mesh_import"}),
+  EXPECT_EQ(json_keys(j, {"chaser", "camera", "targets", "perturbations", "sensors", "episode", "mesh_import"}),
             table_keys<SceneSpec>());
+  EXPECT_EQ(json_keys(j["sensors"], {"camera", "depth", "randomise"}), std::set<std::string>{});
+  EXPECT_EQ(json_keys(j["sensors"]["camera"], {}), table_keys<CameraSensorSpec>());
+  EXPECT_EQ(json_keys(j["sensors"]["depth"], {}), table_keys<DepthSensorSpec>());
+  EXPECT_EQ(json_keys(j["sensors"]["randomise"], {}), table_keys<SensorRandomiseSpec>());
   EXPECT_EQ(json_keys(j["chaser"], {}), table_keys<ChaserSpec>());
   EXPECT_EQ(json_keys(j["camera"], {}), table_keys<CameraSpec>());
   EXPECT_EQ(json_keys(j["targets"][0], {"initial"}), table_keys<TargetSpec>());
@@ -97,6 +101,41 @@ TEST(SceneValidation, GivesTheReadersMessageWithoutJson) {
   EXPECT_EQ(message_direct(s), message_via_json(s));
   s.targets.clear();
   EXPECT_EQ(message_direct(s), "draft: $.targets: needs at least one target");
+}
+
+TEST(SceneValidation, ChecksTheSensorsBlockLikeTheReader) {
+  SceneSpec s = one_target_scene();
+  s.sensors.depth.max_incidence_deg = 120;
+  EXPECT_EQ(message_direct(s), "draft: $.sensors.depth.max_incidence_deg: out of range: 120.0 not in [0, 90]");
+  EXPECT_EQ(message_direct(s), message_via_json(s));
+  s = one_target_scene();
+  s.sensors.randomise.gain_max = 0.1;  // below gain_min
+  EXPECT_EQ(message_direct(s), "draft: $.sensors.randomise.gain_max: must be >= gain_min");
+  EXPECT_EQ(message_direct(s), message_via_json(s));
+  s = one_target_scene();
+  s.sensors.camera.min_gain = 20;  // above max_gain
+  EXPECT_EQ(message_direct(s), message_via_json(s));
+}
+
+TEST(SceneJson, SensorsRoundTripAndExposureIsReadByName) {
+  SceneSpec s = one_target_scene();
+  s.sensors.camera.enabled = true;
+  s.sensors.camera.exposure = ExposureMode::Auto;
+  s.sensors.depth.noise_k_per_m = 0.003;
+  s.sensors.randomise.enabled = true;
+  const nlohmann::json j = scene_to_json(s);
+  EXPECT_EQ(j["sensors"]["camera"]["exposure"], "auto");
+  const SceneSpec back = scene_from_json(j, "draft");
+  EXPECT_TRUE(back.sensors.camera.enabled);
+  EXPECT_EQ(back.sensors.camera.exposure, ExposureMode::Auto);
+  EXPECT_EQ(back.sensors.depth.noise_k_per_m, 0.003);
+  EXPECT_TRUE(back.sensors.randomise.enabled);
+  nlohmann::json bad = j;
+  bad["sensors"]["camera"]["exposure"] = "manual";
+  EXPECT_THROW(scene_from_json(bad, "draft"), InputError);
+  bad = j;
+  bad["sensors"]["lidar"] = nlohmann::json::object();
+  EXPECT_THROW(scene_from_json(bad, "draft"), InputError);
 }
 
 TEST(SceneValidation, ReportsTheFirstErrorInFileOrder) {
