@@ -14,7 +14,8 @@ namespace {
 // z (ray_x[x], ray_y[y], 1), so a frame needs W + H divisions, not one per point.
 struct PixelRays {
   std::vector<float> ray_x, ray_y;  // unitless, (x + 0.5 - cx) / fx and (y + 0.5 - cy) / fy
-  PixelRays(const Intrinsics& k, int w, int h) : ray_x(static_cast<std::size_t>(w)), ray_y(static_cast<std::size_t>(h)) {
+  PixelRays(const Intrinsics& k, int w, int h)
+      : ray_x(static_cast<std::size_t>(w)), ray_y(static_cast<std::size_t>(h)) {
     for (int x = 0; x < w; ++x) ray_x[x] = static_cast<float>((x + 0.5 - k.cx) / k.fx);
     for (int y = 0; y < h; ++y) ray_y[y] = static_cast<float>((y + 0.5 - k.cy) / k.fy);
   }

@@ -61,21 +61,58 @@ SceneSpec testdata_scene(const std::string& name) {
   return load_scene(testing::testdata("sensors/" + name + ".json"));
 }
 
+// 13 frames of a scene; the sums of their checksums and the tracked target at the end.
+struct ReferenceRun {
+  std::uint64_t rgb_sum = 0, depth_sum = 0;
+  Eigen::Vector3d p_C_T_m = Eigen::Vector3d::Zero();
+};
+
+ReferenceRun run_reference_steps(const SceneSpec& scene, std::uint64_t seed) {
+  Environment env(scene);
+  ReferenceRun run;
+  const StepResult* r = &env.reset(seed);
+  for (int n = 0; n < 13; ++n) {
+    if (n > 0) r = &env.step(command_from_action(n % 11, scene.chaser));
+    run.rgb_sum += checksum(r->observation.rgb);
+    run.depth_sum += checksum(r->observation.depth_m);
+  }
+  run.p_C_T_m = r->info.p_C_T_m;
+  return run;
+}
+
 TEST(SensorReadout, ASceneWithoutTheBlockStepsBitIdenticalToBeforeIt) {
   for (const Reference& ref : kReferences) {
-    const SceneSpec scene = testdata_scene(ref.scene);
-    Environment env(scene);
-    std::uint64_t rgb_sum = 0, depth_sum = 0;
-    const StepResult* r = &env.reset(ref.seed);
-    for (int n = 0; n < 13; ++n) {
-      if (n > 0) r = &env.step(command_from_action(n % 11, scene.chaser));
-      rgb_sum += checksum(r->observation.rgb);
-      depth_sum += checksum(r->observation.depth_m);
+    SceneSpec scene = testdata_scene(ref.scene);
+    // Without the block, and with a block whose models are off (randomisation drawing all the same).
+    SceneSpec models_off = scene;
+    models_off.sensors.camera.read_noise_levels = 9;
+    models_off.sensors.depth.max_range_m = 1;
+    models_off.sensors.randomise.enabled = true;
+    for (const SceneSpec* s : {&scene, &models_off}) {
+      const ReferenceRun run = run_reference_steps(*s, ref.seed);
+      const char* which = s == &scene ? "no block" : "models off";
+      EXPECT_EQ(run.rgb_sum, ref.rgb_sum) << ref.scene << ", " << which;
+      EXPECT_EQ(run.depth_sum, ref.depth_sum) << ref.scene << ", " << which;
+      for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(run.p_C_T_m[k], ref.p_C_T_m[k]) << ref.scene << ", " << which << ", axis " << k;
     }
-    EXPECT_EQ(rgb_sum, ref.rgb_sum) << ref.scene;
-    EXPECT_EQ(depth_sum, ref.depth_sum) << ref.scene;
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(r->info.p_C_T_m[k], ref.p_C_T_m[k]) << ref.scene << " axis " << k;
   }
+}
+
+TEST(SensorReadout, RandomisationDrawsNewSensorValuesAtEachResetFromTheSeed) {
+  SceneSpec scene = testing::box_scene();
+  scene.sensors.camera.enabled = true;
+  scene.sensors.randomise.enabled = true;
+  Environment env(scene);
+  env.reset(1);
+  const SensorState first = env.state().sensors;
+  env.reset(2);
+  const SensorState second = env.state().sensors;
+  env.reset(1);
+  EXPECT_EQ(env.state().sensors.gain, first.gain);
+  EXPECT_EQ(env.state().sensors.read_noise_levels, first.read_noise_levels);
+  EXPECT_NE(second.gain, first.gain);
+  EXPECT_NE(second.depth_k_per_m, first.depth_k_per_m);
 }
 
 // The box facing the camera with every sensor model and perturbation on.
