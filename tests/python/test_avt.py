@@ -66,6 +66,23 @@ class EnvTest(unittest.TestCase):
         b.reset(seed=5)
         np.testing.assert_array_equal(a.reset()[1]["p_C_T"], b.reset()[1]["p_C_T"])
 
+    def test_sensor_models_are_seeded_and_leave_the_ground_truth_alone(self):
+        sensors = {"camera": {"enabled": True}, "depth": {"enabled": True}}
+        plain, a, b = avt.make(SCENE), avt.make(SCENE, sensors=sensors), avt.make(SCENE, sensors=sensors)
+        plain_obs, plain_info = plain.reset(seed=3)
+        a_obs, a_info = a.reset(seed=3)
+        b_obs, _ = b.reset(seed=3)
+        np.testing.assert_array_equal(plain_info["p_C_T"], a_info["p_C_T"])
+        np.testing.assert_array_equal(a_obs["rgb"], b_obs["rgb"])  # the same seed, the same noise
+        np.testing.assert_array_equal(a_obs["depth"], b_obs["depth"])
+        self.assertFalse(np.array_equal(plain_obs["rgb"], a_obs["rgb"]))
+        # A sensed depth is 0 (no return) or near the rendered one, never a return from nothing.
+        self.assertTrue(((a_obs["depth"] == 0) | (plain_obs["depth"] > 0)).all())
+        returned = a_obs["depth"] > 0
+        self.assertGreater(returned.sum(), 0)
+        error = a_obs["depth"][returned] - plain_obs["depth"][returned]
+        self.assertLess(np.abs(error).max(), 1.0)
+
     def test_continuous_actions_scale_the_actuator_bound(self):
         env = avt.make(SCENE, chaser={"actuator": "position", "action_space": "continuous"},
                        targets=[{"model": "satellite_03", "initial": {"random": False, "p_C_T_m": [0, 0, 5]}}])
