@@ -493,6 +493,13 @@ TEST_F(AvtCli, UnknownSceneKeyExitsTwoNamingFileAndKey) {
                    {"bad_unknown_key.json", "$.camera.fov_degrees", "unknown key"});
 }
 
+TEST_F(AvtCli, AnUnknownPerturbationExitsTwoBeforeAnyMeasurement) {
+  expect_bad_input({"bench", "--perturb", "camera_noise,lens_flare"},
+                   {"--perturb", "lens_flare", "camera_noise, depth_model"});
+  expect_bad_input({"eval", "--agent", "random", "--perturb", "depth", "--out", (tmp_ / "o").string()},
+                   {"--perturb", "\"depth\""});
+}
+
 TEST_F(AvtCli, OutOfRangeValueExitsTwoNamingFieldAndRange) {
   expect_bad_input({"run", kData + "bad_fov_range.json", "--out", (tmp_ / "o").string()},
                    {"bad_fov_range.json", "$.camera.fov_x_deg", "500", "170"});
