@@ -28,6 +28,9 @@ add_library(avt_engine
   render/render_target.cpp
   render/depth_conversion.cpp
   render/renderer.cpp
+  render/gl_program.cpp
+  render/lit_program.cpp
+  render/shadow_map.cpp
   orbit/two_body.cpp
   orbit/lvlh.cpp
   orbit/hcw.cpp
@@ -44,6 +47,8 @@ add_library(avt_engine
   env/episode_seeds.cpp
   env/observer_camera.cpp
   env/vector_env.cpp
+  env/episode_lighting.cpp
+  env/chaser_box.cpp
 )
 target_include_directories(avt_engine PUBLIC ${CMAKE_SOURCE_DIR})
 # The read-back's depth conversion is a select between two IEEE results; without the promise

@@ -32,7 +32,7 @@ endfunction()
 # the studio's own GL code include, and the OpenCV bridge, which only code that uses OpenCV
 # includes. Generated, so a new header is checked without a listing.
 set(AVT_ENGINE_INTERNAL_HEADERS engine/render/gl.h engine/render/gl_object.h engine/render/gpu_mesh.h
-    engine/render/native_context.h
+    engine/render/native_context.h engine/render/gl_program.h engine/render/lit_program.h engine/render/shadow_map.h
     engine/env/gpu_scene.h engine/image/cv_image.h)
 file(GLOB_RECURSE avt_engine_headers RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/*.h)
 list(REMOVE_ITEM avt_engine_headers ${AVT_ENGINE_INTERNAL_HEADERS})
@@ -57,6 +57,8 @@ avt_test_module(engine_tests engine
     engine/render/depth_conversion_test.cpp
     engine/render/gl_backend_test.cpp
     engine/render/legacy_lighting_test.cpp
+    engine/render/lit_render_test.cpp
+    engine/env/episode_lighting_test.cpp
     engine/env/reward_test.cpp
     engine/env/episode_seeds_test.cpp
     engine/orbit/two_body_test.cpp

@@ -37,6 +37,15 @@ SceneSpec bench_scene(const std::string& model) {
   return scene;
 }
 
+SceneSpec lit_bench_scene(const std::string& model) {
+  SceneSpec scene = bench_scene(model);
+  scene.lighting.emplace();
+  scene.lighting->shadows = true;
+  scene.lighting->specular = true;
+  scene.lighting->earth.visible = true;
+  return scene;
+}
+
 void add_bench_command(CLI::App& app, BenchOptions& o) {
   CLI::App* bench = app.add_subcommand("bench", "Measure environment steps/s (RGB-D 256x256) for all 18 targets");
   bench->add_option("--steps", o.steps, "Measured steps per target")->check(CLI::Range(1, 1000000))->capture_default_str();
@@ -53,6 +62,11 @@ void add_bench_command(CLI::App& app, BenchOptions& o) {
       ->check(CLI::Range(1, 10000000));
   bench->add_option("--soak-steps", o.soak_steps, "Control steps per soak episode")
       ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  bench->add_option("--lighting", o.lighting,
+                    "full: measure every target twice, the default scene and a full `lighting` block (shadows, "
+                    "specular, Earth light), alternating, and print both")
+      ->check(CLI::IsMember({"none", "full"}))
       ->capture_default_str();
   bench->add_flag("--dqn", o.dqn,
                   "Instead, measure each Q-network at its default resolution: forward and update ms, decisions/s");
@@ -111,9 +125,43 @@ int bench_dqn(const BenchOptions& o) {
   return 0;
 }
 
+// Steps/s of one scene after the warm-up, the idle command throughout.
+double steps_per_s(const SceneSpec& scene, const BenchOptions& o) {
+  Environment env(scene);
+  env.reset(1);
+  const ChaserCommand idle = command_from_action(0, scene.chaser);
+  for (int i = 0; i < o.warmup; ++i) env.step(idle);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < o.steps; ++i) env.step(idle);
+  return o.steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The default and the full lighting per target, alternating so both see the same machine load.
+int bench_lighting(const BenchOptions& o) {
+  nlohmann::json per_target = nlohmann::json::object();
+  std::vector<double> plain_rates, lit_rates;
+  if (!o.json) std::printf("%-14s %9s %12s %16s\n", "target", "triangles", "steps/s", "lit steps/s");
+  for (const LibraryEntry& entry : TargetLibrary::shipped().entries()) {
+    const double plain = steps_per_s(bench_scene(entry.name), o);
+    const double lit = steps_per_s(lit_bench_scene(entry.name), o);
+    plain_rates.push_back(plain);
+    lit_rates.push_back(lit);
+    per_target[entry.name] = {{"default", plain}, {"lighting_full", lit}};
+    if (!o.json) std::printf("%-14s %9d %12.0f %16.0f\n", entry.name.c_str(), entry.triangles, plain, lit);
+  }
+  const double plain_median = median(plain_rates), lit_median = median(lit_rates);
+  if (o.json)
+    std::printf("%s\n", nlohmann::json{{"targets", per_target}, {"median_steps_per_s", plain_median},
+                                       {"median_lit_steps_per_s", lit_median}}.dump(2).c_str());
+  else
+    std::printf("%-14s %9s %12.0f %16.0f\n", "median", "", plain_median, lit_median);
+  return 0;
+}
+
 }  // namespace
 
 int bench_command(const BenchOptions& o) {
+  if (o.lighting == "full") return bench_lighting(o);
   if (o.dqn) return bench_dqn(o);
   if (o.vector) return bench_vector(o);
   if (o.soak > 0) return bench_soak({o.soak, o.soak_steps, std::min(100, o.soak / 10), o.json});
@@ -122,15 +170,7 @@ int bench_command(const BenchOptions& o) {
   std::vector<double> rates;
   if (!o.json) std::printf("%-14s %9s %12s\n", "target", "triangles", "steps/s");
   for (const LibraryEntry& entry : TargetLibrary::shipped().entries()) {
-    const SceneSpec scene = bench_scene(entry.name);
-    Environment env(scene);
-    env.reset(1);
-    const ChaserCommand idle = command_from_action(0, scene.chaser);
-    for (int i = 0; i < o.warmup; ++i) env.step(idle);
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < o.steps; ++i) env.step(idle);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double rate = o.steps / seconds;
+    const double rate = steps_per_s(bench_scene(entry.name), o);
     rates.push_back(rate);
     per_target[entry.name] = rate;
     if (!o.json) std::printf("%-14s %9d %12.0f\n", entry.name.c_str(), entry.triangles, rate);

@@ -18,11 +18,15 @@ struct BenchOptions {
   bool vector = false; // measure VectorEnv's aggregate steps/s for N = 1..16 instead
   int soak = 0;        // > 0: run this many short episodes and report memory and descriptors
   int soak_steps = 5;  // steps per soak episode
+  std::string lighting = "none";  // "full": also measure each target under the `lighting` block, side by side
 };
 
 // The paper's default scene with library model `model` held at r*, slowly spinning, so every
 // measured frame renders the whole model.
 SceneSpec bench_scene(const std::string& model);
+// The same under a full `lighting` block: sun shadows (targets and the chaser's box), specular
+// highlights and the Earth's albedo light.
+SceneSpec lit_bench_scene(const std::string& model);
 
 // The median of a bench's repeated figures (the mean of the middle two for an even count; 0
 // for none): these machines are shared and noisy, so benches quote medians.

@@ -1,6 +1,7 @@
 #include "engine/env/compiled_world.h"
 
 #include "engine/env/action_set.h"
+#include "engine/env/chaser_box.h"
 #include "engine/env/gpu_scene.h"
 #include "engine/io/input_error.h"
 #include "engine/io/isolated_mesh_import.h"
@@ -64,6 +65,9 @@ StepConstants compile_constants(const SceneSpec& scene) {
   k.perturbations = PerturbationModel::from(scene.perturbations);
   k.reward = RewardRule::from(e);
   k.ending = EndingRule::from(e);
+  k.lighting = scene.lighting;
+  k.lighting_randomisation = scene.randomisation.lighting;
+  if (k.lighting_randomisation && !k.lighting) k.lighting.emplace();
   return k;
 }
 
@@ -103,6 +107,9 @@ CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
   if (gpu_ && std::filesystem::exists(chaser_file))
     gpu_->chaser_mesh = &gpu_->renderer.upload(load_mesh(chaser_file, 1.0));
   p_B_C_ = Eigen::Vector3d(0, 0, scene_.chaser.size_m.z() / 2);
+  // The chaser's box casts the sun's shadow (only a lit scene with shadows uploads it).
+  if (gpu_ && constants_.lighting && constants_.lighting->shadows)
+    gpu_->chaser_box = &gpu_->renderer.upload(box_mesh(scene_.chaser.size_m));
 }
 
 CompiledWorld::~CompiledWorld() = default;

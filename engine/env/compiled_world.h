@@ -5,6 +5,7 @@
 // the step never reads the spec. Any number of environments share one; they must draw from
 // one thread, since they share one GL context.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct StepConstants {
   PerturbationModel perturbations;  // actuator noise, delay and blur frame count
   RewardRule reward;                // r_vis - lambda * e, and r*
   EndingRule ending;                // delayed ending and truncation
+  // The `lighting` block (a `randomisation.lighting` section alone implies the defaults);
+  // absent: the paper's fixed sun and shader.
+  std::optional<LightingSpec> lighting;
+  std::optional<LightingRandomisationSpec> lighting_randomisation;
 };
 
 class CompiledWorld {

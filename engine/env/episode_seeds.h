@@ -20,6 +20,13 @@ std::uint64_t evaluation_seed(std::uint64_t base, std::size_t target_index, int 
 // Episode k of a run reset with `first_seed`: k = 0 is first_seed itself, later episodes are
 // splitmix64 mixes of the two, so runs from neighbouring seeds do not share episodes.
 std::uint64_t stream_seed(std::uint64_t first_seed, std::uint64_t k);
+// Streams of randomisation drawn apart from the episode's generator, so that switching one on
+// changes no other draw (the sensors' ranges take another stream).
+inline constexpr std::uint64_t kLightingRandomisationStream = 0x6c69676874ull;  // "light"
+// The seed of one randomisation stream of an episode: a splitmix64 mix of the two.
+inline std::uint64_t randomisation_seed(std::uint64_t episode_seed, std::uint64_t stream) {
+  return stream_seed(episode_seed, stream);
+}
 // Environment i of a vector reset with `seed` starts from seed + i, as Gymnasium's vector
 // environments seed theirs, so avt.VectorEnv equals a SyncVectorEnv of avt.make.
 inline std::uint64_t vector_env_seed(std::uint64_t seed, int env) { return seed + static_cast<std::uint64_t>(env); }

@@ -9,6 +9,7 @@
 
 #include "engine/env/camera_frame.h"
 #include "engine/env/chaser_command.h"
+#include "engine/env/episode_lighting.h"
 #include "engine/env/perturbation.h"
 #include "engine/physics/physics_world.h"
 
@@ -33,6 +34,7 @@ struct EpisodeState {
   // Which moment this is: a new value at every reset, step and placement, so that a scratch
   // knows whether its Bullet world already holds `physics` (engine/env/step_scratch.h).
   std::uint64_t moment = 0;
+  EpisodeLighting lighting;    // this episode's sun and Earth (scenes with a `lighting` block)
 };
 
 }  // namespace avt

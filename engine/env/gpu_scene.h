@@ -13,6 +13,7 @@ struct GpuScene {
   std::vector<const GpuMesh*> target_meshes;   // per target, in the renderer
   std::vector<Eigen::Isometry3d> T_T_M;        // mesh frame M in the target frame T (COM offset)
   const GpuMesh* chaser_mesh = nullptr;        // null when the asset is missing
+  const GpuMesh* chaser_box = nullptr;         // chaser.size_m box centred on B, shadow caster (lit scenes)
 };
 
 }  // namespace avt

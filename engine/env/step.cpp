@@ -133,6 +133,10 @@ void reset_physics(const CompiledWorld& world, EpisodeState& state, StepScratch&
   }
   scratch.physics.reset(chaser, targets);
   record_physics(state, scratch);
+  // The episode's sky, from the start's line of sight (its own generator: no draw above moves).
+  if (const auto& sky = world.constants().lighting)
+    state.lighting = draw_episode_lighting(*sky, world.constants().lighting_randomisation ? &*world.constants().lighting_randomisation : nullptr,
+                                           T_I_C0, targets[0].p_I_m, seed);
   const int blur_level = world.constants().perturbations.blur_frames - 1;
   state.rgb_blur = FrameBlur<Image8u3>(blur_level);
   state.depth_blur = FrameBlur<Image32f1>(blur_level);
@@ -179,8 +183,8 @@ void step_physics(const CompiledWorld& world, EpisodeState& state, StepScratch& 
   state.time_s += duration;
 }
 
-void camera_view(const CompiledWorld& world, const StepScratch& scratch, std::vector<DrawItem>& items,
-                 Lighting& lighting) {
+void camera_view(const CompiledWorld& world, const EpisodeState& state, const StepScratch& scratch,
+                 std::vector<DrawItem>& items, Lighting& lighting) {
   const GpuScene& gpu = world.gpu();
   const PhysicsWorld& physics = scratch.physics;
   const Eigen::Isometry3d T_C_I = camera_pose_I(world, physics.chaser_state()).inverse();
@@ -189,13 +193,21 @@ void camera_view(const CompiledWorld& world, const StepScratch& scratch, std::ve
     const Eigen::Isometry3d T_C_T = T_C_I * physics.target_state(i).T_I_body();
     items.push_back({gpu.target_meshes[i], T_C_T * gpu.T_T_M[i], static_cast<std::uint8_t>(kTrackedTargetId + i)});
   }
-  lighting = Lighting{};
-  lighting.sun_direction_C = T_C_I.linear() * sun_direction_I();
+  const std::optional<LightingSpec>& sky = world.constants().lighting;
+  if (!sky) {
+    lighting = Lighting{};
+    lighting.sun_direction_C = T_C_I.linear() * sun_direction_I();
+    return;
+  }
+  lighting = frame_lighting(*sky, state.lighting, T_C_I.linear(), state.time_s);
+  // The chaser's box: centred on B, and C sits at p_B_C with B's axes.
+  if (gpu.chaser_box != nullptr)
+    lighting.shadow_caster = {gpu.chaser_box, Eigen::Isometry3d(Eigen::Translation3d(-world.p_B_C())), 0};
 }
 
-void draw_camera(const CompiledWorld& world, StepScratch& scratch) {
+void draw_camera(const CompiledWorld& world, const EpisodeState& state, StepScratch& scratch) {
   Lighting lighting;
-  camera_view(world, scratch, scratch.draw_items, lighting);
+  camera_view(world, state, scratch, scratch.draw_items, lighting);
   world.gpu().renderer.draw(scratch.camera_target, world.intrinsics(), scratch.draw_items, lighting);
   scratch.camera_target.read_pixels();
 }
@@ -221,13 +233,13 @@ const StepResult& finish_frame(const CompiledWorld& world, EpisodeState& state, 
 
 const StepResult& reset_episode(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, std::uint64_t seed) {
   reset_physics(world, state, scratch, seed);
-  draw_camera(world, scratch);
+  draw_camera(world, state, scratch);
   return finish_frame(world, state, scratch, true);
 }
 
 const StepResult& step(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, const ChaserCommand& command) {
   step_physics(world, state, scratch, command);
-  draw_camera(world, scratch);
+  draw_camera(world, state, scratch);
   return finish_frame(world, state, scratch, false);
 }
 
@@ -251,7 +263,7 @@ const StepResult& place_target(const CompiledWorld& world, EpisodeState& state, 
   target.q_I_body = Eigen::Quaterniond(T_I_C.linear()) * q_C_T;
   physics.set_target(i, target);
   record_physics(state, scratch);
-  draw_camera(world, scratch);
+  draw_camera(world, state, scratch);
   return finish_frame(world, state, scratch, true);
 }
 

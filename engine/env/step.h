@@ -50,9 +50,11 @@ void push_target(const CompiledWorld& world, EpisodeState& state, std::size_t i,
 void reset_physics(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, std::uint64_t seed);
 void step_physics(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, const ChaserCommand& command);
 // What the camera sees now (from the scratch's Bullet world): the draw list and its lighting.
-void camera_view(const CompiledWorld& world, const StepScratch& scratch, std::vector<DrawItem>& items, Lighting& lighting);
+// `state` gives the episode's sun and time (scenes with a `lighting` block).
+void camera_view(const CompiledWorld& world, const EpisodeState& state, const StepScratch& scratch,
+                 std::vector<DrawItem>& items, Lighting& lighting);
 // Draws this scratch's camera and reads it back (GL thread).
-void draw_camera(const CompiledWorld& world, StepScratch& scratch);
+void draw_camera(const CompiledWorld& world, const EpisodeState& state, StepScratch& scratch);
 // Converts `tile_px` of `target` into the state's frame, then blur, ground truth and outcome.
 // `first_frame` after reset_physics, false after step_physics.
 const StepResult& finish_frame(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch,

@@ -77,7 +77,7 @@ void VectorEnv::render_batch(const std::vector<bool>& was_reset) {
   const Intrinsics& k = world_->intrinsics();
   for (int i = 0; i < size(); ++i) {
     const PixelRect tile = b.tile_rect(i, k);
-    camera_view(*world_, slots_[i]->scratch, b.items[i], b.views[i].lighting);
+    camera_view(*world_, slots_[i]->state, slots_[i]->scratch, b.items[i], b.views[i].lighting);
     b.views[i].items = &b.items[i];
     b.views[i].x_px = tile.x;
     b.views[i].y_px = tile.y;
@@ -102,7 +102,7 @@ void VectorEnv::advance(const std::vector<bool>& was_reset, const std::vector<st
     render_batch(was_reset);
     return;
   }
-  for (int i = 0; i < size(); ++i) draw_camera(*world_, slots_[i]->scratch);
+  for (int i = 0; i < size(); ++i) draw_camera(*world_, slots_[i]->state, slots_[i]->scratch);
   for_each_env(size(), [&](int i) { finish_frame(*world_, slots_[i]->state, slots_[i]->scratch, was_reset[i]); });
 }
 

@@ -14,6 +14,7 @@ struct MeshData {
   std::vector<Eigen::Vector3f> normals;    // unit, in M
   std::vector<Eigen::Vector2f> uvs;        // texture coordinates, (0,0) bottom-left
   std::vector<Eigen::Vector3f> colors;     // linear RGB in [0,1]: material Kd tint
+  std::vector<Eigen::Vector4f> specular;   // per vertex: Ks (linear RGB in [0,1]) and Ns (Phong exponent); empty: matte
   std::vector<std::uint32_t> indices;      // 3 per triangle, counter-clockwise outside
   Image8u3 texture;                        // RGB diffuse map, or empty (white)
   std::string source;                      // file it came from, for messages

@@ -48,6 +48,25 @@ Image8u3 load_diffuse_texture(const aiScene& scene, const std::filesystem::path&
   return {};
 }
 
+// A material's specular colour Ks and Phong exponent Ns. glTF's metallic-roughness, when
+// present, maps to Blinn-Phong: Ks = mix(0.04, Kd, metallic), Ns = 2 / roughness^4 - 2
+// (the exponent whose lobe matches a GGX lobe of alpha = roughness^2).
+Eigen::Vector4f material_specular(const aiMaterial& material, const aiColor4D& kd) {
+  float metallic = 0, roughness = 0;
+  if (material.Get(AI_MATKEY_METALLIC_FACTOR, metallic) == AI_SUCCESS &&
+      material.Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness) == AI_SUCCESS) {
+    const auto mix = [&](float c) { return 0.04f + (c - 0.04f) * std::clamp(metallic, 0.0f, 1.0f); };
+    const float r = std::clamp(roughness, 0.05f, 1.0f);
+    const float ns = std::clamp(2.0f / (r * r * r * r) - 2.0f, 1.0f, 4096.0f);
+    return {mix(kd.r), mix(kd.g), mix(kd.b), ns};
+  }
+  aiColor4D ks(0, 0, 0, 1);
+  float ns = 1;
+  material.Get(AI_MATKEY_COLOR_SPECULAR, ks);
+  material.Get(AI_MATKEY_SHININESS, ns);
+  return {ks.r, ks.g, ks.b, std::max(ns, 1.0f)};
+}
+
 // Appends one assimp node's meshes, transformed into the root frame.
 void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, float scale,
                  MeshData& out) {
@@ -58,6 +77,7 @@ void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
     aiColor4D kd(1, 1, 1, 1);
     scene.mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, kd);
+    const Eigen::Vector4f specular = material_specular(*scene.mMaterials[mesh.mMaterialIndex], kd);
     const auto base = static_cast<std::uint32_t>(out.positions.size());
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D p = transform * mesh.mVertices[v];
@@ -67,6 +87,7 @@ void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
       out.normals.emplace_back(n.x, n.y, n.z);
       const aiVector3D uv = mesh.HasTextureCoords(0) ? mesh.mTextureCoords[0][v] : aiVector3D(0, 0, 0);
       out.uvs.emplace_back(uv.x, uv.y);
+      out.specular.push_back(specular);
       // Vertex colours (PLY, glTF) win over the material tint when present.
       if (mesh.HasVertexColors(0)) {
         const aiColor4D& c = mesh.mColors[0][v];

@@ -66,6 +66,7 @@ class Reader {
 bool consistent(const MeshData& m) {
   const std::size_t n = m.positions.size();
   if (m.normals.size() != n || m.uvs.size() != n || m.colors.size() != n) return false;
+  if (!m.specular.empty() && m.specular.size() != n) return false;
   if (m.indices.size() % 3 != 0) return false;
   for (std::uint32_t i : m.indices)
     if (i >= n) return false;
@@ -83,6 +84,7 @@ std::string encode_mesh(const MeshData& mesh) {
   w.array(mesh.normals);
   w.array(mesh.uvs);
   w.array(mesh.colors);
+  w.array(mesh.specular);
   w.array(mesh.indices);
   const Image8u3 texture = mesh.texture.is_packed() ? mesh.texture : mesh.texture.clone();
   w.count(static_cast<std::uint64_t>(texture.height_px()));
@@ -118,7 +120,7 @@ std::optional<MeshImportReply> decode_mesh_reply(const std::string& bytes) {
   if (tag != kMeshTag) return std::nullopt;
   MeshData m;
   if (!r.text(m.source) || !r.array(m.positions) || !r.array(m.normals) || !r.array(m.uvs) ||
-      !r.array(m.colors) || !r.array(m.indices) || !consistent(m))
+      !r.array(m.colors) || !r.array(m.specular) || !r.array(m.indices) || !consistent(m))
     return std::nullopt;
   // The texture: rows x cols RGB bytes, or 0 x 0 for none.
   std::uint64_t rows = 0, cols = 0;

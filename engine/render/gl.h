@@ -29,7 +29,8 @@ namespace avt {
   X(GenVertexArrays) X(GenerateMipmap) X(GetProgramiv) X(GetShaderInfoLog) X(GetShaderiv)      \
   X(GetUniformLocation) X(LinkProgram) X(PixelStorei) X(ReadPixels) X(RenderbufferStorage) X(ShaderSource)          \
   X(TexImage2D) X(TexParameteri) X(Uniform1f) X(Uniform1i) X(Uniform3fv) X(UniformMatrix3fv) X(UniformMatrix4fv)    \
-  X(UseProgram) X(VertexAttribPointer) X(Viewport)
+  X(UseProgram) X(VertexAttribPointer) X(Viewport) X(Disable) X(PolygonOffset) X(FramebufferTexture2D)          \
+  X(DrawBuffer) X(ReadBuffer)
 
 struct GlFunctions {
 #define AVT_GL_MEMBER(Name) decltype(&::gl##Name) Name = nullptr;

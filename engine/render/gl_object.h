@@ -27,6 +27,13 @@ class GlObject {
   GLuint name_ = 0;
 };
 
+// A fresh name from a glGen* entry point (gl().GenTextures...).
+inline GLuint generate_name(void (*gen)(GLsizei, GLuint*)) {
+  GLuint name = 0;
+  gen(1, &name);
+  return name;
+}
+
 inline void delete_buffer(GLuint n) { gl().DeleteBuffers(1, &n); }
 inline void delete_vertex_array(GLuint n) { gl().DeleteVertexArrays(1, &n); }
 inline void delete_texture(GLuint n) { gl().DeleteTextures(1, &n); }

@@ -1,5 +1,6 @@
 #include "engine/render/gpu_mesh.h"
 
+#include <algorithm>
 #include <array>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -10,27 +11,22 @@ namespace avt {
 
 namespace {
 
-// Interleaved layout: position (3), normal (3), uv (2), colour (3).
+// Interleaved layout: position (3), normal (3), uv (2), colour (3), Ks and Ns (4).
 struct Vertex {
   float position[3];
   float normal[3];
   float uv[2];
   float color[3];
+  float specular[4];
 };
-
-GLuint generate(void (*gen)(GLsizei, GLuint*)) {
-  GLuint name = 0;
-  gen(1, &name);
-  return name;
-}
 
 }  // namespace
 
 GpuMesh::GpuMesh(const MeshData& mesh)
-    : vertex_array_(generate(gl().GenVertexArrays)),
-      vertices_(generate(gl().GenBuffers)),
-      indices_(generate(gl().GenBuffers)),
-      texture_(generate(gl().GenTextures)),
+    : vertex_array_(generate_name(gl().GenVertexArrays)),
+      vertices_(generate_name(gl().GenBuffers)),
+      indices_(generate_name(gl().GenBuffers)),
+      texture_(generate_name(gl().GenTextures)),
       index_count_(static_cast<GLsizei>(mesh.indices.size())) {
   std::vector<Vertex> interleaved(mesh.positions.size());
   for (std::size_t i = 0; i < interleaved.size(); ++i) {
@@ -40,6 +36,8 @@ GpuMesh::GpuMesh(const MeshData& mesh)
       v.normal[k] = mesh.normals[i][k];
       v.color[k] = mesh.colors[i][k];
     }
+    // A mesh without specular data is matte (Ks = 0).
+    for (int k = 0; k < 4; ++k) v.specular[k] = mesh.specular.empty() ? (k == 3 ? 1.0f : 0.0f) : mesh.specular[i][k];
     v.uv[0] = mesh.uvs[i][0];
     v.uv[1] = mesh.uvs[i][1];
   }
@@ -50,15 +48,25 @@ GpuMesh::GpuMesh(const MeshData& mesh)
   gl().BufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(std::uint32_t), mesh.indices.data(),
                GL_STATIC_DRAW);
   // Attribute locations match the shader in renderer.cpp.
-  const std::array<std::pair<int, std::size_t>, 4> attributes = {{
+  const std::array<std::pair<int, std::size_t>, 5> attributes = {{
       {3, offsetof(Vertex, position)}, {3, offsetof(Vertex, normal)},
-      {2, offsetof(Vertex, uv)}, {3, offsetof(Vertex, color)}}};
+      {2, offsetof(Vertex, uv)}, {3, offsetof(Vertex, color)}, {4, offsetof(Vertex, specular)}}};
   for (GLuint location = 0; location < attributes.size(); ++location) {
     gl().EnableVertexAttribArray(location);
     gl().VertexAttribPointer(location, attributes[location].first, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<const void*>(attributes[location].second));
   }
   gl().BindVertexArray(0);
+  // The sphere about the box centre that holds every vertex.
+  if (!mesh.positions.empty()) {
+    Eigen::Vector3f lo = mesh.positions[0], hi = mesh.positions[0];
+    for (const Eigen::Vector3f& p : mesh.positions) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    center_M_ = 0.5f * (lo + hi);
+    for (const Eigen::Vector3f& p : mesh.positions) radius_m_ = std::max(radius_m_, double((p - center_M_).norm()));
+  }
 
   // A mesh without texture samples a single white texel, so one shader serves all.
   gl().BindTexture(GL_TEXTURE_2D, texture_.get());
@@ -74,6 +82,11 @@ GpuMesh::GpuMesh(const MeshData& mesh)
   gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
   gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+}
+
+void GpuMesh::draw_geometry() const {
+  gl().BindVertexArray(vertex_array_.get());
+  gl().DrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
 }
 
 void GpuMesh::draw() const {

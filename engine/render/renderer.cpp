@@ -1,14 +1,17 @@
 #include "engine/render/renderer.h"
 
 #include "engine/render/gl_object.h"
+#include "engine/render/gl_program.h"
 #include "engine/render/gpu_mesh.h"
-
-#include <stdexcept>
-#include <string>
+#include "engine/render/lit_program.h"
+#include "engine/render/shadow_map.h"
 
 namespace avt {
 
 namespace {
+
+// Texels per side of the sun's shadow map: about 1 cm on a 10 m scene.
+constexpr int kShadowMapPx = 2048;
 
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position_M;
@@ -44,36 +47,6 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum kind, const char* source) {
-  const GLuint shader = gl().CreateShader(kind);
-  gl().ShaderSource(shader, 1, &source, nullptr);
-  gl().CompileShader(shader);
-  GLint ok = 0;
-  gl().GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    gl().GetShaderInfoLog(shader, sizeof log, nullptr, log);
-    gl().DeleteShader(shader);
-    throw std::runtime_error(std::string("shader compile failed: ") + log);
-  }
-  return shader;
-}
-
-GLuint link_program() {
-  const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fragment = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  const GLuint program = gl().CreateProgram();
-  gl().AttachShader(program, vertex);
-  gl().AttachShader(program, fragment);
-  gl().LinkProgram(program);
-  gl().DeleteShader(vertex);
-  gl().DeleteShader(fragment);
-  GLint ok = 0;
-  gl().GetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("shader link failed");
-  return program;
-}
-
 }  // namespace
 
 Eigen::Matrix4f projection_from_intrinsics(const Intrinsics& k) {
@@ -91,7 +64,7 @@ Eigen::Matrix4f projection_from_intrinsics(const Intrinsics& k) {
 }
 
 struct Renderer::Program {
-  GlProgram program{link_program()};
+  GlProgram program{link_program(kVertexShader, kFragmentShader)};
   GLint mvp_location = gl().GetUniformLocation(program.get(), "mvp");
   GLint normal_matrix_location = gl().GetUniformLocation(program.get(), "normal_matrix");
   GLint sun_location = gl().GetUniformLocation(program.get(), "sun_C");
@@ -104,7 +77,7 @@ Renderer::Renderer() : program_(std::make_unique<Program>()) {
   gl().Uniform1i(gl().GetUniformLocation(program_->program.get(), "diffuse"), 0);
 }
 
-// Meshes and the program go before the context (reverse member order).
+// Meshes and the programs go before the context (reverse member order).
 Renderer::~Renderer() = default;
 
 const GpuMesh& Renderer::upload(const MeshData& mesh) {
@@ -117,7 +90,7 @@ void Renderer::draw(RenderTarget& target, const Intrinsics& k, const std::vector
                     const Lighting& lighting) {
   ++draw_count_;
   begin_frame(target);
-  draw_items(k, items, lighting);
+  draw_items(target, 0, 0, k, items, lighting);
 }
 
 void Renderer::draw_tiles(RenderTarget& target, const Intrinsics& k, const std::vector<TiledView>& views) {
@@ -126,7 +99,7 @@ void Renderer::draw_tiles(RenderTarget& target, const Intrinsics& k, const std::
   for (const TiledView& view : views) {
     // The projection puts image row 0 at GL row 0, so a tile's GL y is its image row.
     gl().Viewport(view.x_px, view.y_px, k.width_px, k.height_px);
-    draw_items(k, *view.items, view.lighting);
+    draw_items(target, view.x_px, view.y_px, k, *view.items, view.lighting);
   }
 }
 
@@ -142,7 +115,12 @@ void Renderer::begin_frame(RenderTarget& target) {
   gl().UseProgram(program_->program.get());
 }
 
-void Renderer::draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting) {
+void Renderer::draw_items(const RenderTarget& target, int x_px, int y_px, const Intrinsics& k,
+                          const std::vector<DrawItem>& items, const Lighting& lighting) {
+  if (lighting.physical) {
+    draw_lit_items(target, x_px, y_px, k, items, lighting);
+    return;
+  }
   const Eigen::Vector3f sun = lighting.sun_direction_C.normalized().cast<float>();
   gl().Uniform3fv(program_->sun_location, 1, sun.data());
   gl().Uniform1f(program_->ambient_location, static_cast<float>(lighting.ambient));
@@ -155,6 +133,34 @@ void Renderer::draw_items(const Intrinsics& k, const std::vector<DrawItem>& item
     gl().Uniform1f(program_->id_location, item.id / 255.0f);
     item.mesh->draw();
   }
+}
+
+void Renderer::draw_lit_items(const RenderTarget& target, int x_px, int y_px, const Intrinsics& k,
+                              const std::vector<DrawItem>& items, const Lighting& lighting) {
+  if (!lit_) lit_ = std::make_unique<LitProgram>();
+  // The shadow pass first (a sun that is off casts nothing), then back to the camera's tile.
+  Eigen::Matrix4f C_to_shadow = Eigen::Matrix4f::Identity();
+  GLuint shadow_texture = 0;
+  if (lighting.shadows && lighting.sun_scale > 0 && !items.empty()) {
+    if (!shadow_map_) shadow_map_ = std::make_unique<ShadowMap>(kShadowMapPx);
+    casters_.clear();
+    for (const DrawItem& item : items) casters_.push_back({item.mesh, item.T_C_M});
+    if (lighting.shadow_caster.mesh != nullptr) casters_.push_back({lighting.shadow_caster.mesh, lighting.shadow_caster.T_C_M});
+    C_to_shadow = shadow_map_->render(lighting.sun_direction_C, casters_);
+    shadow_texture = shadow_map_->depth_texture();
+    target.bind();
+    gl().Viewport(x_px, y_px, k.width_px, k.height_px);
+  }
+  lit_->use(lighting, C_to_shadow, shadow_texture, shadow_map_ ? shadow_map_->size_px() : 0,
+            shadow_map_ ? shadow_map_->texel_m() : 0.0f);
+  const Eigen::Matrix4f projection = projection_from_intrinsics(k);
+  for (const DrawItem& item : items) {
+    const Eigen::Matrix4f T_C_M = item.T_C_M.matrix().cast<float>();
+    lit_->set_item(projection * T_C_M, T_C_M, item.id / 255.0f);
+    item.mesh->draw();
+  }
+  // The next view of a batch may be unlit.
+  gl().UseProgram(program_->program.get());
 }
 
 }  // namespace avt

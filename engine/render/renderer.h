@@ -1,6 +1,8 @@
 #pragma once
 // Draws meshes seen from a pinhole camera (OpenCV frame: x right, y down, z forward) into a
-// RenderTarget. Lighting is a directional sun plus a little ambient, over a black sky.
+// RenderTarget. Lighting is a directional sun plus a little ambient, over a black sky; a
+// physical Lighting (a scene's `lighting` block) adds specular, the sun's shadow map and the
+// Earth's albedo light in a second shader, leaving the first one untouched.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
@@ -13,8 +15,13 @@
 
 namespace avt {
 
-class GpuMesh;  // engine/render/gpu_mesh.h, engine-internal (GL)
-
+class GpuMesh;     // engine/render/gpu_mesh.h, engine-internal (GL)
+class LitProgram;  // engine/render/lit_program.h, engine-internal (GL)
+class ShadowMap;   // engine/render/shadow_map.h, engine-internal (GL)
+struct ShadowCaster {
+  const GpuMesh* mesh = nullptr;
+  Eigen::Isometry3d T_C_M = Eigen::Isometry3d::Identity();  // mesh frame M into C
+};
 struct DrawItem {
   const GpuMesh* mesh = nullptr;
   Eigen::Isometry3d T_C_M = Eigen::Isometry3d::Identity();  // mesh frame M into camera C
@@ -24,6 +31,15 @@ struct DrawItem {
 struct Lighting {
   Eigen::Vector3d sun_direction_C{0.3, 0.5, 1.0};  // direction the light travels, in C
   double ambient = 0.12;                           // unitless share of unlit brightness
+  // The rest is read only when `physical` (a scene with a `lighting` block): without it the
+  // paper's Lambert + ambient shader draws, and no shadow pass runs.
+  bool physical = false;
+  double sun_scale = 1.0;                          // unitless: irradiance x eclipse factor
+  bool specular = true;                            // Blinn-Phong from the meshes' Ks/Ns
+  bool shadows = true;                             // the sun's shadow map
+  Eigen::Vector3d albedo_direction_C{0.0, -1.0, 0.0};  // direction the Earth's reflected light travels, in C
+  Eigen::Vector3d albedo_rgb = Eigen::Vector3d::Zero();  // unitless per channel: the Earth light's strength
+  DrawItem shadow_caster;                          // casts a shadow, never drawn (the chaser's box); mesh null: none
 };
 
 // One camera view of a batch: its tile of the target and what it sees, lit in its own C.
@@ -56,10 +72,18 @@ class Renderer {
 
  private:
   void begin_frame(RenderTarget& target);  // binds and clears the whole target
-  void draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting);
+  // `target` and the viewport origin (px) are rebound after a shadow pass.
+  void draw_items(const RenderTarget& target, int x_px, int y_px, const Intrinsics& k,
+                  const std::vector<DrawItem>& items, const Lighting& lighting);
+  void draw_lit_items(const RenderTarget& target, int x_px, int y_px, const Intrinsics& k,
+                      const std::vector<DrawItem>& items, const Lighting& lighting);
   struct Program;  // the shader and its uniform locations, in renderer.cpp (GL)
   GlContext context_;  // first member: current before the program and meshes exist
   std::unique_ptr<Program> program_;
+  // Made on the first physical frame: a scene without lighting never creates them.
+  std::unique_ptr<LitProgram> lit_;
+  std::unique_ptr<ShadowMap> shadow_map_;
+  std::vector<ShadowCaster> casters_;  // reused every shadow pass
   std::vector<std::unique_ptr<GpuMesh>> meshes_;
   std::uint64_t draw_count_ = 0;
 };

@@ -84,6 +84,10 @@ std::string section_table(const std::string& section) {
   if (section == "perturbations") return table<PerturbationSpec>("$.perturbations");
   if (section == "episode") return table<EpisodeSpec>("$.episode");
   if (section == "mesh_import") return table<MeshImportLimits>("$.mesh_import");
+  if (section == "lighting") return table<LightingSpec>("$.lighting");
+  if (section == "earth") return table<EarthSpec>("$.lighting.earth");
+  if (section == "eclipse") return table<EclipseSpec>("$.lighting.eclipse");
+  if (section == "randomisation_lighting") return table<LightingRandomisationSpec>("$.randomisation.lighting");
   throw std::runtime_error("unknown scene-fields section \"" + section + "\"");
 }
 

@@ -1,6 +1,7 @@
 #include "engine/scene/scene_fields.h"
 
 #include <array>
+#include <cmath>
 
 namespace avt {
 
@@ -19,6 +20,15 @@ using Initial = InitialStateSpec;
 using Perturb = PerturbationSpec;
 using Episode = EpisodeSpec;
 using Mesh = MeshImportLimits;
+using Light = LightingSpec;
+using Earth = EarthSpec;
+using Eclipse = EclipseSpec;
+using LightRandom = LightingRandomisationSpec;
+
+constexpr double kMaxEpisodeS = 1e6;
+
+// A unit vector within 1e-3 (a direction typed by hand to 3-4 digits passes).
+bool is_unit(const Eigen::Vector3d& v) { return std::abs(v.norm() - 1.0) <= 1e-3; }
 
 // $: the scene's label and default seed (the nested objects follow in scene_json.cpp).
 constexpr std::array<SpecField<Top>, 2> kTop = {{
@@ -160,6 +170,77 @@ constexpr std::array<SpecField<Mesh>, 3> kMesh = {{
      .help = "size of the arrays it may send back; `AVT_MESH_OUTPUT_MB` overrides the scene", .step = 16.0},
 }};
 
+// $.lighting: the sun of issue 29 (the Earth and eclipse objects follow in scene_json.cpp).
+constexpr std::array<SpecField<Light>, 7> kLight = {{
+    {.key = "sun_direction_I", .member = &Light::sun_direction_I, .unit = "", .min = -1.0, .max = 1.0,
+     .help = "unit direction the sunlight travels (from the sun to the scene) in I, fixed for the episode; "
+             "`[0, 0, 0]`: place the sun by `sun_azimuth_deg` and `sun_elevation_deg` instead",
+     .step = 0.01},
+    {.key = "sun_azimuth_deg", .member = &Light::sun_azimuth_deg, .unit = "deg", .min = -360.0, .max = 360.0,
+     .help = "where the sun stands seen from the tracked target, about the chaser->target line of sight at "
+             "reset: 0 straight behind the camera (front-lit), +90 towards the image's right (+x of C), 180 "
+             "behind the target (back-lit). Fixed in I for the episode",
+     .step = 0.5},
+    {.key = "sun_elevation_deg", .member = &Light::sun_elevation_deg, .unit = "deg", .min = -90.0, .max = 90.0,
+     .help = "the sun's angle above the plane of the line of sight and the image's x axis, positive towards the "
+             "image's top (-y of C)",
+     .step = 0.5},
+    {.key = "irradiance", .member = &Light::irradiance, .unit = "", .min = 0.0, .max = 100.0,
+     .help = "scale of the sunlight (exposure): 1.0 = 1361 W/m^2, the solar constant at 1 AU", .step = 0.01},
+    {.key = "ambient", .member = &Light::ambient, .unit = "", .min = 0.0, .max = 1.0,
+     .help = "starlight: the share of a surface's colour seen with no sun and no Earth", .step = 0.005},
+    {.key = "specular", .member = &Light::specular, .unit = "",
+     .help = "Blinn-Phong highlights from the materials' `Ks` and `Ns` (glTF: metallic and roughness)"},
+    {.key = "shadows", .member = &Light::shadows, .unit = "",
+     .help = "shadow map from the sun: every target shadows itself and the others, and the chaser's box "
+             "(`chaser.size_m`) casts onto them (it is never drawn in the camera image)"},
+}};
+
+// $.lighting.earth: the Earth's albedo light (its disc in the image is the background pass).
+constexpr std::array<SpecField<Earth>, 4> kEarth = {{
+    {.key = "visible", .member = &Earth::visible, .unit = "",
+     .help = "the Earth is in the sky: a second, diffuse, bluish light from `nadir_I`, scaled by `albedo`, the "
+             "view factor `(R / (R + h))^2` and the lit fraction `(1 + cos alpha) / 2` of its visible disc "
+             "(alpha: the sun-Earth-chaser phase angle)"},
+    {.key = "altitude_km", .member = &Earth::altitude_km, .unit = "km", .min = 100.0, .max = 100000.0,
+     .help = "h, the chaser's altitude above the surface (R = 6378.137 km)", .step = 1.0},
+    {.key = "nadir_I", .member = &Earth::nadir_I, .unit = "", .min = -1.0, .max = 1.0,
+     .help = "unit direction from the chaser to the Earth's centre, in I", .step = 0.01},
+    {.key = "albedo", .member = &Earth::albedo, .unit = "", .min = 0.0, .max = 1.0,
+     .help = "the Earth's Bond albedo", .step = 0.01},
+}};
+
+// $.lighting.eclipse: the sun off between two episode times.
+constexpr std::array<SpecField<Eclipse>, 3> kEclipse = {{
+    {.key = "start_s", .member = &Eclipse::start_s, .unit = "s", .min = 0.0, .max = kMaxEpisodeS,
+     .help = "episode time at which the sun is fully off (the umbra begins)", .step = 0.1},
+    {.key = "end_s", .member = &Eclipse::end_s, .unit = "s", .min = 0.0, .max = kMaxEpisodeS,
+     .help = "episode time at which the umbra ends; `end_s == start_s`: no eclipse", .step = 0.1},
+    {.key = "penumbra_s", .member = &Eclipse::penumbra_s, .unit = "s", .min = 0.0, .max = kMaxEpisodeS,
+     .help = "length of the penumbra on each side: the sun ramps linearly 1 -> 0 over `[start_s - penumbra_s, "
+             "start_s]` and 0 -> 1 over `[end_s, end_s + penumbra_s]`",
+     .step = 0.1},
+}};
+
+// $.randomisation.lighting: per-episode ranges, drawn on a stream of their own.
+constexpr std::array<SpecField<LightRandom>, 7> kLightRandom = {{
+    {.key = "sun_azimuth_min_deg", .member = &LightRandom::sun_azimuth_min_deg, .unit = "deg", .min = -360.0,
+     .max = 360.0, .help = "lower bound of the sun's azimuth (as `lighting.sun_azimuth_deg`), uniform", .step = 0.5},
+    {.key = "sun_azimuth_max_deg", .member = &LightRandom::sun_azimuth_max_deg, .unit = "deg", .min = -360.0,
+     .max = 360.0, .help = "upper bound of the azimuth", .step = 0.5},
+    {.key = "sun_elevation_min_deg", .member = &LightRandom::sun_elevation_min_deg, .unit = "deg", .min = -90.0,
+     .max = 90.0, .help = "lower bound of the sun's elevation (as `lighting.sun_elevation_deg`), uniform",
+     .step = 0.5},
+    {.key = "sun_elevation_max_deg", .member = &LightRandom::sun_elevation_max_deg, .unit = "deg", .min = -90.0,
+     .max = 90.0, .help = "upper bound of the elevation", .step = 0.5},
+    {.key = "irradiance_min", .member = &LightRandom::irradiance_min, .unit = "", .min = 0.0, .max = 100.0,
+     .help = "lower bound of the irradiance scale, uniform", .step = 0.01},
+    {.key = "irradiance_max", .member = &LightRandom::irradiance_max, .unit = "", .min = 0.0, .max = 100.0,
+     .help = "upper bound of the irradiance scale", .step = 0.01},
+    {.key = "earth_visible_probability", .member = &LightRandom::earth_visible_probability, .unit = "", .min = 0.0,
+     .max = 1.0, .help = "probability that the Earth (and its albedo light) is in an episode's sky", .step = 0.01},
+}};
+
 // The rules across fields, each placed after the last field it reads.
 constexpr std::array<SpecRule<Camera>, 1> kCameraRules = {{
     {"far_m", "far_m", "must be greater than near_m", [](const Camera& c) { return c.far_m > c.near_m; }},
@@ -172,6 +253,25 @@ constexpr std::array<SpecRule<Initial>, 1> kInitialRules = {{
     {"max_spin_degps", "depth_max_m", "must be >= depth_min_m",
      [](const Initial& s) { return s.depth_max_m >= s.depth_min_m; }},
 }};
+constexpr std::array<SpecRule<Light>, 1> kLightRules = {{
+    {"sun_direction_I", "sun_direction_I",
+     "must be a unit vector (norm 1 within 1e-3), or [0, 0, 0] to use sun_azimuth_deg and sun_elevation_deg",
+     [](const Light& l) { return l.sun_direction_I.squaredNorm() == 0 || is_unit(l.sun_direction_I); }},
+}};
+constexpr std::array<SpecRule<Earth>, 1> kEarthRules = {{
+    {"nadir_I", "nadir_I", "must be a unit vector (norm 1 within 1e-3)", [](const Earth& e) { return is_unit(e.nadir_I); }},
+}};
+constexpr std::array<SpecRule<Eclipse>, 1> kEclipseRules = {{
+    {"end_s", "end_s", "must be >= start_s", [](const Eclipse& e) { return e.end_s >= e.start_s; }},
+}};
+constexpr std::array<SpecRule<LightRandom>, 3> kLightRandomRules = {{
+    {"sun_azimuth_max_deg", "sun_azimuth_max_deg", "must be >= sun_azimuth_min_deg",
+     [](const LightRandom& r) { return r.sun_azimuth_max_deg >= r.sun_azimuth_min_deg; }},
+    {"sun_elevation_max_deg", "sun_elevation_max_deg", "must be >= sun_elevation_min_deg",
+     [](const LightRandom& r) { return r.sun_elevation_max_deg >= r.sun_elevation_min_deg; }},
+    {"irradiance_max", "irradiance_max", "must be >= irradiance_min",
+     [](const LightRandom& r) { return r.irradiance_max >= r.irradiance_min; }},
+}};
 
 }  // namespace
 
@@ -183,6 +283,10 @@ template <> std::span<const SpecField<Initial>> spec_fields<Initial>() { return 
 template <> std::span<const SpecField<Perturb>> spec_fields<Perturb>() { return kPerturb; }
 template <> std::span<const SpecField<Episode>> spec_fields<Episode>() { return kEpisode; }
 template <> std::span<const SpecField<Mesh>> spec_fields<Mesh>() { return kMesh; }
+template <> std::span<const SpecField<Light>> spec_fields<Light>() { return kLight; }
+template <> std::span<const SpecField<Earth>> spec_fields<Earth>() { return kEarth; }
+template <> std::span<const SpecField<Eclipse>> spec_fields<Eclipse>() { return kEclipse; }
+template <> std::span<const SpecField<LightRandom>> spec_fields<LightRandom>() { return kLightRandom; }
 
 template <> std::span<const SpecRule<Top>> spec_rules<Top>() { return {}; }
 template <> std::span<const SpecRule<Chaser>> spec_rules<Chaser>() { return {}; }
@@ -192,5 +296,9 @@ template <> std::span<const SpecRule<Initial>> spec_rules<Initial>() { return kI
 template <> std::span<const SpecRule<Perturb>> spec_rules<Perturb>() { return {}; }
 template <> std::span<const SpecRule<Episode>> spec_rules<Episode>() { return {}; }
 template <> std::span<const SpecRule<Mesh>> spec_rules<Mesh>() { return {}; }
+template <> std::span<const SpecRule<Light>> spec_rules<Light>() { return kLightRules; }
+template <> std::span<const SpecRule<Earth>> spec_rules<Earth>() { return kEarthRules; }
+template <> std::span<const SpecRule<Eclipse>> spec_rules<Eclipse>() { return kEclipseRules; }
+template <> std::span<const SpecRule<LightRandom>> spec_rules<LightRandom>() { return kLightRandomRules; }
 
 }  // namespace avt

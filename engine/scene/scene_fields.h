@@ -25,6 +25,10 @@ template <> std::span<const SpecField<InitialStateSpec>> spec_fields<InitialStat
 template <> std::span<const SpecField<PerturbationSpec>> spec_fields<PerturbationSpec>();
 template <> std::span<const SpecField<EpisodeSpec>> spec_fields<EpisodeSpec>();
 template <> std::span<const SpecField<MeshImportLimits>> spec_fields<MeshImportLimits>();
+template <> std::span<const SpecField<LightingSpec>> spec_fields<LightingSpec>();
+template <> std::span<const SpecField<EarthSpec>> spec_fields<EarthSpec>();
+template <> std::span<const SpecField<EclipseSpec>> spec_fields<EclipseSpec>();
+template <> std::span<const SpecField<LightingRandomisationSpec>> spec_fields<LightingRandomisationSpec>();
 
 template <> std::span<const SpecRule<SceneSpec>> spec_rules<SceneSpec>();
 template <> std::span<const SpecRule<ChaserSpec>> spec_rules<ChaserSpec>();
@@ -34,6 +38,10 @@ template <> std::span<const SpecRule<InitialStateSpec>> spec_rules<InitialStateS
 template <> std::span<const SpecRule<PerturbationSpec>> spec_rules<PerturbationSpec>();
 template <> std::span<const SpecRule<EpisodeSpec>> spec_rules<EpisodeSpec>();
 template <> std::span<const SpecRule<MeshImportLimits>> spec_rules<MeshImportLimits>();
+template <> std::span<const SpecRule<LightingSpec>> spec_rules<LightingSpec>();
+template <> std::span<const SpecRule<EarthSpec>> spec_rules<EarthSpec>();
+template <> std::span<const SpecRule<EclipseSpec>> spec_rules<EclipseSpec>();
+template <> std::span<const SpecRule<LightingRandomisationSpec>> spec_rules<LightingRandomisationSpec>();
 
 // The row of one member, e.g. spec_field(&PerturbationSpec::blur_level).max, for code that
 // repeats a range (a command line's blur1..blur4).

@@ -49,6 +49,22 @@ void read_object(JsonReader in, S& spec) {
   in.reject_unknown_keys();
 }
 
+LightingSpec read_lighting(JsonReader in) {
+  LightingSpec l;
+  read_fields(in, l);
+  if (auto earth = in.object("earth")) read_object(*earth, l.earth);
+  if (auto eclipse = in.object("eclipse")) read_object(*eclipse, l.eclipse);
+  in.reject_unknown_keys();
+  return l;
+}
+
+RandomisationSpec read_randomisation(JsonReader in) {
+  RandomisationSpec r;
+  if (auto lighting = in.object("lighting")) read_object(*lighting, r.lighting.emplace());
+  in.reject_unknown_keys();
+  return r;
+}
+
 TargetSpec read_target(JsonReader in) {
   TargetSpec t;
   read_fields(in, t);
@@ -98,6 +114,8 @@ SceneSpec scene_from_json(const nlohmann::json& document, const std::string& fil
   if (auto p = in.object("perturbations")) read_object(*p, scene.perturbations);
   if (auto e = in.object("episode")) read_object(*e, scene.episode);
   if (auto m = in.object("mesh_import")) read_object(*m, scene.mesh_import);
+  if (auto l = in.object("lighting")) scene.lighting = read_lighting(*l);
+  if (auto r = in.object("randomisation")) scene.randomisation = read_randomisation(*r);
   in.reject_unknown_keys();
   return scene;
 }
@@ -116,6 +134,18 @@ nlohmann::json scene_to_json(const SceneSpec& s) {
   scene["perturbations"] = fields_json(s.perturbations);
   scene["episode"] = fields_json(s.episode);
   scene["mesh_import"] = fields_json(s.mesh_import);
+  // Only when present: a scene saved without them keeps the paper's sky.
+  if (s.lighting) {
+    nlohmann::json lighting = fields_json(*s.lighting);
+    lighting["earth"] = fields_json(s.lighting->earth);
+    lighting["eclipse"] = fields_json(s.lighting->eclipse);
+    scene["lighting"] = lighting;
+  }
+  if (!s.randomisation.empty()) {
+    nlohmann::json randomisation = nlohmann::json::object();
+    if (s.randomisation.lighting) randomisation["lighting"] = fields_json(*s.randomisation.lighting);
+    scene["randomisation"] = randomisation;
+  }
   return scene;
 }
 

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,52 @@ struct EpisodeSpec {
   int max_steps = 1000;                        // truncate after this many steps
 };
 
+// $.lighting.earth: the Earth below the orbit, as a second (diffuse, bluish) light.
+struct EarthSpec {
+  bool visible = false;                    // the Earth is in the sky (its albedo light; its disc is drawn behind)
+  double altitude_km = 500.0;              // km, the chaser's altitude above the Earth's surface
+  Eigen::Vector3d nadir_I{0.0, 1.0, 0.0};  // unit, from the chaser towards the Earth's centre, in I
+  double albedo = 0.3;                     // unitless Bond albedo of the Earth
+};
+
+// $.lighting.eclipse: a scheduled pass through the Earth's shadow (off when end_s <= start_s).
+struct EclipseSpec {
+  double start_s = 0.0;     // s of episode time, the sun is fully off from here
+  double end_s = 0.0;       // s, to here
+  double penumbra_s = 0.0;  // s, linear ramp of the sun 1 -> 0 before start_s and 0 -> 1 after end_s
+};
+
+// $.lighting: the sun, the Earth and eclipses (issue 29). Absent: the paper's fixed sun and
+// shader, bit for bit.
+struct LightingSpec {
+  Eigen::Vector3d sun_direction_I{0.0, 0.0, 0.0};  // unit, the sunlight's travel direction in I; zero: use the angles
+  double sun_azimuth_deg = -24.0;    // deg, sun seen from the target, from the line of sight (0: behind the camera)
+  double sun_elevation_deg = 17.0;   // deg, towards the image's top
+  double irradiance = 1.0;           // unitless, 1 = 1361 W/m^2 at 1 AU
+  double ambient = 0.02;             // unitless, starlight share of a surface's colour
+  bool specular = true;              // Blinn-Phong highlights from the materials' Ks/Ns
+  bool shadows = true;               // shadow map from the sun (targets and the chaser's box cast)
+  EarthSpec earth;
+  EclipseSpec eclipse;
+};
+
+// $.randomisation.lighting: drawn once per episode from the episode seed, on its own stream.
+struct LightingRandomisationSpec {
+  double sun_azimuth_min_deg = -180.0;   // deg, azimuth ~ U(min, max) from the line of sight
+  double sun_azimuth_max_deg = 180.0;    // deg
+  double sun_elevation_min_deg = -60.0;  // deg, elevation ~ U(min, max)
+  double sun_elevation_max_deg = 60.0;   // deg
+  double irradiance_min = 1.0;           // unitless, irradiance ~ U(min, max)
+  double irradiance_max = 1.0;           // unitless
+  double earth_visible_probability = 0.0;  // unitless, P(the Earth is in the sky)
+};
+
+// $.randomisation: domain randomisation for training, one optional object per subsystem.
+struct RandomisationSpec {
+  std::optional<LightingRandomisationSpec> lighting;  // implies a default `lighting` block when that is absent
+  bool empty() const { return !lighting; }
+};
+
 struct SceneSpec {
   std::string name = "unnamed";
   std::uint64_t seed = 0;             // default episode seed
@@ -104,6 +151,8 @@ struct SceneSpec {
   PerturbationSpec perturbations;
   EpisodeSpec episode;
   MeshImportLimits mesh_import;       // bounds of the child process that imports user meshes
+  std::optional<LightingSpec> lighting;  // absent: the paper's sky (images as before issue 29)
+  RandomisationSpec randomisation;       // written only when it holds a section
   std::filesystem::path source_file;  // the scene file it was loaded from; names it in errors (not saved)
 };
 

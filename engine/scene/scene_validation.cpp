@@ -65,6 +65,12 @@ void validate_scene(const SceneSpec& scene, const std::string& file) {
   check_fields(file, "$.perturbations", scene.perturbations);
   check_fields(file, "$.episode", scene.episode);
   check_fields(file, "$.mesh_import", scene.mesh_import);
+  if (scene.lighting) {
+    check_fields(file, "$.lighting", *scene.lighting);
+    check_fields(file, "$.lighting.earth", scene.lighting->earth);
+    check_fields(file, "$.lighting.eclipse", scene.lighting->eclipse);
+  }
+  if (scene.randomisation.lighting) check_fields(file, "$.randomisation.lighting", *scene.randomisation.lighting);
 }
 
 }  // namespace avt

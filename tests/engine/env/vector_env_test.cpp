@@ -147,34 +147,52 @@ TEST(VectorEnv, PerEnvironmentRenderingIsExactlyASingleEnvironment) {
   }
 }
 
-// Physics and the post-render work run on OpenCV's thread pool: one thread and two give the
-// same bits, images included, in both rendering modes, through autoresets.
+// Every environment's pose, reward and image sums over 9 steps (through autoresets), with
+// OpenCV's pool at `threads`.
+std::vector<double> run_values(const SceneSpec& scene, int threads, bool batch) {
+  cv::setNumThreads(threads);
+  VectorEnv vec(scene, 6, batch);
+  vec.reset(11);
+  std::vector<double> values;
+  for (int step = 0; step < 9; ++step) {
+    std::vector<ChaserCommand> commands;
+    for (int i = 0; i < 6; ++i) commands.push_back(command_from_action((step + i) % 11, scene.chaser));
+    vec.step(commands);
+    for (int i = 0; i < 6; ++i) {
+      const StepResult& r = vec.result(i);
+      const cv::Scalar rgb = cv::sum(cv_view(r.observation.rgb));
+      values.insert(values.end(), {r.info.p_C_T_m.x(), r.info.p_C_T_m.y(), r.info.p_C_T_m.z(), r.reward, rgb[0],
+                                   rgb[1], rgb[2], cv::sum(cv_view(r.observation.depth_m))[0]});
+    }
+  }
+  return values;
+}
+
+// One thread and two give the same bits, images included, in both rendering modes.
+void expect_thread_count_changes_nothing(const SceneSpec& scene) {
+  const int threads_before = cv::getNumThreads();
+  for (const bool batch : {false, true})
+    EXPECT_EQ(run_values(scene, 1, batch), run_values(scene, 2, batch))
+        << (batch ? "batch renderer" : "one render per environment");
+  cv::setNumThreads(threads_before);
+}
+
+// Physics and the post-render work run on OpenCV's thread pool.
 TEST(VectorEnv, TheThreadCountChangesNothing) {
   SceneSpec scene = short_scene();
   scene.targets[0].initial.w_T_degps = {20, 30, 10};
-  const int threads_before = cv::getNumThreads();
-  for (const bool batch : {false, true}) {
-    std::vector<std::vector<double>> runs;
-    for (const int threads : {1, 2}) {
-      cv::setNumThreads(threads);
-      VectorEnv vec(scene, 6, batch);
-      vec.reset(11);
-      std::vector<double> values;
-      for (int step = 0; step < 9; ++step) {
-        std::vector<ChaserCommand> commands;
-        for (int i = 0; i < 6; ++i) commands.push_back(command_from_action((step + i) % 11, scene.chaser));
-        vec.step(commands);
-        for (int i = 0; i < 6; ++i) {
-          const StepResult& r = vec.result(i);
-          values.insert(values.end(), {r.info.p_C_T_m.x(), r.info.p_C_T_m.y(), r.info.p_C_T_m.z(), r.reward,
-                                       cv::sum(cv_view(r.observation.rgb))[0], cv::sum(cv_view(r.observation.depth_m))[0]});
-        }
-      }
-      runs.push_back(values);
-    }
-    EXPECT_EQ(runs[0], runs[1]) << (batch ? "batch renderer" : "one render per environment");
-  }
-  cv::setNumThreads(threads_before);
+  expect_thread_count_changes_nothing(scene);
+}
+
+// A randomised sky (sun, irradiance, Earth drawn per episode on their own stream) too: the
+// same seed gives the same frames whatever the thread count.
+TEST(VectorEnv, RandomisedLightingIsTheSameWhateverTheThreadCount) {
+  SceneSpec scene = short_scene();
+  scene.randomisation.lighting.emplace();
+  scene.randomisation.lighting->irradiance_min = 0.5;
+  scene.randomisation.lighting->irradiance_max = 1.5;
+  scene.randomisation.lighting->earth_visible_probability = 0.5;
+  expect_thread_count_changes_nothing(scene);
 }
 
 }  // namespace

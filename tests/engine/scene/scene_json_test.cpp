@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "engine/io/input_error.h"
+#include "engine/scene/scene_validation.h"
 
 namespace avt {
 namespace {
@@ -91,6 +92,72 @@ TEST(SceneJson, MalformedFileGivesInputError) {
   { std::ofstream(path) << "{\"targets\": [ "; }
   EXPECT_THROW(load_scene(path), InputError);
   EXPECT_THROW(load_scene("/nonexistent/scene.json"), InputError);
+}
+
+// The `lighting` and `randomisation` blocks (issue 29): optional, round-tripped, checked.
+TEST(LightingJson, AbsentBlocksStayAbsentWhenSaved) {
+  const SceneSpec s = scene_from_json(minimal(), "mem");
+  EXPECT_FALSE(s.lighting);
+  EXPECT_TRUE(s.randomisation.empty());
+  const nlohmann::json saved = scene_to_json(s);
+  EXPECT_FALSE(saved.contains("lighting"));
+  EXPECT_FALSE(saved.contains("randomisation"));
+}
+
+TEST(LightingJson, BlockRoundTripsWithDefaultsFilledIn) {
+  nlohmann::json doc = minimal();
+  doc["lighting"] = {{"sun_azimuth_deg", 90},
+                     {"irradiance", 1.3},
+                     {"earth", {{"visible", true}, {"nadir_I", {0, 0, 1}}}},
+                     {"eclipse", {{"start_s", 10}, {"end_s", 40}, {"penumbra_s", 4}}}};
+  doc["randomisation"] = {{"lighting", {{"irradiance_min", 0.5}, {"irradiance_max", 2}}}};
+  const SceneSpec a = scene_from_json(doc, "mem");
+  ASSERT_TRUE(a.lighting);
+  EXPECT_EQ(a.lighting->sun_azimuth_deg, 90);
+  EXPECT_EQ(a.lighting->sun_elevation_deg, 17);
+  EXPECT_EQ(a.lighting->earth.altitude_km, 500);
+  EXPECT_EQ(a.lighting->earth.albedo, 0.3);
+  EXPECT_EQ(a.lighting->eclipse.penumbra_s, 4);
+  ASSERT_TRUE(a.randomisation.lighting);
+  EXPECT_EQ(a.randomisation.lighting->irradiance_max, 2);
+  const nlohmann::json saved = scene_to_json(a);
+  EXPECT_EQ(scene_to_json(scene_from_json(saved, "mem")), saved);
+  EXPECT_NO_THROW(validate_scene(a, "mem"));
+}
+
+TEST(LightingJson, BadValuesNameTheirField) {
+  nlohmann::json doc = minimal();
+  doc["lighting"] = {{"sun_direction_I", {1, 1, 0}}};
+  expect_error(doc, "$.lighting.sun_direction_I", "unit vector");
+  doc["lighting"] = {{"earth", {{"nadir_I", {0, 0, 0.5}}}}};
+  expect_error(doc, "$.lighting.earth.nadir_I", "unit vector");
+  doc["lighting"] = {{"sun_elevation_deg", 95}};
+  expect_error(doc, "$.lighting.sun_elevation_deg", "out of range");
+  doc["lighting"] = {{"eclipse", {{"start_s", 5}, {"end_s", 2}}}};
+  expect_error(doc, "$.lighting.eclipse.end_s", ">= start_s");
+  doc["lighting"] = {{"earth", {{"albedo", 1.5}}}};
+  expect_error(doc, "$.lighting.earth.albedo", "out of range");
+  doc["lighting"] = {{"sun", 1}};
+  expect_error(doc, "$.lighting.sun", "unknown key");
+  doc.erase("lighting");
+  doc["randomisation"] = {{"lighting", {{"sun_azimuth_min_deg", 50}, {"sun_azimuth_max_deg", 10}}}};
+  expect_error(doc, "$.randomisation.lighting.sun_azimuth_max_deg", ">= sun_azimuth_min_deg");
+  doc["randomisation"] = {{"lighting", {{"earth_visible_probability", 2}}}};
+  expect_error(doc, "$.randomisation.lighting.earth_visible_probability", "out of range");
+  doc["randomisation"] = {{"sensors", {}}};
+  expect_error(doc, "$.randomisation.sensors", "unknown key");
+}
+
+TEST(LightingJson, ValidatorChecksWhatTheReaderChecks) {
+  SceneSpec s = scene_from_json(minimal(), "mem");
+  s.lighting.emplace();
+  s.lighting->earth.nadir_I = {0, 0.5, 0};
+  try {
+    validate_scene(s, "edited.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "$.lighting.earth.nadir_I");
+  }
 }
 
 }  // namespace

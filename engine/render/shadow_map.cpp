@@ -1,0 +1,114 @@
+#include "engine/render/shadow_map.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "engine/render/gl_program.h"
+#include "engine/render/gpu_mesh.h"
+
+namespace avt {
+
+namespace {
+
+const char* kDepthVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position_M;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position_M, 1.0); }
+)";
+
+const char* kDepthFragmentShader = R"(#version 330 core
+void main() {}
+)";
+
+}  // namespace
+
+Eigen::Matrix4d sun_view_projection(const Eigen::Vector3d& sun_direction_C, const std::vector<Eigen::Vector4d>& spheres_C) {
+  // Light frame L: z along the light's travel, x and y any orthonormal pair across it.
+  const Eigen::Vector3d z = sun_direction_C.normalized();
+  const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d x = helper.cross(z).normalized();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Matrix3d R_L_C;
+  R_L_C << x.transpose(), y.transpose(), z.transpose();
+  // The box around every sphere in L.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  Eigen::Vector3d hi = -lo;
+  for (const Eigen::Vector4d& s : spheres_C) {
+    const Eigen::Vector3d c_L = R_L_C * s.head<3>();
+    lo = lo.cwiseMin((c_L.array() - s.w()).matrix());
+    hi = hi.cwiseMax((c_L.array() + s.w()).matrix());
+  }
+  // A square footprint (texels equal on both axes) and a little depth margin.
+  const double half = 0.5 * std::max(hi.x() - lo.x(), hi.y() - lo.y()) * 1.01;
+  const Eigen::Vector2d mid = 0.5 * (lo.head<2>() + hi.head<2>());
+  const double near = lo.z() - 0.01, far = hi.z() + 0.01;
+  Eigen::Matrix4d ortho = Eigen::Matrix4d::Identity();
+  ortho(0, 0) = 1.0 / half;
+  ortho(0, 3) = -mid.x() / half;
+  ortho(1, 1) = 1.0 / half;
+  ortho(1, 3) = -mid.y() / half;
+  ortho(2, 2) = 2.0 / (far - near);
+  ortho(2, 3) = -(far + near) / (far - near);
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view.topLeftCorner<3, 3>() = R_L_C;
+  return ortho * view;
+}
+
+ShadowMap::ShadowMap(int size_px)
+    : size_px_(size_px),
+      depth_(generate_name(gl().GenTextures)),
+      framebuffer_(generate_name(gl().GenFramebuffers)),
+      program_(link_program(kDepthVertexShader, kDepthFragmentShader)),
+      mvp_location_(gl().GetUniformLocation(program_.get(), "mvp")) {
+  // A depth texture compared in the sampler (sampler2DShadow), bilinear for hardware PCF.
+  gl().BindTexture(GL_TEXTURE_2D, depth_.get());
+  gl().TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, size_px, size_px, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  gl().BindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+  gl().FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_.get(), 0);
+  gl().DrawBuffer(GL_NONE);
+  gl().ReadBuffer(GL_NONE);
+  if (gl().CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("shadow-map framebuffer is incomplete");
+}
+
+Eigen::Matrix4f ShadowMap::render(const Eigen::Vector3d& sun_direction_C, const std::vector<ShadowCaster>& casters) {
+  std::vector<Eigen::Vector4d> spheres;
+  spheres.reserve(casters.size());
+  for (const ShadowCaster& c : casters) {
+    Eigen::Vector4d s;
+    s << c.T_C_M * c.mesh->center_M().cast<double>(), c.mesh->radius_m();
+    spheres.push_back(s);
+  }
+  const Eigen::Matrix4d light = sun_view_projection(sun_direction_C, spheres);
+  // The map spans 2 / |row 0 of the rotation part| metres across.
+  texel_m_ = static_cast<float>(2.0 / light.block<1, 3>(0, 0).norm() / size_px_);
+  gl().BindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+  gl().Viewport(0, 0, size_px_, size_px_);
+  gl().Clear(GL_DEPTH_BUFFER_BIT);
+  // Both faces cast (thin panels), pushed back a little by slope against acne.
+  gl().Disable(GL_CULL_FACE);
+  gl().Enable(GL_POLYGON_OFFSET_FILL);
+  gl().PolygonOffset(1.5f, 2.0f);
+  gl().UseProgram(program_.get());
+  for (const ShadowCaster& c : casters) {
+    const Eigen::Matrix4f mvp = (light * c.T_C_M.matrix()).cast<float>();
+    gl().UniformMatrix4fv(mvp_location_, 1, GL_FALSE, mvp.data());
+    c.mesh->draw_geometry();
+  }
+  gl().Disable(GL_POLYGON_OFFSET_FILL);
+  gl().Enable(GL_CULL_FACE);
+  // Clip space [-1, 1] to texture space [0, 1].
+  Eigen::Matrix4d to_texture = Eigen::Matrix4d::Identity() * 0.5;
+  to_texture(3, 3) = 1.0;
+  to_texture.topRightCorner<3, 1>().setConstant(0.5);
+  return (to_texture * light).cast<float>();
+}
+
+}  // namespace avt
