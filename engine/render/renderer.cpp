@@ -89,17 +89,24 @@ const GpuMesh& Renderer::upload(const MeshData& mesh) {
 void Renderer::draw(RenderTarget& target, const Intrinsics& k, const std::vector<DrawItem>& items,
                     const Lighting& lighting) {
   ++draw_count_;
+  // The shadow pass before the camera's clear: llvmpipe writes a cleared target out whenever
+  // another framebuffer is bound, so drawing the map first saves a full-frame store and load.
+  context_.make_current();
+  const ShadowPass shadow = shadow_pass(items, lighting);
   begin_frame(target);
-  draw_items(target, 0, 0, k, items, lighting);
+  draw_items(k, items, lighting, shadow);
 }
 
 void Renderer::draw_tiles(RenderTarget& target, const Intrinsics& k, const std::vector<TiledView>& views) {
   ++draw_count_;
   begin_frame(target);
   for (const TiledView& view : views) {
+    // Each lit view has its own sun's-eye map, drawn between the tiles.
+    const ShadowPass shadow = shadow_pass(*view.items, view.lighting);
+    if (shadow.texture != 0) target.bind();
     // The projection puts image row 0 at GL row 0, so a tile's GL y is its image row.
     gl().Viewport(view.x_px, view.y_px, k.width_px, k.height_px);
-    draw_items(target, view.x_px, view.y_px, k, *view.items, view.lighting);
+    draw_items(k, *view.items, view.lighting, shadow);
   }
 }
 
@@ -115,10 +122,10 @@ void Renderer::begin_frame(RenderTarget& target) {
   gl().UseProgram(program_->program.get());
 }
 
-void Renderer::draw_items(const RenderTarget& target, int x_px, int y_px, const Intrinsics& k,
-                          const std::vector<DrawItem>& items, const Lighting& lighting) {
+void Renderer::draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting,
+                          const ShadowPass& shadow) {
   if (lighting.physical) {
-    draw_lit_items(target, x_px, y_px, k, items, lighting);
+    draw_lit_items(k, items, lighting, shadow);
     return;
   }
   const Eigen::Vector3f sun = lighting.sun_direction_C.normalized().cast<float>();
@@ -135,23 +142,23 @@ void Renderer::draw_items(const RenderTarget& target, int x_px, int y_px, const 
   }
 }
 
-void Renderer::draw_lit_items(const RenderTarget& target, int x_px, int y_px, const Intrinsics& k,
-                              const std::vector<DrawItem>& items, const Lighting& lighting) {
+Renderer::ShadowPass Renderer::shadow_pass(const std::vector<DrawItem>& items, const Lighting& lighting) {
+  ShadowPass pass;
+  // A sun that is off casts nothing; the paper's sky has no shadows.
+  if (!lighting.physical || !lighting.shadows || lighting.sun_scale <= 0 || items.empty()) return pass;
+  if (!shadow_map_) shadow_map_ = std::make_unique<ShadowMap>(kShadowMapPx);
+  casters_.clear();
+  for (const DrawItem& item : items) casters_.push_back({item.mesh, item.T_C_M});
+  if (lighting.shadow_caster.mesh != nullptr) casters_.push_back({lighting.shadow_caster.mesh, lighting.shadow_caster.T_C_M});
+  pass.C_to_shadow = shadow_map_->render(lighting.sun_direction_C, casters_);
+  pass.texture = shadow_map_->depth_texture();
+  return pass;
+}
+
+void Renderer::draw_lit_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting,
+                              const ShadowPass& shadow) {
   if (!lit_) lit_ = std::make_unique<LitProgram>();
-  // The shadow pass first (a sun that is off casts nothing), then back to the camera's tile.
-  Eigen::Matrix4f C_to_shadow = Eigen::Matrix4f::Identity();
-  GLuint shadow_texture = 0;
-  if (lighting.shadows && lighting.sun_scale > 0 && !items.empty()) {
-    if (!shadow_map_) shadow_map_ = std::make_unique<ShadowMap>(kShadowMapPx);
-    casters_.clear();
-    for (const DrawItem& item : items) casters_.push_back({item.mesh, item.T_C_M});
-    if (lighting.shadow_caster.mesh != nullptr) casters_.push_back({lighting.shadow_caster.mesh, lighting.shadow_caster.T_C_M});
-    C_to_shadow = shadow_map_->render(lighting.sun_direction_C, casters_);
-    shadow_texture = shadow_map_->depth_texture();
-    target.bind();
-    gl().Viewport(x_px, y_px, k.width_px, k.height_px);
-  }
-  lit_->use(lighting, C_to_shadow, shadow_texture, shadow_map_ ? shadow_map_->size_px() : 0,
+  lit_->use(lighting, shadow.C_to_shadow, shadow.texture, shadow_map_ ? shadow_map_->size_px() : 0,
             shadow_map_ ? shadow_map_->texel_m() : 0.0f);
   const Eigen::Matrix4f projection = projection_from_intrinsics(k);
   for (const DrawItem& item : items) {

@@ -72,11 +72,18 @@ class Renderer {
 
  private:
   void begin_frame(RenderTarget& target);  // binds and clears the whole target
-  // `target` and the viewport origin (px) are rebound after a shadow pass.
-  void draw_items(const RenderTarget& target, int x_px, int y_px, const Intrinsics& k,
-                  const std::vector<DrawItem>& items, const Lighting& lighting);
-  void draw_lit_items(const RenderTarget& target, int x_px, int y_px, const Intrinsics& k,
-                      const std::vector<DrawItem>& items, const Lighting& lighting);
+  // The sun's shadow map of a view: the matrix from C to its texture, and the texture (0: no
+  // shadow this frame).
+  struct ShadowPass {
+    Eigen::Matrix4f C_to_shadow = Eigen::Matrix4f::Identity();
+    unsigned int texture = 0;  // GL texture name
+  };
+  // Draws the map when the lighting asks for one (GL: leaves the shadow framebuffer bound).
+  ShadowPass shadow_pass(const std::vector<DrawItem>& items, const Lighting& lighting);
+  void draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting,
+                  const ShadowPass& shadow);
+  void draw_lit_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting,
+                      const ShadowPass& shadow);
   struct Program;  // the shader and its uniform locations, in renderer.cpp (GL)
   GlContext context_;  // first member: current before the program and meshes exist
   std::unique_ptr<Program> program_;

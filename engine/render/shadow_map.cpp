@@ -92,6 +92,8 @@ Eigen::Matrix4f ShadowMap::render(const Eigen::Vector3d& sun_direction_C, const 
   gl().BindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
   gl().Viewport(0, 0, size_px_, size_px_);
   gl().Clear(GL_DEPTH_BUFFER_BIT);
+  // It may run before the camera's frame sets its state (Renderer::draw).
+  gl().Enable(GL_DEPTH_TEST);
   // Both faces cast (thin panels), pushed back a little by slope against acne.
   gl().Disable(GL_CULL_FACE);
   gl().Enable(GL_POLYGON_OFFSET_FILL);
