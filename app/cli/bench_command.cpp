@@ -38,6 +38,22 @@ SceneSpec bench_scene(const std::string& model) {
   return scene;
 }
 
+// The scene `--perturb` and `--lighting full` make of `scene`: the sky of issue 29 with
+// everything on (shadows, specular, the Earth behind, camera and depth models) for `full`.
+SceneSpec bench_variant(SceneSpec scene, const BenchOptions& o) {
+  scene = with_perturbations(o.perturb, scene);
+  if (o.lighting == "full") {
+    scene.lighting.emplace();
+    scene.lighting->shadows = true;
+    scene.lighting->specular = true;
+    scene.lighting->earth.visible = true;
+    scene.lighting->earth.nadir_I = {0.0, 0.0, 1.0};  // behind the target: the camera looks along +z of I
+    scene.sensors.camera.enabled = true;
+    scene.sensors.depth.enabled = true;
+  }
+  return scene;
+}
+
 void add_bench_command(CLI::App& app, BenchOptions& o) {
   CLI::App* bench = app.add_subcommand("bench", "Measure environment steps/s (RGB-D 256x256) for all 18 targets");
   bench->add_option("--steps", o.steps, "Measured steps per target")->check(CLI::Range(1, 1000000))->capture_default_str();
@@ -58,6 +74,11 @@ void add_bench_command(CLI::App& app, BenchOptions& o) {
   bench->add_option("--perturb", o.perturb,
                     "Also measure every target with these perturbations (" + perturbation_names() +
                         "), alternating with the plain scene in the same run")
+      ->capture_default_str();
+  bench->add_option("--lighting", o.lighting,
+                    "full: also measure every target under the sky of a real orbit with everything on (shadows, "
+                    "specular, the Earth behind the target, camera and depth models), alternating with the plain scene")
+      ->check(CLI::IsMember({"none", "full"}))
       ->capture_default_str();
   bench->add_flag("--dqn", o.dqn,
                   "Instead, measure each Q-network at its default resolution: forward and update ms, decisions/s");
@@ -127,12 +148,13 @@ double steps_per_s(const SceneSpec& scene, const BenchOptions& o) {
   return o.steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Every library target's steps/s; with --perturb, the perturbed scene right after the plain
+// Every library target's steps/s; with --perturb or --lighting, that variant right after the plain
 // one, so both columns see the same load of this shared machine.
 int bench_environment(const BenchOptions& o) {
-  const bool compare = o.perturb != "none";
+  const bool compare = o.perturb != "none" || o.lighting != "none";
   // Parsed before any measurement, so a typo fails at once (InputError naming --perturb).
-  const std::string perturb_text = describe_perturbations(with_perturbations(o.perturb, SceneSpec{}));
+  const std::string perturb_text = describe_perturbations(bench_variant(SceneSpec{}, o)) +
+                                   (o.lighting == "full" ? ", lighting full" : "");
   nlohmann::json per_target = nlohmann::json::object(), perturbed_per_target = nlohmann::json::object();
   std::vector<double> rates, perturbed_rates;
   if (!o.json) std::printf("%-14s %9s %12s%s\n", "target", "triangles", "steps/s", compare ? "   perturbed" : "");
@@ -143,7 +165,7 @@ int bench_environment(const BenchOptions& o) {
     per_target[entry.name] = rate;
     if (!o.json) std::printf("%-14s %9d %12.0f", entry.name.c_str(), entry.triangles, rate);
     if (compare) {
-      const double perturbed = steps_per_s(with_perturbations(o.perturb, scene), o);
+      const double perturbed = steps_per_s(bench_variant(scene, o), o);
       perturbed_rates.push_back(perturbed);
       perturbed_per_target[entry.name] = perturbed;
       if (!o.json) std::printf(" %11.0f", perturbed);

@@ -31,7 +31,7 @@ namespace avt {
   X(TexImage2D) X(TexParameteri) X(Uniform1f) X(Uniform1i) X(Uniform3fv) X(UniformMatrix3fv) X(UniformMatrix4fv)    \
   X(UseProgram) X(VertexAttribPointer) X(Viewport)                                                                \
   X(BlendFuncSeparate) X(DepthMask) X(Disable) X(DrawArrays) X(Uniform2f) X(Uniform4f)                          \
-  X(BlitFramebuffer) X(GetIntegerv)
+  X(BlitFramebuffer) X(GetIntegerv) X(PolygonOffset) X(FramebufferTexture2D) X(DrawBuffer) X(ReadBuffer)
 
 struct GlFunctions {
 #define AVT_GL_MEMBER(Name) decltype(&::gl##Name) Name = nullptr;

@@ -3,10 +3,15 @@
 #include "engine/render/gl_object.h"
 #include "engine/render/gl_program.h"
 #include "engine/render/gpu_mesh.h"
+#include "engine/render/lit_program.h"
+#include "engine/render/shadow_map.h"
 
 namespace avt {
 
 namespace {
+
+// Texels per side of the sun's shadow map: about 1 cm on a 10 m scene.
+constexpr int kShadowMapPx = 2048;
 
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position_M;
@@ -85,17 +90,24 @@ const GpuMesh& Renderer::upload(const MeshData& mesh) {
 void Renderer::draw(RenderTarget& target, const Intrinsics& k, const std::vector<DrawItem>& items,
                     const Lighting& lighting) {
   ++draw_count_;
+  // The shadow pass before the camera's clear: llvmpipe writes a cleared target out whenever
+  // another framebuffer is bound, so drawing the map first saves a full-frame store and load.
+  context_.make_current();
+  const ShadowPass shadow = shadow_pass(items, lighting);
   begin_frame(target);
-  draw_items(k, items, lighting);
+  draw_items(k, items, lighting, shadow);
 }
 
 void Renderer::draw_tiles(RenderTarget& target, const Intrinsics& k, const std::vector<TiledView>& views) {
   ++draw_count_;
   begin_frame(target);
   for (const TiledView& view : views) {
+    // Each lit view has its own sun's-eye map, drawn between the tiles.
+    const ShadowPass shadow = shadow_pass(*view.items, view.lighting);
+    if (shadow.texture != 0) target.bind();
     // The projection puts image row 0 at GL row 0, so a tile's GL y is its image row.
     gl().Viewport(view.x_px, view.y_px, k.width_px, k.height_px);
-    draw_items(k, *view.items, view.lighting);
+    draw_items(k, *view.items, view.lighting, shadow);
   }
 }
 
@@ -111,9 +123,14 @@ void Renderer::begin_frame(RenderTarget& target) {
   gl().UseProgram(program_->program.get());
 }
 
-void Renderer::draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting) {
+void Renderer::draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting,
+                          const ShadowPass& shadow) {
   // The Earth and the stars first, behind everything, writing neither depth nor object id.
   if (lighting.earth.visible || lighting.earth.stars) draw_background(k, lighting);
+  if (lighting.physical) {
+    draw_lit_items(k, items, lighting, shadow);
+    return;
+  }
   const Eigen::Vector3f sun = lighting.sun_direction_C.normalized().cast<float>();
   gl().Uniform3fv(program_->sun_location, 1, sun.data());
   gl().Uniform1f(program_->ambient_location, static_cast<float>(lighting.ambient));
@@ -131,6 +148,34 @@ void Renderer::draw_items(const Intrinsics& k, const std::vector<DrawItem>& item
 void Renderer::draw_background(const Intrinsics& k, const Lighting& lighting) {
   if (!background_) background_ = std::make_unique<EarthBackground>();  // first use: compiles its shaders
   background_->draw(k, lighting.earth, lighting.sun_direction_C);
+  gl().UseProgram(program_->program.get());
+}
+
+Renderer::ShadowPass Renderer::shadow_pass(const std::vector<DrawItem>& items, const Lighting& lighting) {
+  ShadowPass pass;
+  // A sun that is off casts nothing; the paper's sky has no shadows.
+  if (!lighting.physical || !lighting.shadows || lighting.sun_scale <= 0 || items.empty()) return pass;
+  if (!shadow_map_) shadow_map_ = std::make_unique<ShadowMap>(kShadowMapPx);
+  casters_.clear();
+  for (const DrawItem& item : items) casters_.push_back({item.mesh, item.T_C_M});
+  if (lighting.shadow_caster.mesh != nullptr) casters_.push_back({lighting.shadow_caster.mesh, lighting.shadow_caster.T_C_M});
+  pass.C_to_shadow = shadow_map_->render(lighting.sun_direction_C, casters_);
+  pass.texture = shadow_map_->depth_texture();
+  return pass;
+}
+
+void Renderer::draw_lit_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting,
+                              const ShadowPass& shadow) {
+  if (!lit_) lit_ = std::make_unique<LitProgram>();
+  lit_->use(lighting, shadow.C_to_shadow, shadow.texture, shadow_map_ ? shadow_map_->size_px() : 0,
+            shadow_map_ ? shadow_map_->texel_m() : 0.0f);
+  const Eigen::Matrix4f projection = projection_from_intrinsics(k);
+  for (const DrawItem& item : items) {
+    const Eigen::Matrix4f T_C_M = item.T_C_M.matrix().cast<float>();
+    lit_->set_item(projection * T_C_M, T_C_M, item.id / 255.0f);
+    item.mesh->draw();
+  }
+  // The next view of a batch may be unlit.
   gl().UseProgram(program_->program.get());
 }
 

@@ -28,6 +28,10 @@ template <> std::span<const SpecField<CameraSensorSpec>> spec_fields<CameraSenso
 template <> std::span<const SpecField<DepthSensorSpec>> spec_fields<DepthSensorSpec>();
 template <> std::span<const SpecField<SensorRandomiseSpec>> spec_fields<SensorRandomiseSpec>();
 template <> std::span<const SpecField<MeshImportLimits>> spec_fields<MeshImportLimits>();
+template <> std::span<const SpecField<LightingSpec>> spec_fields<LightingSpec>();
+template <> std::span<const SpecField<EarthSpec>> spec_fields<EarthSpec>();
+template <> std::span<const SpecField<EclipseSpec>> spec_fields<EclipseSpec>();
+template <> std::span<const SpecField<LightingRandomisationSpec>> spec_fields<LightingRandomisationSpec>();
 
 template <> std::span<const SpecRule<SceneSpec>> spec_rules<SceneSpec>();
 template <> std::span<const SpecRule<ChaserSpec>> spec_rules<ChaserSpec>();
@@ -40,6 +44,10 @@ template <> std::span<const SpecRule<CameraSensorSpec>> spec_rules<CameraSensorS
 template <> std::span<const SpecRule<DepthSensorSpec>> spec_rules<DepthSensorSpec>();
 template <> std::span<const SpecRule<SensorRandomiseSpec>> spec_rules<SensorRandomiseSpec>();
 template <> std::span<const SpecRule<MeshImportLimits>> spec_rules<MeshImportLimits>();
+template <> std::span<const SpecRule<LightingSpec>> spec_rules<LightingSpec>();
+template <> std::span<const SpecRule<EarthSpec>> spec_rules<EarthSpec>();
+template <> std::span<const SpecRule<EclipseSpec>> spec_rules<EclipseSpec>();
+template <> std::span<const SpecRule<LightingRandomisationSpec>> spec_rules<LightingRandomisationSpec>();
 
 // The row of one member, e.g. spec_field(&PerturbationSpec::blur_level).max, for code that
 // repeats a range (a command line's blur1..blur4).
