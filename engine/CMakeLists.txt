@@ -32,6 +32,7 @@ add_library(avt_engine
   orbit/lvlh.cpp
   orbit/hcw.cpp
   orbit/propellant.cpp
+  orbit/relative_dynamics.cpp
   env/action_set.cpp
   env/reward.cpp
   env/perturbation.cpp

@@ -61,6 +61,7 @@ avt_test_module(engine_tests engine
     engine/orbit/two_body_test.cpp
     engine/orbit/hcw_test.cpp
     engine/orbit/propellant_test.cpp
+    engine/env/orbit_step_test.cpp
     engine/env/perturbation_test.cpp
     engine/env/environment_test.cpp
     engine/env/episode_state_test.cpp

@@ -28,6 +28,7 @@ struct EpisodeState {
   double delay_s = 0;          // s, extra period drawn in the last step
   bool collision = false;      // the chaser touched a target in the last step
   double delta_v_mps = 0;      // m/s, the chaser's delta-v spent since reset (PhysicsWorld::advance)
+  double step_delta_v_mps = 0; // m/s, the part of it spent in the last step (the reward's fuel term)
   Eigen::Vector3d push_I_N = Eigen::Vector3d::Zero();  // N in I, the user's push on the tracked target in the last step
   std::vector<Eigen::Vector3d> pending_push_I_N;       // N in I per target, for the next step only
   // Which moment this is: a new value at every reset, step and placement, so that a scratch

@@ -16,11 +16,16 @@ struct TargetStart {
 };
 
 // Redraws the position until the centre is in view (at most 1000 draws, then keeps the last).
-TargetStart draw_target_start(const TargetSpec& target, const EpisodeSpec& episode,
-                              const Intrinsics& camera, std::mt19937_64& rng);
+// The orbital presets place the target relative to the chaser's centre (the LVLH origin),
+// which sits p_B_C_m behind the camera at reset.
+TargetStart draw_target_start(const TargetSpec& target, const EpisodeSpec& episode, const OrbitSpec& orbit,
+                              const Eigen::Vector3d& p_B_C_m, const Intrinsics& camera, std::mt19937_64& rng);
 
 // A uniformly random rotation (Shoemake), from the episode's generator.
 Eigen::Quaterniond random_rotation(std::mt19937_64& rng);
+
+// True for the presets of natural orbital motion (ellipse ... random_orbit).
+bool is_orbital_preset(MotionPreset preset);
 
 // Unit direction in C of a Fig. 16 motion preset (zero for the others).
 Eigen::Vector3d motion_direction_C(MotionPreset preset);

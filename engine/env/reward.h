@@ -7,19 +7,21 @@
 
 namespace avt {
 
-// r = r_vis - lambda * e, with r_vis = +1 in view and -5 out of view (defaults).
+// r = r_vis - lambda * e, with r_vis = +1 in view and -5 out of view (defaults), and the
+// fuel term - fuel_weight * |delta-v of the step| when fuel_weight is not 0.
 struct RewardRule {
   Eigen::Vector3d r_star_m{0.0, 0.0, 5.0};  // m, desired target position in C
   double lambda = 1.0;                      // 1/m, weight of the distance error
   double in_view_reward = 1.0;              // per step while in view
   double out_of_view_reward = -5.0;         // per step while out of view
+  double fuel_weight = 0.0;                 // s/m, weight of the step's delta-v
 
   static RewardRule from(const EpisodeSpec& episode);
-  double operator()(bool in_view, double error_m) const;
+  double operator()(bool in_view, double error_m, double step_delta_v_mps = 0) const;
 };
 
 // The same rule straight from a spec, for code that holds no compiled world.
-double step_reward(const EpisodeSpec& episode, bool in_view, double error_m);
+double step_reward(const EpisodeSpec& episode, bool in_view, double error_m, double step_delta_v_mps = 0);
 
 // Counts consecutive lost steps (out of view, or e above lost_distance_m); the count itself
 // lives in the episode state.

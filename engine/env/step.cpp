@@ -95,7 +95,7 @@ void fill_outcome(const StepConstants& k, const EpisodeState& state, StepResult&
   r.observation.step = state.step;
   r.observation.time_s = state.time_s;
   const bool stepped = state.step > 0;
-  r.reward = stepped ? k.reward(r.info.in_view, r.info.error_m) : 0;
+  r.reward = stepped ? k.reward(r.info.in_view, r.info.error_m, state.step_delta_v_mps) : 0;
   r.terminated = stepped && k.ending.terminated(state.lost_steps);
   r.truncated = stepped && !r.terminated && state.step >= k.ending.max_steps;
 }
@@ -123,7 +123,7 @@ void reset_physics(const CompiledWorld& world, EpisodeState& state, StepScratch&
   const Eigen::Isometry3d T_I_C0 = Eigen::Translation3d(world.p_B_C()) * Eigen::Isometry3d::Identity();
   std::vector<BodyState> targets;
   for (const TargetSpec& t : scene.targets) {
-    const TargetStart start = draw_target_start(t, scene.episode, world.intrinsics(), state.rng);
+    const TargetStart start = draw_target_start(t, scene.episode, scene.orbit, world.p_B_C(), world.intrinsics(), state.rng);
     BodyState s;
     s.p_I_m = T_I_C0 * start.p_C_T_m;
     s.v_I_mps = T_I_C0.linear() * start.v_C_T_mps;
@@ -144,6 +144,7 @@ void reset_physics(const CompiledWorld& world, EpisodeState& state, StepScratch&
   state.delay_s = 0;
   state.collision = false;
   state.delta_v_mps = 0;
+  state.step_delta_v_mps = 0;
   state.push_I_N.setZero();
   state.pending_push_I_N.clear();
 }
@@ -171,6 +172,7 @@ void step_physics(const CompiledWorld& world, EpisodeState& state, StepScratch& 
   const AdvanceResult advanced = physics.advance(actuation, duration, k.substep_s);
   state.collision = advanced.contact;
   state.delta_v_mps += advanced.delta_v_mps;
+  state.step_delta_v_mps = advanced.delta_v_mps;
   record_physics(state, scratch);
   state.noise_factor = draw.noise_factor;
   state.delay_s = draw.delay_s;

@@ -5,7 +5,7 @@
 namespace avt {
 
 StepScratch::StepScratch(const CompiledWorld& w)
-    : physics(w.scene().chaser, w.target_models()),
+    : physics(w.scene().chaser, w.target_models(), w.scene().orbit),
       camera_target((w.gpu().renderer.context().make_current(), w.intrinsics().width_px), w.intrinsics().height_px) {}
 
 }  // namespace avt

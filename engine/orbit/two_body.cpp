@@ -39,16 +39,21 @@ Eigen::Vector3d angular_momentum(const OrbitState& s) { return s.r_E_m.cross(s.v
 double mean_motion(double a) { return std::sqrt(kEarthMu_m3ps2 / (a * a * a)); }
 
 OrbitState circular_orbit(double altitude_m, double i, double raan, double u) {
-  const double a = kEarthRadius_m + altitude_m;
-  const double speed = std::sqrt(kEarthMu_m3ps2 / a);
-  // Perifocal-like frame of the orbit: in-plane position and velocity at argument of latitude
-  // u, rotated by the inclination about the node line and by the RAAN about z.
+  return orbit_from_elements(kEarthRadius_m + altitude_m, 0, i, raan, 0, u);
+}
+
+OrbitState orbit_from_elements(double a, double e, double i, double raan, double w, double u) {
+  // In the node frame (x to the ascending node, z along h): radius from the conic equation
+  // at true anomaly u - w, velocity sqrt(mu/p) (-(sin u + e sin w), cos u + e cos w).
+  const double p = a * (1 - e * e);
+  const double r = p / (1 + e * std::cos(u - w));
+  const double k = std::sqrt(kEarthMu_m3ps2 / p);
   const Eigen::Matrix3d R = (Eigen::AngleAxisd(raan, Eigen::Vector3d::UnitZ()) *
                              Eigen::AngleAxisd(i, Eigen::Vector3d::UnitX()))
                                 .toRotationMatrix();
   OrbitState s;
-  s.r_E_m = R * Eigen::Vector3d(a * std::cos(u), a * std::sin(u), 0);
-  s.v_E_mps = R * Eigen::Vector3d(-speed * std::sin(u), speed * std::cos(u), 0);
+  s.r_E_m = R * Eigen::Vector3d(r * std::cos(u), r * std::sin(u), 0);
+  s.v_E_mps = R * Eigen::Vector3d(-k * (std::sin(u) + e * std::sin(w)), k * (std::cos(u) + e * std::cos(w)), 0);
   return s;
 }
 

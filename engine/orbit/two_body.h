@@ -26,6 +26,10 @@ Eigen::Vector3d angular_momentum(const OrbitState& s);
 // A circular orbit of `altitude_m`, inclination i, right ascension of the ascending node raan
 // and argument of latitude u at t = 0 (all rad).
 OrbitState circular_orbit(double altitude_m, double inclination_rad, double raan_rad, double arg_latitude_rad);
+// The orbit of semi-major axis a (m), eccentricity e, inclination i, RAAN, argument of perigee
+// w and argument of latitude u = w + true anomaly at t = 0 (angles in rad).
+OrbitState orbit_from_elements(double a_m, double e, double inclination_rad, double raan_rad, double arg_perigee_rad,
+                               double arg_latitude_rad);
 // rad/s, the mean motion sqrt(mu / a^3) of a circular orbit of radius a.
 double mean_motion(double semi_major_axis_m);
 // rad, the right ascension of the ascending node of an orbit state.

@@ -44,6 +44,11 @@ struct PhysicsWorld::Bullet {
   std::vector<std::unique_ptr<btDefaultMotionState>> target_motions;
   std::vector<std::unique_ptr<btRigidBody>> targets;
   std::vector<Eigen::Quaterniond> q_T_P;  // principal frame P in T, per target
+  // Per body (chaser first) before an orbital substep: what Bullet held (m, m/s in I).
+  std::vector<Eigen::Vector3d> p_before_I, v_before_I;
+
+  // Body k of the orbital state: the chaser, then the targets.
+  btRigidBody& body(std::size_t k) { return k == 0 ? *chaser : *targets[k - 1]; }
 
   // Bodies must leave the world before the world (or they) are destroyed.
   void remove_bodies() {
@@ -58,8 +63,8 @@ struct PhysicsWorld::Bullet {
   ~Bullet() { remove_bodies(); }
 };
 
-PhysicsWorld::PhysicsWorld(const ChaserSpec& chaser, std::vector<TargetModel> targets)
-    : chaser_spec_(chaser), targets_(std::move(targets)), bullet_(std::make_unique<Bullet>()) {
+PhysicsWorld::PhysicsWorld(const ChaserSpec& chaser, std::vector<TargetModel> targets, const OrbitSpec& orbit)
+    : chaser_spec_(chaser), targets_(std::move(targets)), dynamics_(orbit), bullet_(std::make_unique<Bullet>()) {
   bullet_->chaser_shape = std::make_unique<btBoxShape>(bt(chaser.size_m / 2));
   // Shapes are built once per physics world (one per step scratch); bodies are rebuilt per
   // episode and on every restore.
@@ -122,11 +127,18 @@ void PhysicsWorld::reset(const BodyState& chaser, const std::vector<BodyState>& 
   for (std::size_t i = 0; i < targets.size(); ++i)
     state.targets.push_back(exact_from_pose(targets[i].q_I_body * bullet_->q_T_P[i], targets[i]));
   rebuild(state);
+  if (!dynamics_.active()) return;
+  // The double-precision translations start from the unrounded states.
+  std::vector<RelativeState> bodies_I = {{chaser.p_I_m, Eigen::Vector3d::Zero()}};
+  for (const BodyState& t : targets) bodies_I.push_back({t.p_I_m, t.v_I_mps});
+  orbital_ = dynamics_.start(bodies_I);
+  write_orbital_state();
 }
 
 void PhysicsWorld::restore(const PhysicsState& state) {
   assert(state.targets.size() == targets_.size());
   rebuild(state);
+  if (dynamics_.active()) orbital_ = state.orbit;
 }
 
 PhysicsState PhysicsWorld::state() const {
@@ -140,12 +152,54 @@ void PhysicsWorld::read_state(PhysicsState& out) const {
   out.chaser = exact_state(*bullet_->chaser);
   out.targets.resize(bullet_->targets.size());
   for (std::size_t i = 0; i < bullet_->targets.size(); ++i) out.targets[i] = exact_state(*bullet_->targets[i]);
+  if (dynamics_.active()) out.orbit = orbital_;
 }
 
 void PhysicsWorld::set_target(std::size_t i, const BodyState& target) {
   PhysicsState s = state();
   s.targets.at(i) = exact_from_pose(target.q_I_body * bullet_->q_T_P[i], target);
   rebuild(s);
+  if (!dynamics_.active()) return;
+  dynamics_.set_body(orbital_, i + 1, {target.p_I_m, target.v_I_mps});
+  write_orbital_state();
+}
+
+void PhysicsWorld::write_orbital_state() {
+  for (std::size_t k = 0; k < dynamics_.body_count(orbital_); ++k) {
+    btRigidBody& body = bullet_->body(k);
+    const RelativeState s = dynamics_.body_I(orbital_, k);
+    btTransform pose = body.getCenterOfMassTransform();
+    pose.setOrigin(bt(s.p_L_m));
+    body.setCenterOfMassTransform(pose);
+    body.setLinearVelocity(bt(s.v_L_mps));
+  }
+}
+
+bool PhysicsWorld::orbital_substep(const Actuation& actuation, double elapsed, double h, AdvanceResult& result) {
+  Bullet& b = *bullet_;
+  const std::size_t count = dynamics_.body_count(orbital_);
+  b.p_before_I.resize(count);
+  b.v_before_I.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    b.p_before_I[k] = eigen(b.body(k).getCenterOfMassPosition());
+    b.v_before_I[k] = eigen(b.body(k).getLinearVelocity());
+  }
+  result.delta_v_mps += apply_actuation(actuation, elapsed);
+  if (actuation.mode == ActuatorMode::Force) result.delta_v_mps += actuation.value_I.norm() / chaser_spec_.mass_kg * h;
+  b.world->stepSimulation(h, 0);
+  // The natural motion in double; Bullet's part is its change of velocity (actuation,
+  // contact impulses), which moves the body by dv h as its semi-implicit step does. While a
+  // body touches another its displacement is Bullet's (penetration recovery moves positions).
+  dynamics_.propagate(orbital_, h);
+  for (std::size_t k = 0; k < count; ++k) {
+    const btRigidBody& body = b.body(k);
+    const Eigen::Vector3d dv = eigen(body.getLinearVelocity()) - b.v_before_I[k];
+    const Eigen::Vector3d dp = touches(body) ? eigen(body.getCenterOfMassPosition()) - b.p_before_I[k] - b.v_before_I[k] * h
+                                             : Eigen::Vector3d(dv * h);
+    dynamics_.add_change(orbital_, k, dp, dv);
+  }
+  write_orbital_state();
+  return touches(*b.chaser);
 }
 
 void PhysicsWorld::rebuild(const PhysicsState& state) {
@@ -221,6 +275,11 @@ AdvanceResult PhysicsWorld::advance(const Actuation& actuation, double duration_
   double elapsed = 0;
   while (duration_s - elapsed > 1e-9) {
     const double h = std::min(substep_s, duration_s - elapsed);
+    if (dynamics_.active()) {
+      result.contact = orbital_substep(actuation, elapsed, h, result) || result.contact;
+      elapsed += h;
+      continue;
+    }
     result.delta_v_mps += apply_actuation(actuation, elapsed);
     if (actuation.mode == ActuatorMode::Force) result.delta_v_mps += actuation.value_I.norm() / chaser_spec_.mass_kg * h;
     // maxSubSteps = 0: Bullet takes exactly one step of h, no interpolation.
@@ -229,19 +288,26 @@ AdvanceResult PhysicsWorld::advance(const Actuation& actuation, double duration_
     result.contact = result.contact || chaser_touches_target();
   }
   // The position servo has arrived: it holds the chaser still until the next command.
-  if (actuation.mode == ActuatorMode::Position && elapsed >= actuation.active_s - 1e-9)
+  if (actuation.mode == ActuatorMode::Position && elapsed >= actuation.active_s - 1e-9) {
     result.delta_v_mps += set_chaser_velocity(Eigen::Vector3d::Zero());
+    if (dynamics_.active()) {
+      // The servo's hold stops the double-precision chaser exactly.
+      dynamics_.add_change(orbital_, 0, Eigen::Vector3d::Zero(), -dynamics_.body_I(orbital_, 0).v_L_mps);
+      write_orbital_state();
+    }
+  }
   return result;
 }
 
-bool PhysicsWorld::chaser_touches_target() const {
+bool PhysicsWorld::chaser_touches_target() const { return touches(*bullet_->chaser); }
+
+bool PhysicsWorld::touches(const btRigidBody& body) const {
   const btDispatcher& dispatcher = bullet_->dispatcher;
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
     const btPersistentManifold* manifold =
         const_cast<btDispatcher&>(dispatcher).getManifoldByIndexInternal(m);
-    const bool involves_chaser =
-        manifold->getBody0() == bullet_->chaser.get() || manifold->getBody1() == bullet_->chaser.get();
-    if (!involves_chaser) continue;
+    const bool involves_body = manifold->getBody0() == &body || manifold->getBody1() == &body;
+    if (!involves_body) continue;
     for (int c = 0; c < manifold->getNumContacts(); ++c)
       if (manifold->getContactPoint(c).getDistance() < 0.0) return true;
   }

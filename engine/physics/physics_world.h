@@ -1,10 +1,15 @@
 #pragma once
 // The compiled Bullet world: a free-floating chaser and free-floating targets, no gravity,
 // no damping. Fixed substeps run inside each control period. Physics never renders.
+// Under an orbit model (engine/orbit/relative_dynamics.h) each body's translation is also
+// held in double precision: every substep moves it on its natural orbit, adds Bullet's own
+// change of velocity (actuation, contacts) and writes it back to Bullet. Attitudes stay
+// Bullet's, integrated in I as if I were inertial (docs/orbit.md).
 #include <memory>
 #include <vector>
 
 #include "engine/io/mesh_data.h"
+#include "engine/orbit/relative_dynamics.h"
 #include "engine/physics/body_state.h"
 #include "engine/physics/mass_properties.h"
 #include "engine/scene/scene_spec.h"
@@ -57,11 +62,12 @@ struct ExactBodyState {
 struct PhysicsState {
   ExactBodyState chaser;
   std::vector<ExactBodyState> targets;
+  OrbitalState orbit;  // the translations in double precision (empty under model free)
 };
 
 class PhysicsWorld {
  public:
-  PhysicsWorld(const ChaserSpec& chaser, std::vector<TargetModel> targets);
+  PhysicsWorld(const ChaserSpec& chaser, std::vector<TargetModel> targets, const OrbitSpec& orbit = {});
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
@@ -90,14 +96,22 @@ class PhysicsWorld {
  private:
   struct Bullet;  // the Bullet objects, owned with RAII in world.cpp
   bool chaser_touches_target() const;
+  // The body is in contact (penetrating) with another.
+  bool touches(const btRigidBody& body) const;
   // Returns the delta-v (m/s) that setting the chaser's velocity spends; force mode spends
   // over the substep instead (advance()).
   double apply_actuation(const Actuation& actuation, double elapsed_s);
   double set_chaser_velocity(const Eigen::Vector3d& v_I_mps);
   void rebuild(const PhysicsState& state);
+  // One substep of h under the orbit model (advance()); returns the contact flag.
+  bool orbital_substep(const Actuation& actuation, double elapsed_s, double h_s, AdvanceResult& result);
+  // Writes the double-precision translations into Bullet.
+  void write_orbital_state();
 
   ChaserSpec chaser_spec_;
   std::vector<TargetModel> targets_;
+  RelativeDynamics dynamics_;
+  OrbitalState orbital_;  // this world's translations in double (dynamics_.active())
   std::unique_ptr<Bullet> bullet_;
 };
 

@@ -14,13 +14,27 @@ const NameTable<MotionPreset>& motion_names() {
   static const NameTable<MotionPreset> names = {
       {"none", MotionPreset::None},         {"left", MotionPreset::Left},   {"right", MotionPreset::Right},
       {"up", MotionPreset::Up},             {"down", MotionPreset::Down},   {"forward", MotionPreset::Forward},
-      {"backward", MotionPreset::Backward}, {"drift", MotionPreset::Drift}, {"tumble", MotionPreset::Tumble}};
+      {"backward", MotionPreset::Backward}, {"drift", MotionPreset::Drift}, {"tumble", MotionPreset::Tumble},
+      {"ellipse", MotionPreset::Ellipse},   {"along_track", MotionPreset::AlongTrack},
+      {"radial_hop", MotionPreset::RadialHop}, {"v_bar_station", MotionPreset::VBarStation},
+      {"r_bar_station", MotionPreset::RBarStation}, {"random_orbit", MotionPreset::RandomOrbit}};
   return names;
 }
 
 const NameTable<ActionSpace>& action_space_names() {
   static const NameTable<ActionSpace> names = {{"discrete", ActionSpace::Discrete},
                                                {"continuous", ActionSpace::Continuous}};
+  return names;
+}
+
+const NameTable<OrbitModel>& orbit_model_names() {
+  static const NameTable<OrbitModel> names = {
+      {"free", OrbitModel::Free}, {"hcw", OrbitModel::Hcw}, {"two_body", OrbitModel::TwoBody}};
+  return names;
+}
+
+const NameTable<Boresight>& boresight_names() {
+  static const NameTable<Boresight> names = {{"v_bar", Boresight::VBar}, {"r_bar", Boresight::RBar}};
   return names;
 }
 
@@ -43,5 +57,7 @@ ActuatorMode parse_actuator(const std::string& name, const std::string& file, co
 const char* to_string(ActuatorMode mode) { return name_of(mode, actuator_names()); }
 const char* to_string(MotionPreset preset) { return name_of(preset, motion_names()); }
 const char* to_string(ActionSpace space) { return name_of(space, action_space_names()); }
+const char* to_string(OrbitModel model) { return name_of(model, orbit_model_names()); }
+const char* to_string(Boresight boresight) { return name_of(boresight, boresight_names()); }
 
 }  // namespace avt

@@ -15,12 +15,16 @@ using NameTable = std::vector<std::pair<const char*, Enum>>;
 const NameTable<ActuatorMode>& actuator_names();  // force, velocity, position
 const NameTable<MotionPreset>& motion_names();    // none, left, ..., tumble
 const NameTable<ActionSpace>& action_space_names();  // discrete, continuous
+const NameTable<OrbitModel>& orbit_model_names();    // free, hcw, two_body
+const NameTable<Boresight>& boresight_names();       // v_bar, r_bar
 
 // The table of each scene enum by its type, for code generic over a spec's fields
 // (engine/scene/spec_field.h).
 inline const NameTable<ActuatorMode>& enum_names(ActuatorMode) { return actuator_names(); }
 inline const NameTable<MotionPreset>& enum_names(MotionPreset) { return motion_names(); }
 inline const NameTable<ActionSpace>& enum_names(ActionSpace) { return action_space_names(); }
+inline const NameTable<OrbitModel>& enum_names(OrbitModel) { return orbit_model_names(); }
+inline const NameTable<Boresight>& enum_names(Boresight) { return boresight_names(); }
 
 // The names alone, in table order (for a command line's choice check and for messages).
 template <typename Enum>

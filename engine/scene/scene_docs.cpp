@@ -84,6 +84,7 @@ std::string section_table(const std::string& section) {
   if (section == "perturbations") return table<PerturbationSpec>("$.perturbations");
   if (section == "episode") return table<EpisodeSpec>("$.episode");
   if (section == "mesh_import") return table<MeshImportLimits>("$.mesh_import");
+  if (section == "orbit") return table<OrbitSpec>("$.orbit");
   throw std::runtime_error("unknown scene-fields section \"" + section + "\"");
 }
 

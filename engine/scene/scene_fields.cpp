@@ -19,6 +19,7 @@ using Initial = InitialStateSpec;
 using Perturb = PerturbationSpec;
 using Episode = EpisodeSpec;
 using Mesh = MeshImportLimits;
+using Orbit = OrbitSpec;
 
 // $: the scene's label and default seed (the nested objects follow in scene_json.cpp).
 constexpr std::array<SpecField<Top>, 2> kTop = {{
@@ -29,7 +30,7 @@ constexpr std::array<SpecField<Top>, 2> kTop = {{
 }};
 
 // $.chaser: the free-floating box that carries the camera (paper §II-A).
-constexpr std::array<SpecField<Chaser>, 7> kChaser = {{
+constexpr std::array<SpecField<Chaser>, 8> kChaser = {{
     {.key = "mass_kg", .member = &Chaser::mass_kg, .unit = "kg", .min = 1.0, .max = 1e5,
      .help = "chaser mass", .step = 0.5},
     {.key = "actuator", .member = &Chaser::actuator, .unit = "",
@@ -45,6 +46,10 @@ constexpr std::array<SpecField<Chaser>, 7> kChaser = {{
     {.key = "size_m", .member = &Chaser::size_m, .unit = "m", .min = 0.05, .max = 20.0,
      .help = "collision-box edges along x, y, z of B. `size_m[2] / 2` also places the camera (front face)",
      .step = 0.01},
+    {.key = "isp_s", .member = &Chaser::isp_s, .unit = "s", .min = 1.0, .max = 1e5,
+     .help = "specific impulse: the propellant an episode's delta-v costs, by the rocket equation from mass_kg "
+             "(220 s: a hydrazine monopropellant thruster)",
+     .step = 1.0},
 }};
 
 // $.camera: the chaser's RGB-D camera (paper Eq. 4).
@@ -64,7 +69,7 @@ constexpr std::array<SpecField<Camera>, 6> kCamera = {{
 }};
 
 // $.targets[i]: one rigid target with no control force (its "initial" object follows).
-constexpr std::array<SpecField<Target>, 7> kTarget = {{
+constexpr std::array<SpecField<Target>, 8> kTarget = {{
     {.key = "model", .member = &Target::model, .unit = "",
      .help = "a library model (e.g. `\"satellite_03\"`), see [Meshes and the model library](#meshes-and-the-model-library)",
      .omit_empty = true},
@@ -82,6 +87,10 @@ constexpr std::array<SpecField<Target>, 7> kTarget = {{
      .help = "motion preset, see [Motion presets](#motion-presets)"},
     {.key = "motion_speed_mps", .member = &Target::motion_speed_mps, .unit = "m/s", .min = 0.0, .max = kMaxSpeedMps,
      .help = "speed of the six translating presets", .step = 0.01},
+    {.key = "motion_size_m", .member = &Target::motion_size_m, .unit = "m", .min = 0.0, .max = kMaxCoordinateM,
+     .help = "size of the orbital presets: the ellipse's radial semi-axis, the drift's radial offset, the hop's "
+             "length, the random orbit's largest semi-axis (see [Motion presets](#motion-presets))",
+     .step = 0.01},
 }};
 
 // $.targets[i].initial: a fixed start (random = false) or the paper's distribution.
@@ -127,7 +136,7 @@ constexpr std::array<SpecField<Perturb>, 5> kPerturb = {{
 }};
 
 // $.episode: paper §II-C, the reward and the delayed ending.
-constexpr std::array<SpecField<Episode>, 9> kEpisode = {{
+constexpr std::array<SpecField<Episode>, 10> kEpisode = {{
     {.key = "control_period_s", .member = &Episode::control_period_s, .unit = "s", .min = 0.001, .max = 10.0,
      .help = "dt: one agent decision and one camera frame per period", .step = 0.001},
     {.key = "substeps", .member = &Episode::substeps, .unit = "", .min = 1, .max = 1000,
@@ -148,6 +157,34 @@ constexpr std::array<SpecField<Episode>, 9> kEpisode = {{
      .help = "W of the delayed ending", .step = 0.1},
     {.key = "max_steps", .member = &Episode::max_steps, .unit = "steps", .min = 1, .max = 1000000,
      .help = "the episode is truncated after this many steps", .step = 5.0},
+    {.key = "fuel_weight", .member = &Episode::fuel_weight, .unit = "s/m", .min = 0.0, .max = 1e4,
+     .help = "fuel term of the reward: `- fuel_weight * |delta-v of the step|` (m/s); 0 leaves the reward as it was",
+     .step = 0.01},
+}};
+
+// $.orbit: the reference orbit and the relative dynamics (docs/orbit.md).
+constexpr std::array<SpecField<Orbit>, 10> kOrbit = {{
+    {.key = "model", .member = &Orbit::model, .unit = "",
+     .help = "`free`: free-floating (the paper); `hcw`: Hill-Clohessy-Wiltshire about a circular reference orbit; "
+             "`two_body`: every body in the Earth's point-mass field (+ J2), seen in the reference LVLH frame"},
+    {.key = "j2", .member = &Orbit::j2, .unit = "", .help = "two_body: add the Earth's J2 to every body"},
+    {.key = "altitude_km", .member = &Orbit::altitude_km, .unit = "km", .min = 100.0, .max = 1e6,
+     .help = "reference semi-major axis above the equatorial radius (used when semi_major_axis_km is 0)", .step = 1.0},
+    {.key = "semi_major_axis_km", .member = &Orbit::semi_major_axis_km, .unit = "km", .min = 0.0, .max = 1e6,
+     .help = "reference semi-major axis; 0: R_E + altitude_km", .step = 1.0},
+    {.key = "eccentricity", .member = &Orbit::eccentricity, .unit = "", .min = 0.0, .max = 0.9,
+     .help = "reference eccentricity (two_body; hcw needs 0)", .step = 0.001},
+    {.key = "inclination_deg", .member = &Orbit::inclination_deg, .unit = "deg", .min = 0.0, .max = 180.0,
+     .help = "reference inclination", .step = 0.1},
+    {.key = "raan_deg", .member = &Orbit::raan_deg, .unit = "deg", .min = -360.0, .max = 360.0,
+     .help = "right ascension of the ascending node", .step = 0.1},
+    {.key = "argument_of_perigee_deg", .member = &Orbit::argument_of_perigee_deg, .unit = "deg", .min = -360.0,
+     .max = 360.0, .help = "argument of perigee (eccentric orbits)", .step = 0.1},
+    {.key = "argument_of_latitude_deg", .member = &Orbit::argument_of_latitude_deg, .unit = "deg", .min = -360.0,
+     .max = 360.0, .help = "argument of latitude of the reference point at t = 0", .step = 0.1},
+    {.key = "boresight", .member = &Orbit::boresight, .unit = "",
+     .help = "the LVLH axis the camera (z of I) looks along: `v_bar` (direction of flight, image down towards the "
+             "Earth) or `r_bar` (radially up)"},
 }};
 
 // $.mesh_import: bounds of the child process that imports mesh_path files.
@@ -168,6 +205,10 @@ constexpr std::array<SpecRule<Target>, 1> kTargetRules = {{
     {"mesh_path", "model", "give exactly one of \"model\" (a library name) or \"mesh_path\"",
      [](const Target& t) { return t.model.empty() != t.mesh_path.empty(); }},
 }};
+constexpr std::array<SpecRule<Orbit>, 1> kOrbitRules = {{
+    {"boresight", "eccentricity", "must be 0 for model hcw (a circular reference orbit)",
+     [](const Orbit& o) { return o.model != OrbitModel::Hcw || o.eccentricity == 0; }},
+}};
 constexpr std::array<SpecRule<Initial>, 1> kInitialRules = {{
     {"max_spin_degps", "depth_max_m", "must be >= depth_min_m",
      [](const Initial& s) { return s.depth_max_m >= s.depth_min_m; }},
@@ -183,6 +224,7 @@ template <> std::span<const SpecField<Initial>> spec_fields<Initial>() { return 
 template <> std::span<const SpecField<Perturb>> spec_fields<Perturb>() { return kPerturb; }
 template <> std::span<const SpecField<Episode>> spec_fields<Episode>() { return kEpisode; }
 template <> std::span<const SpecField<Mesh>> spec_fields<Mesh>() { return kMesh; }
+template <> std::span<const SpecField<Orbit>> spec_fields<Orbit>() { return kOrbit; }
 
 template <> std::span<const SpecRule<Top>> spec_rules<Top>() { return {}; }
 template <> std::span<const SpecRule<Chaser>> spec_rules<Chaser>() { return {}; }
@@ -192,5 +234,6 @@ template <> std::span<const SpecRule<Initial>> spec_rules<Initial>() { return kI
 template <> std::span<const SpecRule<Perturb>> spec_rules<Perturb>() { return {}; }
 template <> std::span<const SpecRule<Episode>> spec_rules<Episode>() { return {}; }
 template <> std::span<const SpecRule<Mesh>> spec_rules<Mesh>() { return {}; }
+template <> std::span<const SpecRule<Orbit>> spec_rules<Orbit>() { return kOrbitRules; }
 
 }  // namespace avt

@@ -25,6 +25,7 @@ template <> std::span<const SpecField<InitialStateSpec>> spec_fields<InitialStat
 template <> std::span<const SpecField<PerturbationSpec>> spec_fields<PerturbationSpec>();
 template <> std::span<const SpecField<EpisodeSpec>> spec_fields<EpisodeSpec>();
 template <> std::span<const SpecField<MeshImportLimits>> spec_fields<MeshImportLimits>();
+template <> std::span<const SpecField<OrbitSpec>> spec_fields<OrbitSpec>();
 
 template <> std::span<const SpecRule<SceneSpec>> spec_rules<SceneSpec>();
 template <> std::span<const SpecRule<ChaserSpec>> spec_rules<ChaserSpec>();
@@ -34,6 +35,7 @@ template <> std::span<const SpecRule<InitialStateSpec>> spec_rules<InitialStateS
 template <> std::span<const SpecRule<PerturbationSpec>> spec_rules<PerturbationSpec>();
 template <> std::span<const SpecRule<EpisodeSpec>> spec_rules<EpisodeSpec>();
 template <> std::span<const SpecRule<MeshImportLimits>> spec_rules<MeshImportLimits>();
+template <> std::span<const SpecRule<OrbitSpec>> spec_rules<OrbitSpec>();
 
 // The row of one member, e.g. spec_field(&PerturbationSpec::blur_level).max, for code that
 // repeats a range (a command line's blur1..blur4).

@@ -98,6 +98,7 @@ SceneSpec scene_from_json(const nlohmann::json& document, const std::string& fil
   if (auto p = in.object("perturbations")) read_object(*p, scene.perturbations);
   if (auto e = in.object("episode")) read_object(*e, scene.episode);
   if (auto m = in.object("mesh_import")) read_object(*m, scene.mesh_import);
+  if (auto o = in.object("orbit")) read_object(*o, scene.orbit);
   in.reject_unknown_keys();
   return scene;
 }
@@ -116,6 +117,8 @@ nlohmann::json scene_to_json(const SceneSpec& s) {
   scene["perturbations"] = fields_json(s.perturbations);
   scene["episode"] = fields_json(s.episode);
   scene["mesh_import"] = fields_json(s.mesh_import);
+  // Written only when in use, so free-floating scenes save as before.
+  if (s.orbit.model != OrbitModel::Free) scene["orbit"] = fields_json(s.orbit);
   return scene;
 }
 

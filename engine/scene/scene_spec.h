@@ -29,6 +29,27 @@ enum class MotionPreset {
   Backward,  // -z of C (towards the chaser)
   Drift,     // uniform drift with the given velocity, no spin
   Tumble,    // torque-free tumbling with the mesh inertia and a random spin
+  // Natural relative motion about the reference orbit ($.orbit, docs/orbit.md); sizes in
+  // motion_size_m, the mean motion n from the orbit block (also under model free).
+  Ellipse,       // closed 2:1 natural-motion ellipse centred on r*, radial semi-axis motion_size_m
+  AlongTrack,    // radial offset motion_size_m from r*, drifting along-track at -1.5 n x
+  RadialHop,     // starts at r* with the radial speed that hops motion_size_m along-track in half an orbit
+  VBarStation,   // at rest on the V-bar |r*| ahead of the chaser: an equilibrium
+  RBarStation,   // at rest on the R-bar |r*| above the chaser: drifts away (x'' = 3 n^2 x)
+  RandomOrbit,   // closed ellipse centred on r*, drawn: size and cross-track amplitude U(0, motion_size_m), phases U(0, 2 pi)
+};
+
+// How the bodies move relative to each other ($.orbit.model).
+enum class OrbitModel {
+  Free,     // free-floating in an inertial I (the paper's model)
+  Hcw,      // Hill-Clohessy-Wiltshire about a circular reference orbit, I = its LVLH frame
+  TwoBody,  // every body in Earth's point-mass field (+ J2), seen in the reference LVLH frame
+};
+
+// Which LVLH axis the chaser's camera (and so z of I) looks along ($.orbit.boresight).
+enum class Boresight {
+  VBar,  // z_I = +y_L (direction of flight), y_I = -x_L (towards the Earth), x_I = -z_L
+  RBar,  // z_I = +x_L (radial, away from the Earth), y_I = -y_L, x_I = +z_L
 };
 
 struct ChaserSpec {
@@ -39,6 +60,7 @@ struct ChaserSpec {
   double max_speed_mps = 5.0;              // m/s, |u'|inf bound in velocity mode
   double position_step_m = 0.5;            // m moved per action unit in position mode
   Eigen::Vector3d size_m{1.0, 1.0, 1.0};   // m, collision box edges (x, y, z of B)
+  double isp_s = 220.0;                    // s, specific impulse of the propellant (rocket equation)
 };
 
 struct CameraSpec {
@@ -72,6 +94,7 @@ struct TargetSpec {
   bool tumble = false;           // true: torque-free rigid-body tumbling (gyroscopic terms)
   MotionPreset motion = MotionPreset::None;
   double motion_speed_mps = 0.3; // m/s, speed of the Fig. 16 motion patterns
+  double motion_size_m = 1.0;    // m, size of the orbital motion presets (ellipse, drift, hop)
   InitialStateSpec initial;
 };
 
@@ -93,6 +116,23 @@ struct EpisodeSpec {
   double lost_distance_m = 15.0;               // m, e above this counts as lost
   int patience_steps = 20;                     // W: terminate when lost count exceeds it
   int max_steps = 1000;                        // truncate after this many steps
+  double fuel_weight = 0.0;                    // 1/(m/s), reward term -fuel_weight * |delta-v of the step|
+};
+
+// The reference orbit and relative dynamics (docs/orbit.md). I is the LVLH frame L of the
+// reference point, rotated so the chaser's camera looks along the boresight; the chaser
+// starts at its origin.
+struct OrbitSpec {
+  OrbitModel model = OrbitModel::Free;
+  bool j2 = false;                       // two_body: add the Earth's J2 to every body
+  double altitude_km = 500.0;            // km, reference semi-major axis above R_E (when semi_major_axis_km is 0)
+  double semi_major_axis_km = 0.0;       // km, reference semi-major axis; 0: R_E + altitude_km
+  double eccentricity = 0.0;             // unitless, two_body only (hcw needs 0)
+  double inclination_deg = 51.6;         // deg
+  double raan_deg = 0.0;                 // deg, right ascension of the ascending node
+  double argument_of_perigee_deg = 0.0;  // deg, eccentric orbits only
+  double argument_of_latitude_deg = 0.0; // deg, of the reference point at t = 0
+  Boresight boresight = Boresight::VBar;
 };
 
 struct SceneSpec {
@@ -103,6 +143,7 @@ struct SceneSpec {
   std::vector<TargetSpec> targets;    // the first one is the tracked target
   PerturbationSpec perturbations;
   EpisodeSpec episode;
+  OrbitSpec orbit;                    // optional block; model free without it
   MeshImportLimits mesh_import;       // bounds of the child process that imports user meshes
   std::filesystem::path source_file;  // the scene file it was loaded from; names it in errors (not saved)
 };
@@ -110,5 +151,7 @@ struct SceneSpec {
 const char* to_string(ActuatorMode mode);
 const char* to_string(MotionPreset preset);
 const char* to_string(ActionSpace space);
+const char* to_string(OrbitModel model);
+const char* to_string(Boresight boresight);
 
 }  // namespace avt

@@ -65,6 +65,7 @@ void validate_scene(const SceneSpec& scene, const std::string& file) {
   check_fields(file, "$.perturbations", scene.perturbations);
   check_fields(file, "$.episode", scene.episode);
   check_fields(file, "$.mesh_import", scene.mesh_import);
+  check_fields(file, "$.orbit", scene.orbit);
 }
 
 }  // namespace avt

@@ -18,7 +18,8 @@ namespace avt {
 // the JSON type: number, integer, seed, bool, string, vec3, or a choice (the enums).
 template <typename S>
 using FieldMember = std::variant<double S::*, int S::*, std::uint64_t S::*, bool S::*, std::string S::*,
-                                 Eigen::Vector3d S::*, ActuatorMode S::*, ActionSpace S::*, MotionPreset S::*>;
+                                 Eigen::Vector3d S::*, ActuatorMode S::*, ActionSpace S::*, MotionPreset S::*,
+                                 OrbitModel S::*, Boresight S::*>;
 
 template <typename S>
 struct SpecField {
@@ -45,7 +46,7 @@ struct SpecRule {
 // The JSON type name of a field, as docs/scene-format.md's "type" column says it.
 template <typename S>
 const char* field_type(const SpecField<S>& field) {
-  constexpr const char* kNames[] = {"number", "integer", "seed", "bool", "string", "vec3", "choice", "choice", "choice"};
+  constexpr const char* kNames[] = {"number", "integer", "seed", "bool", "string", "vec3", "choice", "choice", "choice", "choice", "choice"};
   return kNames[field.member.index()];
 }
 

@@ -14,6 +14,15 @@ TEST(Reward, PlusOneInViewMinusFiveOutMinusLambdaError) {
   EXPECT_DOUBLE_EQ(step_reward(e, true, 2.0), 1.0 - 0.2);
 }
 
+TEST(Reward, FuelWeightChargesTheStepsDeltaVAndIsOffByDefault) {
+  EpisodeSpec e;
+  // Off: the step's delta-v changes nothing, bit for bit.
+  EXPECT_EQ(step_reward(e, true, 2.5, 0.7), step_reward(e, true, 2.5));
+  e.fuel_weight = 2.0;  // s/m
+  EXPECT_DOUBLE_EQ(step_reward(e, true, 2.5, 0.7), 1.0 - 2.5 - 1.4);
+  EXPECT_DOUBLE_EQ(step_reward(e, false, 0.0, 0.25), -5.0 - 0.5);
+}
+
 // Feeds one step to the rule; returns whether the episode is terminated after it.
 bool feed(const EndingRule& rule, int& lost_steps, bool in_view, double error_m) {
   lost_steps = rule.next_lost_steps(lost_steps, in_view, error_m);

@@ -43,6 +43,20 @@ TEST(TwoBody, CircularOrbitHasTheMeanMotionsPeriod) {
   EXPECT_LT((fly(s, period_s, period_s / 5000, false).r_E_m - s.r_E_m).norm(), 1e-2);
 }
 
+TEST(TwoBody, ElementsGiveTheConicsRadiiAndEnergy) {
+  const double a = kEarthRadius_m + 800e3, e = 0.1, w = 0.7;
+  // At perigee (u = w) the radius is a (1 - e), at apogee a (1 + e); the energy is -mu / 2a.
+  const OrbitState perigee = orbit_from_elements(a, e, 0.9, 0.4, w, w);
+  const OrbitState apogee = orbit_from_elements(a, e, 0.9, 0.4, w, w + std::numbers::pi);
+  EXPECT_NEAR(perigee.r_E_m.norm(), a * (1 - e), 1e-6);
+  EXPECT_NEAR(apogee.r_E_m.norm(), a * (1 + e), 1e-6);
+  EXPECT_NEAR(specific_energy(perigee) / (-kEarthMu_m3ps2 / (2 * a)), 1.0, 1e-12);
+  // Velocity is perpendicular to the radius at both apsides, and the node and plane hold.
+  EXPECT_NEAR(perigee.r_E_m.dot(perigee.v_E_mps) / (perigee.r_E_m.norm() * perigee.v_E_mps.norm()), 0, 1e-12);
+  EXPECT_NEAR(raan_of(perigee), 0.4, 1e-12);
+  EXPECT_NEAR(std::acos(angular_momentum(apogee).normalized().z()), 0.9, 1e-12);
+}
+
 TEST(TwoBody, J2RegressesTheNodeAtTheSecularRate) {
   // Over one day, the orbit-averaged RAAN drift matches -(3/2) n J2 (R/p)^2 cos i.
   const double altitude_m = 500e3, i = 51.6 * kDegToRad;
