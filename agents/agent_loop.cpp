@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "agents/agent_fit.h"
+#include "engine/orbit/propellant.h"
 
 namespace avt {
 
@@ -49,6 +50,9 @@ EpisodeStats run_episode(Environment& env, Agent& agent, std::uint64_t seed, int
   }
   stats.terminated = result->terminated;
   stats.truncated = result->truncated;
+  const ChaserSpec& chaser = env.world()->scene().chaser;
+  stats.delta_v_mps = result->info.delta_v_mps;
+  stats.propellant_kg = propellant_kg(chaser.mass_kg, stats.delta_v_mps, chaser.isp_s);
   return stats;
 }
 

@@ -13,10 +13,16 @@ namespace avt {
 namespace {
 
 nlohmann::json aggregate_json(const Aggregate& a) {
-  return {{"episodes", a.episodes},         {"ael", a.ael},
-          {"aer", a.aer},                   {"ael_std", a.ael_std},
-          {"aer_std", a.aer_std},           {"decisions_per_s", a.decisions_per_s},
-          {"env_steps_per_s", a.env_steps_per_s}, {"truncated_share", a.truncated_share}};
+  nlohmann::json json = {{"episodes", a.episodes},         {"ael", a.ael},
+                         {"aer", a.aer},                   {"ael_std", a.ael_std},
+                         {"aer_std", a.aer_std},           {"decisions_per_s", a.decisions_per_s},
+                         {"env_steps_per_s", a.env_steps_per_s}, {"truncated_share", a.truncated_share}};
+  // Only from results that carry it, so summaries rescored from older results read as before.
+  if (a.fuel_known) {
+    json["delta_v_mps"] = a.delta_v_mps;
+    json["propellant_kg"] = a.propellant_kg;
+  }
+  return json;
 }
 
 // Per target: the decisions of each phase, the most chosen action and its share, and the
@@ -139,12 +145,20 @@ void write_eval_report(const EvalResult& r, const std::filesystem::path& path) {
   md << "The paper's PBVS AER values exceed AEL x 1, which its stated reward cannot produce; compare orderings "
         "rather than absolute returns.\n\n";
 
-  md << "## Per target\n\n| target | episodes | AEL | AER | truncated share | collisions (steps) |\n|---|---|---|---|---|---|\n";
+  // The fuel columns only for results that carry them (older results report as before).
+  md << "## Per target\n\n| target | episodes | AEL | AER | truncated share | collisions (steps) |"
+     << (all.fuel_known ? " delta-v (m/s) | propellant (kg) |\n|---|---|---|---|---|---|---|---|\n" : "\n|---|---|---|---|---|---|\n");
   std::map<std::string, int> collisions;
   for (const EpisodeRow& row : r.rows) collisions[row.target] += row.collisions;
-  for (const auto& [target, a] : aggregate_by_target(r.rows))
+  for (const auto& [target, a] : aggregate_by_target(r.rows)) {
     md << "| " << target << " | " << a.episodes << " | " << markdown_number(a.ael) << " | " << markdown_number(a.aer)
-       << " | " << markdown_number(a.truncated_share) << " | " << collisions[target] << " |\n";
+       << " | " << markdown_number(a.truncated_share) << " | " << collisions[target] << " |";
+    if (all.fuel_known) md << " " << markdown_number(a.delta_v_mps, 3) << " | " << markdown_number(a.propellant_kg, 4) << " |";
+    md << "\n";
+  }
+  if (all.fuel_known)
+    md << "\nMean delta-v and propellant per episode (rocket equation, Isp " << markdown_number(base.chaser.isp_s, 0)
+       << " s, chaser " << markdown_number(base.chaser.mass_kg, 1) << " kg).\n";
   write_actions_section(md, r.rows);
   md << "\n## Figures\n\n![tracking error](tracking_error.png)\n\n![trajectories](trajectories.png)\n\n"
         "![AEL per target](ael_by_target.png)\n\n![frames of the first episode](frames.png)\n";

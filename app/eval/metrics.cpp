@@ -26,6 +26,13 @@ Aggregate aggregate(const std::vector<EpisodeRow>& rows) {
   a.decisions_per_s = agent_s > 0 ? steps / agent_s : 0;
   a.env_steps_per_s = env_s > 0 ? steps / env_s : 0;
   a.truncated_share /= n;
+  // Results written before the fuel columns have no delta-v: the aggregate says so.
+  a.fuel_known = true;
+  for (const EpisodeRow& r : rows) {
+    a.fuel_known = a.fuel_known && r.fuel_known;
+    a.delta_v_mps += r.delta_v_mps / n;
+    a.propellant_kg += r.propellant_kg / n;
+  }
   for (const EpisodeRow& r : rows) {
     a.ael_std += (r.length - a.ael) * (r.length - a.ael);
     a.aer_std += (r.episode_return - a.aer) * (r.episode_return - a.aer);

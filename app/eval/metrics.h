@@ -24,6 +24,10 @@ struct EpisodeRow {
   // Discrete actions chosen, per episode phase (approach, tracking, lost) as
   // app/common/action_statistics.h counts them; all zero in results written before they were.
   std::array<std::array<int, kActionCount>, kPhaseCount> action_counts{};
+  // The chaser's spend; results written before these columns read fuel_known = false.
+  double delta_v_mps = 0;        // m/s, delta-v of the episode
+  double propellant_kg = 0;      // kg, its propellant by the rocket equation
+  bool fuel_known = false;       // the row carries delta_v_mps and propellant_kg
 };
 
 struct Aggregate {
@@ -35,6 +39,9 @@ struct Aggregate {
   double decisions_per_s = 0;    // agent decisions per second: all decisions / all Agent::act time
   double env_steps_per_s = 0;    // environment steps per second: all steps / all Environment::step time
   double truncated_share = 0;    // share of episodes that lasted to max_steps
+  double delta_v_mps = 0;        // m/s, mean delta-v per episode (when fuel_known)
+  double propellant_kg = 0;      // kg, mean propellant per episode (when fuel_known)
+  bool fuel_known = false;       // every row carried its delta-v
 };
 
 Aggregate aggregate(const std::vector<EpisodeRow>& rows);

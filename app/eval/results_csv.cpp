@@ -13,9 +13,16 @@ namespace avt {
 namespace {
 
 // results.csv: ten columns of the episode, then (since the action statistics) the count of
-// each action in each phase; files of ten columns are read with zero counts.
+// each action in each phase, then (since the orbit issue) delta-v and propellant; files of
+// ten columns are read with zero counts, files without the last two with fuel_known false.
 constexpr std::size_t kEpisodeColumns = 10;
 constexpr std::size_t kActionColumns = static_cast<std::size_t>(kPhaseCount * kActionCount);
+constexpr std::size_t kFuelColumns = 2;
+
+bool known_width(std::size_t cells) {
+  return cells == kEpisodeColumns || cells == kEpisodeColumns + kActionColumns ||
+         cells == kEpisodeColumns + kActionColumns + kFuelColumns;
+}
 
 // The cells of one CSV line (cells hold no commas: names, numbers, flags).
 std::vector<std::string> csv_cells(const std::string& line) {
@@ -32,14 +39,19 @@ std::vector<std::string> traces_header() {
 
 // One results.csv line's cells as an episode; nullopt when they do not form one.
 std::optional<EpisodeRow> parse_result_cells(const std::vector<std::string>& cells) {
-  if (cells.size() != kEpisodeColumns && cells.size() != kEpisodeColumns + kActionColumns) return std::nullopt;
+  if (!known_width(cells.size())) return std::nullopt;
   try {
     EpisodeRow row{cells[0], std::stoi(cells[1]), std::stoull(cells[2]), std::stoi(cells[3]), std::stod(cells[4]),
-                   std::stod(cells[5]), std::stod(cells[6]), cells[7] == "1", cells[8] == "1", std::stoi(cells[9]), {}};
+                   std::stod(cells[5]), std::stod(cells[6]), cells[7] == "1", cells[8] == "1", std::stoi(cells[9]), {}, 0, 0, false};
     if (cells.size() > kEpisodeColumns)
       for (int p = 0; p < kPhaseCount; ++p)
         for (int a = 0; a < kActionCount; ++a)
           row.action_counts[p][a] = std::stoi(cells[kEpisodeColumns + static_cast<std::size_t>(p * kActionCount + a)]);
+    if (cells.size() == kEpisodeColumns + kActionColumns + kFuelColumns) {
+      row.delta_v_mps = std::stod(cells[kEpisodeColumns + kActionColumns]);
+      row.propellant_kg = std::stod(cells[kEpisodeColumns + kActionColumns + 1]);
+      row.fuel_known = true;
+    }
     return row;
   } catch (const std::exception&) {
     return std::nullopt;
@@ -77,6 +89,8 @@ std::vector<std::string> results_header() {
   for (int p = 0; p < kPhaseCount; ++p)
     for (int a = 0; a < kActionCount; ++a)
       header.push_back(std::string(to_string(static_cast<EpisodePhase>(p))) + "_a" + std::to_string(a));
+  header.push_back("delta_v_mps");
+  header.push_back("propellant_kg");
   return header;
 }
 
@@ -87,6 +101,8 @@ std::vector<std::string> results_cells(const EpisodeRow& r) {
                                     std::to_string(r.collisions)};
   for (const auto& phase : r.action_counts)
     for (int n : phase) cells.push_back(std::to_string(n));
+  cells.push_back(csv_number(r.delta_v_mps));
+  cells.push_back(csv_number(r.propellant_kg));
   return cells;
 }
 
@@ -94,7 +110,7 @@ std::vector<EpisodeRow> read_results_csv(const std::filesystem::path& path) {
   std::vector<EpisodeRow> rows;
   // Columns in results_header() order.
   for_each_line(path, "results", [&](const std::vector<std::string>& cells, const std::string& line) {
-    if (cells.size() != kEpisodeColumns && cells.size() != kEpisodeColumns + kActionColumns)
+    if (!known_width(cells.size()))
       throw InputError(path.string(), line, "has " + std::to_string(cells.size()) + " cells");
     const std::optional<EpisodeRow> row = parse_result_cells(cells);
     if (!row) throw InputError(path.string(), line, "holds a cell that is not a number");

@@ -40,6 +40,7 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
   if (in.object("paper_per_target")) experiment.paper_per_target = document.at("paper_per_target");
   experiment.training = read_training_jobs(in, out, o.quick);
   int index = 0;
+  std::vector<std::string> scene_digests;  // of the runs' own scenes, in the fingerprint
   for (const auto& [element, path] : in.array("runs")) {
     JsonReader run(*element, file.string(), path);
     ExperimentRow row;
@@ -48,6 +49,10 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
     run.string("actuator", row.eval.actuator);
     run.string("perturb", row.eval.perturb);
     run.string("study", row.study);
+    // A run may name its own scene (the orbit experiment: one scene per dynamics model).
+    std::string run_scene = scene;
+    run.string("scene", run_scene);
+    if (run_scene != scene) scene_digests.push_back(stable_digest(file_bytes(run_scene)));
     if (!row.study.empty() && row.study != "motion") run.fail("study", "must be \"motion\" when given");
     if (run.has("paper_ael") || run.has("paper_aer")) {
       row.paper = PaperFigure{row.label, 0, 0, 0};
@@ -59,7 +64,7 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
     run.integer("repeats", run_repeats, 1, 100000);
     run.reject_unknown_keys();
     row.eval.split = split;
-    row.eval.scene = scene;
+    row.eval.scene = run_scene;
     row.eval.repeats = o.quick ? std::min(quick_repeats, run_repeats) : run_repeats;
     if (o.max_repeats > 0) row.eval.repeats = std::min(row.eval.repeats, o.max_repeats);
     row.eval.max_steps = o.quick ? quick_max_steps : 0;
@@ -88,9 +93,11 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
       next += row.units;
     }
   }
-  const nlohmann::json inputs = {{"name", o.name}, {"file", stable_digest(file_bytes(file))},
+  nlohmann::json inputs = {{"name", o.name}, {"file", stable_digest(file_bytes(file))},
                                  {"scene", stable_digest(file_bytes(scene))}, {"quick", o.quick},
                                  {"max_repeats", o.max_repeats}};
+  // Files without per-run scenes keep the fingerprint they had.
+  if (!scene_digests.empty()) inputs["run_scenes"] = scene_digests;
   experiment.fingerprint = stable_digest(inputs.dump());
   return experiment;
 }

@@ -69,8 +69,14 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
   if (motion_only) {
     write_motion_rows(md, experiment, summaries);
   } else {
-    md << "| row | actuator | perturbations | episodes | AEL | AER | decisions/s | env steps/s | paper AEL | paper AER |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|\n";
+    // Delta-v and propellant only when every row's results carry them: reports of results
+    // written before those columns (the committed tables) stay as they were.
+    bool fuel = true;
+    for (std::size_t i = 0; i < summaries.size(); ++i)
+      if (experiment.rows[i].study.empty()) fuel = fuel && summaries[i].at("overall").contains("delta_v_mps");
+    md << "| row | actuator | perturbations | episodes | AEL | AER | decisions/s | env steps/s | paper AEL | paper AER |"
+       << (fuel ? " delta-v (m/s) | propellant (kg) |\n" : "\n")
+       << "|---|---|---|---|---|---|---|---|---|---|" << (fuel ? "---|---|\n" : "\n");
     for (std::size_t i = 0; i < summaries.size(); ++i) {
       const ExperimentRow& row = experiment.rows[i];
       if (row.study == "motion") continue;
@@ -84,8 +90,15 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
          << a.at("episodes").get<int>() << " | " << markdown_number(a.at("ael")) << " | "
          << markdown_number(a.at("aer")) << " | " << markdown_number(a.at("decisions_per_s"), 0) << " | "
          << markdown_number(a.at("env_steps_per_s"), 0) << " | " << (paper ? markdown_number(paper->ael) : "-")
-         << " | " << (paper ? markdown_number(paper->aer) : "-") << " |\n";
+         << " | " << (paper ? markdown_number(paper->aer) : "-") << " |";
+      if (fuel)
+        md << " " << markdown_number(a.at("delta_v_mps"), 3) << " | " << markdown_number(a.at("propellant_kg"), 4) << " |";
+      md << "\n";
     }
+    if (fuel)
+      md << "\nDelta-v and propellant: means per episode, the chaser's spend (docs/orbit.md; rocket equation with "
+            "the scene's chaser.isp_s, "
+         << markdown_number(base.chaser.isp_s, 0) << " s).\n";
     for (std::size_t i = 0; experiment.per_target && i < summaries.size(); ++i)
       if (experiment.rows[i].study.empty())
         write_per_target(md, experiment.rows[i], summaries[i], experiment.paper_per_target);

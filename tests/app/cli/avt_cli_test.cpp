@@ -270,9 +270,11 @@ TEST_F(AvtCli, RunWritesVideoTrajectoryAndSummary) {
   // Summary: every documented key, consistent with the other two files.
   const nlohmann::json summary = read_json(out / "summary.json");
   for (const char* key : {"scene", "agent", "seed", "steps", "return", "terminated", "truncated", "interrupted",
-                          "env_steps_per_s", "video_frames"})
+                          "env_steps_per_s", "video_frames", "delta_v_mps", "propellant_kg"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_EQ(summary["steps"], 25);
+  EXPECT_EQ(summary["delta_v_mps"], 0.0);  // idle spends nothing
+  EXPECT_EQ(summary["propellant_kg"], 0.0);
   EXPECT_EQ(summary["video_frames"], 26);
   EXPECT_EQ(summary["agent"], "idle");
   EXPECT_EQ(summary["seed"], 3);  // the scene's seed
@@ -325,6 +327,11 @@ TEST_F(AvtCli, RunWritesActionStatisticsPerPhaseThatMatchTheTrajectory) {
   EXPECT_EQ(summary["actions"]["phases"]["approach"]["steps"], expected["approach"]);
   EXPECT_EQ(summary["actions"]["phases"]["tracking"]["steps"], expected["tracking"]);
   EXPECT_EQ(summary["actions"]["phases"]["lost"]["steps"], expected["lost"]);
+  // 50 N for 200 steps of 0.1 s on 113.9 kg: F t / m, and its propellant at the default 220 s.
+  const double delta_v = 50.0 * 20.0 / 113.9;
+  EXPECT_NEAR(summary["delta_v_mps"].get<double>(), delta_v, 1e-9);
+  EXPECT_NEAR(summary["propellant_kg"].get<double>(), 113.9 * (1 - std::exp(-delta_v / (220.0 * 9.80665))), 1e-9);
+  EXPECT_NE(r.out.find("delta-v 8.780 m/s"), std::string::npos) << r.out;
 }
 
 TEST_F(AvtCli, NoVideoSkipsTheVideoFile) {

@@ -68,6 +68,28 @@ TEST(EvalReport, MarkdownStatesTheFiguresAndAnInterruption) {
   std::filesystem::remove(path);
 }
 
+TEST(EvalReport, FuelAppearsOnlyForResultsThatCarryIt) {
+  EvalResult r = known_result();
+  // Results written before the fuel columns: summary and report as they were.
+  EXPECT_FALSE(eval_summary_json(r)["overall"].contains("delta_v_mps"));
+  for (EpisodeRow& row : r.rows) {
+    row.delta_v_mps = 3.0;
+    row.propellant_kg = 0.15;
+    row.fuel_known = true;
+  }
+  const nlohmann::json s = eval_summary_json(r);
+  EXPECT_DOUBLE_EQ(s["overall"]["delta_v_mps"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(s["per_target"]["capsule_03"]["propellant_kg"].get<double>(), 0.15);
+  const auto path = std::filesystem::temp_directory_path() / ("avt_fuel_" + std::to_string(::getpid()) + ".md");
+  write_eval_report(r, path);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("| capsule_03 | 2 | 750.00 | 150.00 | 0.50 | 3 | 3.000 | 0.1500 |"), std::string::npos)
+      << text.str();
+  std::filesystem::remove(path);
+}
+
 TEST(EvalReport, NumbersAndTheRewardAreWrittenOut) {
   EXPECT_EQ(markdown_number(381.744, 2), "381.74");
   EXPECT_EQ(markdown_number(-0.5, 0), "-0");

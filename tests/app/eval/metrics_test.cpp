@@ -7,6 +7,7 @@
 
 #include "app/eval/evaluation.h"
 #include "app/eval/perturbation_list.h"
+#include "app/eval/results_csv.h"
 #include "engine/env/episode_seeds.h"
 #include "engine/io/input_error.h"
 
@@ -74,6 +75,32 @@ TEST(Protocol, ResultsCsvReadsBackItsRows) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
   }
+}
+
+TEST(Protocol, ResultsCsvCarriesDeltaVAndPropellantAndReadsOlderFilesWithout) {
+  const std::filesystem::path csv = std::filesystem::temp_directory_path() / "avt_metrics_fuel.csv";
+  EpisodeRow row;
+  row.target = "rocket_03";
+  row.delta_v_mps = 4.25;
+  row.propellant_kg = 0.2236;
+  row.fuel_known = true;
+  write_results_csv({row}, csv);
+  const std::vector<EpisodeRow> back = read_results_csv(csv);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_TRUE(back[0].fuel_known);
+  EXPECT_DOUBLE_EQ(back[0].delta_v_mps, 4.25);
+  EXPECT_DOUBLE_EQ(back[0].propellant_kg, 0.2236);
+  // The aggregate has the means only when every row knows them.
+  EXPECT_TRUE(aggregate(back).fuel_known);
+  EXPECT_DOUBLE_EQ(aggregate({row, row}).delta_v_mps, 4.25);
+  // A file written before the fuel columns (10 + 33 cells) reads with the fuel unknown.
+  std::string counts;
+  for (int k = 0; k < 33; ++k) counts += ",0";
+  std::ofstream(csv) << "header\nrocket_03,1,2001,1000,-12.5,612.25,1400,0,1,3" << counts << "\n";
+  const std::vector<EpisodeRow> old = read_results_csv(csv);
+  EXPECT_FALSE(old[0].fuel_known);
+  EXPECT_FALSE(aggregate({old[0], row}).fuel_known);
+  std::filesystem::remove(csv);
 }
 
 TEST(Protocol, PerturbationListsParseAndRoundTrip) {
