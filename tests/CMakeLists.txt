@@ -162,6 +162,7 @@ if(AVT_SANITIZE OR AVT_FUZZ)
 endif()
 avt_test_module(slow_tests slow
   SOURCES app/experiment/slurm_experiment_test.cpp
+    app/experiment/orbit_experiment_test.cpp
   LIBS nlohmann_json::nlohmann_json
   TIMEOUT ${AVT_SLOW_TIMEOUT_S})
 add_dependencies(slow_tests avt)
