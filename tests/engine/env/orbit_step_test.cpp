@@ -105,6 +105,55 @@ TEST(OrbitStep, EllipsePresetClosesAfterOnePeriod) {
   EXPECT_LT((run.target().p_I_m - p0).norm(), 0.01);
 }
 
+// A preset's target under hcw after t (whole steps of 1 s), in L.
+struct PresetRun {
+  RelativeState start_L, end_L;
+};
+PresetRun run_preset(MotionPreset preset, double size_m, double t_s, std::uint64_t seed = 1) {
+  SceneSpec scene = orbit_scene(OrbitModel::Hcw, {0, 0, 5}, {0, 0, 0}, 1.0, 10);
+  scene.targets[0].motion = preset;
+  scene.targets[0].motion_size_m = size_m;
+  PhysicsRun run(scene);
+  if (seed != 1) reset_physics(*run.world, run.state, *run.scratch, seed);
+  const Eigen::Matrix3d R = R_L_I(scene.orbit.boresight);
+  PresetRun out;
+  out.start_L = {R * run.target().p_I_m, R * run.target().v_I_mps};
+  run.run(t_s);
+  out.end_L = {R * run.target().p_I_m, R * run.target().v_I_mps};
+  return out;
+}
+
+TEST(OrbitStep, OrbitalPresetsDoWhatTheirNamesSay) {
+  const OrbitSpec orbit;
+  const double n = reference_mean_motion(orbit), half = std::round(std::numbers::pi / n);
+  // Along-track drift: the radial offset holds, the drift is -1.5 n x per second.
+  const PresetRun drift = run_preset(MotionPreset::AlongTrack, -4.0, 1000);
+  EXPECT_NEAR(drift.end_L.p_L_m.x(), -4.0, 1e-5);
+  EXPECT_NEAR(drift.end_L.p_L_m.y() - drift.start_L.p_L_m.y(), 1.5 * n * 4.0 * 1000, 1e-4);
+  // Radial hop: back on the V-bar after half an orbit, `size` closer along-track.
+  const PresetRun hop = run_preset(MotionPreset::RadialHop, 3.0, half);
+  EXPECT_NEAR(hop.start_L.p_L_m.x(), 0, 1e-12);
+  EXPECT_NEAR(hop.end_L.p_L_m.x(), 0, 2e-3);
+  EXPECT_NEAR(hop.start_L.p_L_m.y() - hop.end_L.p_L_m.y(), 3.0, 2e-3);
+  // V-bar station: an equilibrium; R-bar station: drifts away radially (x'' = 3 n^2 x).
+  const PresetRun vbar = run_preset(MotionPreset::VBarStation, 1.0, 600);
+  EXPECT_NEAR((vbar.end_L.p_L_m - vbar.start_L.p_L_m).norm(), 0, 1e-6);
+  EXPECT_NEAR(vbar.start_L.p_L_m.y(), 5.5, 1e-12);
+  const PresetRun rbar = run_preset(MotionPreset::RBarStation, 1.0, 10);
+  EXPECT_NEAR(rbar.start_L.p_L_m.x(), 5.5, 1e-12);
+  EXPECT_NEAR(rbar.end_L.v_L_mps.x(), 3 * n * n * 5.5 * 10, 1e-3 * 3 * n * n * 5.5 * 10);
+  // Random orbit: seeded, and closed after one period like every drawn ellipse.
+  const double period = std::round(2 * std::numbers::pi / n);
+  const PresetRun a = run_preset(MotionPreset::RandomOrbit, 2.0, period, 7);
+  const PresetRun b = run_preset(MotionPreset::RandomOrbit, 2.0, 0, 7);
+  const PresetRun c = run_preset(MotionPreset::RandomOrbit, 2.0, 0, 8);
+  EXPECT_EQ(a.start_L.p_L_m, b.start_L.p_L_m);
+  EXPECT_NE(a.start_L.p_L_m, c.start_L.p_L_m);
+  EXPECT_NEAR(a.start_L.v_L_mps.y(), -2 * n * a.start_L.p_L_m.x(), 1e-9);  // Bullet holds floats
+  // Closed up to the start's phase slip over the rounded period (|v| ~ 2 n a, 0.3 s).
+  EXPECT_LT((a.end_L.p_L_m - a.start_L.p_L_m).norm(), 0.01);
+}
+
 TEST(OrbitStep, HcwAndTwoBodyAgreeForTenMetresOver100Seconds) {
   const Eigen::Vector3d p{3.0, -2.0, 9.0}, v{0.05, -0.03, 0.02};
   PhysicsRun hcw(orbit_scene(OrbitModel::Hcw, p, v, 0.1, 10));
