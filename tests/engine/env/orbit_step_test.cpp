@@ -230,6 +230,23 @@ TEST(OrbitStep, ConstantForceSpendsFtOverMAndItsPropellant) {
   }
 }
 
+TEST(OrbitStep, AVelocityServoPaysForHoldingItsVelocityAgainstTheOrbit) {
+  // Velocity mode, along-track at 0.1 m/s: the Coriolis term 2 n v pushes radially, and the
+  // servo's velocity resets cancel it every substep, so delta-v grows at 2 n v (free: zero
+  // after the first step's 0.1 m/s).
+  SceneSpec scene = orbit_scene(OrbitModel::Hcw, {0, 0, 50}, {0, 0, 0}, 0.1, 10);
+  scene.chaser.actuator = ActuatorMode::Velocity;
+  PhysicsRun run(scene);
+  ChaserCommand hold;
+  hold.u_B = {0, 0, 0.1};  // m/s along z of B = along-track
+  run.run(100.0, hold);
+  const double n = reference_mean_motion(scene.orbit);
+  const double orbital = run.state.delta_v_mps - 0.1;
+  std::printf("velocity servo under HCW, 100 s: %.6g m/s beyond the first 0.1 m/s (2 n v t = %.6g)\n", orbital,
+              2 * n * 0.1 * 100);
+  EXPECT_NEAR(orbital, 2 * n * 0.1 * 100, 0.02 * 2 * n * 0.1 * 100);
+}
+
 TEST(OrbitStep, HcwForcedChaserMatchesADoublePrecisionIntegration) {
   // The finding: added through Bullet's float velocity, the HCW terms lose about 1 %.
   // Here Bullet contributes only the push; the rest is exact.
