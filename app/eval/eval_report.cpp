@@ -71,8 +71,10 @@ std::string markdown_number(double value, int decimals) {
 }
 
 std::string reward_description(const EpisodeSpec& e) {
+  // The fuel term only when on, so the reports of scenes without it read as before.
+  const std::string fuel = e.fuel_weight == 0 ? "" : " - " + markdown_number(e.fuel_weight, 2) + " * |delta-v of the step|";
   return "r = (" + markdown_number(e.in_view_reward, 0) + " in view, " + markdown_number(e.out_of_view_reward, 0) +
-         " out of view) - " + markdown_number(e.lambda, 2) + " * |p_C_T - r*|, r* = (" +
+         " out of view) - " + markdown_number(e.lambda, 2) + " * |p_C_T - r*|" + fuel + ", r* = (" +
          markdown_number(e.r_star_m.x(), 1) + ", " + markdown_number(e.r_star_m.y(), 1) + ", " +
          markdown_number(e.r_star_m.z(), 1) + ") m; terminated after more than " + std::to_string(e.patience_steps) +
          " consecutive lost steps (out of view or e > " + markdown_number(e.lost_distance_m, 0) +

@@ -98,6 +98,9 @@ TEST(EvalReport, NumbersAndTheRewardAreWrittenOut) {
   EXPECT_NE(text.find("r = (1 in view, -5 out of view) - 1.00 * |p_C_T - r*|, r* = (0.0, 0.0, 5.0) m"),
             std::string::npos)
       << text;
+  e.fuel_weight = 0.5;
+  EXPECT_NE(reward_description(e).find("- 1.00 * |p_C_T - r*| - 0.50 * |delta-v of the step|, r*"), std::string::npos)
+      << reward_description(e);
 }
 
 }  // namespace
