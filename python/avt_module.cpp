@@ -92,6 +92,7 @@ py::dict info_dict(const StepResult& r) {
   d["bbox"] = py::make_tuple(i.bbox.x, i.bbox.y, i.bbox.width, i.bbox.height);
   d["collision"] = i.collision;
   d["lost_steps"] = i.lost_steps;
+  d["delta_v_mps"] = i.delta_v_mps;  // m/s, the chaser's spend since reset (docs/orbit.md)
   d["step"] = r.observation.step;
   d["time_s"] = r.observation.time_s;
   return d;
