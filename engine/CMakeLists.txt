@@ -44,6 +44,7 @@ add_library(avt_engine
   sensors/noise_field.cpp
   sensors/camera_model.cpp
   sensors/depth_model.cpp
+  orbit/relative_dynamics.cpp
   env/action_set.cpp
   env/reward.cpp
   env/perturbation.cpp

@@ -66,6 +66,7 @@ avt_test_module(engine_tests engine
     engine/orbit/two_body_test.cpp
     engine/orbit/hcw_test.cpp
     engine/orbit/propellant_test.cpp
+    engine/env/orbit_step_test.cpp
     engine/env/perturbation_test.cpp
     engine/env/environment_test.cpp
     engine/env/episode_state_test.cpp
@@ -172,6 +173,7 @@ if(AVT_SANITIZE OR AVT_FUZZ)
 endif()
 avt_test_module(slow_tests slow
   SOURCES app/experiment/slurm_experiment_test.cpp
+    app/experiment/orbit_experiment_test.cpp
   LIBS nlohmann_json::nlohmann_json
   TIMEOUT ${AVT_SLOW_TIMEOUT_S})
 add_dependencies(slow_tests avt)

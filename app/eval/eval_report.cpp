@@ -13,10 +13,16 @@ namespace avt {
 namespace {
 
 nlohmann::json aggregate_json(const Aggregate& a) {
-  return {{"episodes", a.episodes},         {"ael", a.ael},
-          {"aer", a.aer},                   {"ael_std", a.ael_std},
-          {"aer_std", a.aer_std},           {"decisions_per_s", a.decisions_per_s},
-          {"env_steps_per_s", a.env_steps_per_s}, {"truncated_share", a.truncated_share}};
+  nlohmann::json json = {{"episodes", a.episodes},         {"ael", a.ael},
+                         {"aer", a.aer},                   {"ael_std", a.ael_std},
+                         {"aer_std", a.aer_std},           {"decisions_per_s", a.decisions_per_s},
+                         {"env_steps_per_s", a.env_steps_per_s}, {"truncated_share", a.truncated_share}};
+  // Only from results that carry it, so summaries rescored from older results read as before.
+  if (a.fuel_known) {
+    json["delta_v_mps"] = a.delta_v_mps;
+    json["propellant_kg"] = a.propellant_kg;
+  }
+  return json;
 }
 
 // Per target: the decisions of each phase, the most chosen action and its share, and the
@@ -65,8 +71,10 @@ std::string markdown_number(double value, int decimals) {
 }
 
 std::string reward_description(const EpisodeSpec& e) {
+  // The fuel term only when on, so the reports of scenes without it read as before.
+  const std::string fuel = e.fuel_weight == 0 ? "" : " - " + markdown_number(e.fuel_weight, 2) + " * |delta-v of the step|";
   return "r = (" + markdown_number(e.in_view_reward, 0) + " in view, " + markdown_number(e.out_of_view_reward, 0) +
-         " out of view) - " + markdown_number(e.lambda, 2) + " * |p_C_T - r*|, r* = (" +
+         " out of view) - " + markdown_number(e.lambda, 2) + " * |p_C_T - r*|" + fuel + ", r* = (" +
          markdown_number(e.r_star_m.x(), 1) + ", " + markdown_number(e.r_star_m.y(), 1) + ", " +
          markdown_number(e.r_star_m.z(), 1) + ") m; terminated after more than " + std::to_string(e.patience_steps) +
          " consecutive lost steps (out of view or e > " + markdown_number(e.lost_distance_m, 0) +
@@ -139,12 +147,20 @@ void write_eval_report(const EvalResult& r, const std::filesystem::path& path) {
   md << "The paper's PBVS AER values exceed AEL x 1, which its stated reward cannot produce; compare orderings "
         "rather than absolute returns.\n\n";
 
-  md << "## Per target\n\n| target | episodes | AEL | AER | truncated share | collisions (steps) |\n|---|---|---|---|---|---|\n";
+  // The fuel columns only for results that carry them (older results report as before).
+  md << "## Per target\n\n| target | episodes | AEL | AER | truncated share | collisions (steps) |"
+     << (all.fuel_known ? " delta-v (m/s) | propellant (kg) |\n|---|---|---|---|---|---|---|---|\n" : "\n|---|---|---|---|---|---|\n");
   std::map<std::string, int> collisions;
   for (const EpisodeRow& row : r.rows) collisions[row.target] += row.collisions;
-  for (const auto& [target, a] : aggregate_by_target(r.rows))
+  for (const auto& [target, a] : aggregate_by_target(r.rows)) {
     md << "| " << target << " | " << a.episodes << " | " << markdown_number(a.ael) << " | " << markdown_number(a.aer)
-       << " | " << markdown_number(a.truncated_share) << " | " << collisions[target] << " |\n";
+       << " | " << markdown_number(a.truncated_share) << " | " << collisions[target] << " |";
+    if (all.fuel_known) md << " " << markdown_number(a.delta_v_mps, 3) << " | " << markdown_number(a.propellant_kg, 4) << " |";
+    md << "\n";
+  }
+  if (all.fuel_known)
+    md << "\nMean delta-v and propellant per episode (rocket equation, Isp " << markdown_number(base.chaser.isp_s, 0)
+       << " s, chaser " << markdown_number(base.chaser.mass_kg, 1) << " kg).\n";
   write_actions_section(md, r.rows);
   md << "\n## Figures\n\n![tracking error](tracking_error.png)\n\n![trajectories](trajectories.png)\n\n"
         "![AEL per target](ael_by_target.png)\n\n![frames of the first episode](frames.png)\n";

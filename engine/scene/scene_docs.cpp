@@ -91,6 +91,7 @@ std::string section_table(const std::string& section) {
   if (section == "earth") return table<EarthSpec>("$.lighting.earth");
   if (section == "eclipse") return table<EclipseSpec>("$.lighting.eclipse");
   if (section == "randomisation_lighting") return table<LightingRandomisationSpec>("$.randomisation.lighting");
+  if (section == "orbit") return table<OrbitSpec>("$.orbit");
   throw std::runtime_error("unknown scene-fields section \"" + section + "\"");
 }
 

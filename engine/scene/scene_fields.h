@@ -32,6 +32,7 @@ template <> std::span<const SpecField<LightingSpec>> spec_fields<LightingSpec>()
 template <> std::span<const SpecField<EarthSpec>> spec_fields<EarthSpec>();
 template <> std::span<const SpecField<EclipseSpec>> spec_fields<EclipseSpec>();
 template <> std::span<const SpecField<LightingRandomisationSpec>> spec_fields<LightingRandomisationSpec>();
+template <> std::span<const SpecField<OrbitSpec>> spec_fields<OrbitSpec>();
 
 template <> std::span<const SpecRule<SceneSpec>> spec_rules<SceneSpec>();
 template <> std::span<const SpecRule<ChaserSpec>> spec_rules<ChaserSpec>();
@@ -48,6 +49,7 @@ template <> std::span<const SpecRule<LightingSpec>> spec_rules<LightingSpec>();
 template <> std::span<const SpecRule<EarthSpec>> spec_rules<EarthSpec>();
 template <> std::span<const SpecRule<EclipseSpec>> spec_rules<EclipseSpec>();
 template <> std::span<const SpecRule<LightingRandomisationSpec>> spec_rules<LightingRandomisationSpec>();
+template <> std::span<const SpecRule<OrbitSpec>> spec_rules<OrbitSpec>();
 
 // The row of one member, e.g. spec_field(&PerturbationSpec::blur_level).max, for code that
 // repeats a range (a command line's blur1..blur4).

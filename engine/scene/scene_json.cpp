@@ -127,6 +127,7 @@ SceneSpec scene_from_json(const nlohmann::json& document, const std::string& fil
   if (auto m = in.object("mesh_import")) read_object(*m, scene.mesh_import);
   if (auto l = in.object("lighting")) scene.lighting = read_lighting(*l);
   if (auto r = in.object("randomisation")) scene.randomisation = read_randomisation(*r);
+  if (auto o = in.object("orbit")) read_object(*o, scene.orbit);
   in.reject_unknown_keys();
   return scene;
 }
@@ -160,6 +161,8 @@ nlohmann::json scene_to_json(const SceneSpec& s) {
     if (s.randomisation.lighting) randomisation["lighting"] = fields_json(*s.randomisation.lighting);
     scene["randomisation"] = randomisation;
   }
+  // Written only when in use, so free-floating scenes save as before.
+  if (s.orbit.model != OrbitModel::Free) scene["orbit"] = fields_json(s.orbit);
   return scene;
 }
 

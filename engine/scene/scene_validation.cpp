@@ -74,6 +74,7 @@ void validate_scene(const SceneSpec& scene, const std::string& file) {
     check_fields(file, "$.lighting.eclipse", scene.lighting->eclipse);
   }
   if (scene.randomisation.lighting) check_fields(file, "$.randomisation.lighting", *scene.randomisation.lighting);
+  check_fields(file, "$.orbit", scene.orbit);
 }
 
 }  // namespace avt

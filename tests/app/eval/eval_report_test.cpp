@@ -68,6 +68,28 @@ TEST(EvalReport, MarkdownStatesTheFiguresAndAnInterruption) {
   std::filesystem::remove(path);
 }
 
+TEST(EvalReport, FuelAppearsOnlyForResultsThatCarryIt) {
+  EvalResult r = known_result();
+  // Results written before the fuel columns: summary and report as they were.
+  EXPECT_FALSE(eval_summary_json(r)["overall"].contains("delta_v_mps"));
+  for (EpisodeRow& row : r.rows) {
+    row.delta_v_mps = 3.0;
+    row.propellant_kg = 0.15;
+    row.fuel_known = true;
+  }
+  const nlohmann::json s = eval_summary_json(r);
+  EXPECT_DOUBLE_EQ(s["overall"]["delta_v_mps"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(s["per_target"]["capsule_03"]["propellant_kg"].get<double>(), 0.15);
+  const auto path = std::filesystem::temp_directory_path() / ("avt_fuel_" + std::to_string(::getpid()) + ".md");
+  write_eval_report(r, path);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("| capsule_03 | 2 | 750.00 | 150.00 | 0.50 | 3 | 3.000 | 0.1500 |"), std::string::npos)
+      << text.str();
+  std::filesystem::remove(path);
+}
+
 TEST(EvalReport, NumbersAndTheRewardAreWrittenOut) {
   EXPECT_EQ(markdown_number(381.744, 2), "381.74");
   EXPECT_EQ(markdown_number(-0.5, 0), "-0");
@@ -76,6 +98,9 @@ TEST(EvalReport, NumbersAndTheRewardAreWrittenOut) {
   EXPECT_NE(text.find("r = (1 in view, -5 out of view) - 1.00 * |p_C_T - r*|, r* = (0.0, 0.0, 5.0) m"),
             std::string::npos)
       << text;
+  e.fuel_weight = 0.5;
+  EXPECT_NE(reward_description(e).find("- 1.00 * |p_C_T - r*| - 0.50 * |delta-v of the step|, r*"), std::string::npos)
+      << reward_description(e);
 }
 
 }  // namespace
