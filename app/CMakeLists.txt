@@ -90,6 +90,7 @@ avt_app_library(avt_cli
     cli/run_command.cpp
     cli/bench_command.cpp
     cli/vector_bench.cpp
+    cli/supersample_bench.cpp
     cli/soak_bench.cpp
     cli/scene_command.cpp
     cli/studio_launcher.cpp

@@ -26,6 +26,7 @@ add_library(avt_engine
   render/osmesa_context.cpp
   render/gpu_mesh.cpp
   render/render_target.cpp
+  render/supersample.cpp
   render/depth_conversion.cpp
   render/renderer.cpp
   orbit/two_body.cpp

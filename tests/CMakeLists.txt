@@ -56,6 +56,7 @@ avt_test_module(engine_tests engine
     engine/render/camera_render_test.cpp
     engine/render/depth_conversion_test.cpp
     engine/render/gl_backend_test.cpp
+    engine/render/supersample_test.cpp
     engine/env/reward_test.cpp
     engine/env/episode_seeds_test.cpp
     engine/orbit/two_body_test.cpp

@@ -9,6 +9,7 @@
 #include "agents/registry.h"
 #include "app/common/episode_runner.h"
 #include "app/cli/soak_bench.h"
+#include "app/cli/supersample_bench.h"
 #include "app/cli/vector_bench.h"
 #include "app/train/network_bench.h"
 
@@ -47,6 +48,14 @@ void add_bench_command(CLI::App& app, BenchOptions& o) {
   bench->add_flag("--vector", o.vector,
                   "Instead, measure VectorEnv's aggregate steps/s for N = 1, 2, 4, 8, 16 (batched and per-env "
                   "render) against one Environment");
+  bench->add_flag("--supersample", o.supersample,
+                  "Instead, compare a 256 px render area-averaged to --resolution (as the DQN's encoder does) "
+                  "with native renders at camera.supersample 1, 2 and 4: steps/s and mean pixel difference");
+  bench->add_option("--resolution", o.resolution,
+                    "With --vector: the camera's width and height (default 256); with --supersample: the "
+                    "network's (default 64), in px")
+      ->check(CLI::Range(16, 4096));
+  bench->add_option("--envs", o.envs, "With --vector: measure this N only")->check(CLI::Range(1, 4096));
   bench->add_option("--soak", o.soak,
                     "Run N short episodes in one process (evaluation loop and studio reset path); "
                     "print RSS and open file descriptors at the start and the end")
@@ -116,6 +125,7 @@ int bench_dqn(const BenchOptions& o) {
 int bench_command(const BenchOptions& o) {
   if (o.dqn) return bench_dqn(o);
   if (o.vector) return bench_vector(o);
+  if (o.supersample) return bench_supersample(o);
   if (o.soak > 0) return bench_soak({o.soak, o.soak_steps, std::min(100, o.soak / 10), o.json});
   if (!o.agents.empty()) return bench_agents(o);
   nlohmann::json per_target = nlohmann::json::object();

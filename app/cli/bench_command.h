@@ -16,6 +16,9 @@ struct BenchOptions {
   std::string agents;  // comma list of agent specs: measure their decisions/s instead
   bool dqn = false;    // measure each Q-network's cost and decisions/s instead
   bool vector = false; // measure VectorEnv's aggregate steps/s for N = 1..16 instead
+  int resolution = 0;  // px, > 0: the vector bench's camera (else 256) or the network's (else 64)
+  bool supersample = false;  // compare 256 px + resize with native renders at --resolution instead
+  int envs = 0;        // > 0: the vector bench measures this N only (else 1, 2, 4, 8, 16)
   int soak = 0;        // > 0: run this many short episodes and report memory and descriptors
   int soak_steps = 5;  // steps per soak episode
 };

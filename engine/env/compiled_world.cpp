@@ -79,6 +79,7 @@ CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
     : scene_(scene),
       constants_(compile_constants(scene)),
       intrinsics_(Intrinsics::from_camera(scene.camera)),
+      render_intrinsics_(intrinsics_.scaled(scene.camera.supersample)),
       observer_intrinsics_(Intrinsics::from_camera(observer_camera())) {
   if (scene_.targets.empty()) throw InputError(scene.source_file.string(), "$.targets", "needs at least one target");
   if (upload) gpu_ = std::make_unique<GpuScene>();
@@ -108,5 +109,7 @@ CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
 CompiledWorld::~CompiledWorld() = default;
 
 std::uint64_t CompiledWorld::draw_count() const { return gpu_ ? gpu_->renderer.draw_count() : 0; }
+
+std::string CompiledWorld::gl_renderer() const { return gpu_ ? gpu_->renderer.context().renderer() : ""; }
 
 }  // namespace avt

@@ -46,6 +46,8 @@ class CompiledWorld {
   const SceneSpec& scene() const { return scene_; }
   const StepConstants& constants() const { return constants_; }
   const Intrinsics& intrinsics() const { return intrinsics_; }
+  // What the camera renders: intrinsics() scaled by camera.supersample (the same at 1).
+  const Intrinsics& render_intrinsics() const { return render_intrinsics_; }
   const Intrinsics& observer_intrinsics() const { return observer_intrinsics_; }
   const std::vector<TargetModel>& target_models() const { return target_models_; }
   std::size_t target_count() const { return target_models_.size(); }
@@ -56,6 +58,8 @@ class CompiledWorld {
   // Frames drawn in this world's GL context so far (every camera and observer): tests count
   // renders with it.
   std::uint64_t draw_count() const;
+  // GL_RENDERER of the world's context: is it a GPU or llvmpipe (benches print it).
+  std::string gl_renderer() const;
 
  private:
   CompiledWorld(const SceneSpec& scene, bool upload);
@@ -63,6 +67,7 @@ class CompiledWorld {
   SceneSpec scene_;
   StepConstants constants_;
   Intrinsics intrinsics_;
+  Intrinsics render_intrinsics_;
   Intrinsics observer_intrinsics_;
   std::vector<TargetModel> target_models_;
   Eigen::Vector3d p_B_C_ = Eigen::Vector3d::Zero();

@@ -9,6 +9,7 @@
 #include "engine/image/cv_image.h"
 #include "engine/io/input_error.h"
 #include "engine/render/renderer.h"
+#include "engine/render/supersample.h"
 
 namespace avt {
 
@@ -38,8 +39,20 @@ void record_physics(EpisodeState& state, StepScratch& scratch) {
   scratch.synced_moment = state.moment;
 }
 
+// A tile of the camera's render as the observed images: averaged down when supersampled.
+void convert_camera_tile(const CompiledWorld& world, StepScratch& scratch, const RenderTarget& target,
+                         const PixelRect& tile_px, CameraImages& out) {
+  const int factor = world.scene().camera.supersample;
+  if (factor <= 1) {
+    target.convert(world.intrinsics(), tile_px, out);
+    return;
+  }
+  target.convert(world.render_intrinsics(), tile_px, scratch.supersampled);
+  average_down(scratch.supersampled, factor, out);
+}
+
 const PixelRect full_frame(const CompiledWorld& world) {
-  return {0, 0, world.intrinsics().width_px, world.intrinsics().height_px};
+  return {0, 0, world.render_intrinsics().width_px, world.render_intrinsics().height_px};
 }
 
 // Blur is the mean of the last frames; the first frame of an episode seeds the history.
@@ -193,10 +206,14 @@ void camera_view(const CompiledWorld& world, const StepScratch& scratch, std::ve
   lighting.sun_direction_C = T_C_I.linear() * sun_direction_I();
 }
 
-void draw_camera(const CompiledWorld& world, StepScratch& scratch) {
+void draw_camera_frame(const CompiledWorld& world, StepScratch& scratch) {
   Lighting lighting;
   camera_view(world, scratch, scratch.draw_items, lighting);
-  world.gpu().renderer.draw(scratch.camera_target, world.intrinsics(), scratch.draw_items, lighting);
+  world.gpu().renderer.draw(scratch.camera_target, world.render_intrinsics(), scratch.draw_items, lighting);
+}
+
+void draw_camera(const CompiledWorld& world, StepScratch& scratch) {
+  draw_camera_frame(world, scratch);
   scratch.camera_target.read_pixels();
 }
 
@@ -204,7 +221,7 @@ const StepResult& finish_frame(const CompiledWorld& world, EpisodeState& state, 
                                const RenderTarget& target, const PixelRect& tile_px, bool first_frame) {
   const StepConstants& k = world.constants();
   // The converted images land in the state's own buffers, never a batch's staging buffers.
-  target.convert(world.intrinsics(), tile_px, state.frame.raw);
+  convert_camera_tile(world, scratch, target, tile_px, state.frame.raw);
   blur_frame(k, state, first_frame);
   StepResult& r = scratch.result;
   point_observation(k, state, r.observation);

@@ -53,6 +53,10 @@ void step_physics(const CompiledWorld& world, EpisodeState& state, StepScratch& 
 void camera_view(const CompiledWorld& world, const StepScratch& scratch, std::vector<DrawItem>& items, Lighting& lighting);
 // Draws this scratch's camera and reads it back (GL thread).
 void draw_camera(const CompiledWorld& world, StepScratch& scratch);
+// The draw alone, into the scratch's camera target (GL thread): draw_camera() is this, then
+// scratch.camera_target.read_pixels(). N environments queue their N frames first and read
+// them after, so llvmpipe rasterizes one while the next is drawn (the same pixels).
+void draw_camera_frame(const CompiledWorld& world, StepScratch& scratch);
 // Converts `tile_px` of `target` into the state's frame, then blur, ground truth and outcome.
 // `first_frame` after reset_physics, false after step_physics.
 const StepResult& finish_frame(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch,

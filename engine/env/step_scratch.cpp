@@ -6,6 +6,7 @@ namespace avt {
 
 StepScratch::StepScratch(const CompiledWorld& w)
     : physics(w.scene().chaser, w.target_models()),
-      camera_target((w.gpu().renderer.context().make_current(), w.intrinsics().width_px), w.intrinsics().height_px) {}
+      camera_target((w.gpu().renderer.context().make_current(), w.render_intrinsics().width_px),
+                    w.render_intrinsics().height_px) {}
 
 }  // namespace avt

@@ -18,7 +18,8 @@ struct StepScratch {
   explicit StepScratch(const CompiledWorld& world);  // makes the world's GL context current
 
   PhysicsWorld physics;            // Bullet, holding the moment `synced_moment`
-  RenderTarget camera_target;      // this scratch's camera framebuffer
+  RenderTarget camera_target;      // this scratch's camera framebuffer (render_intrinsics' size)
+  CameraImages supersampled;       // its read-back before averaging down (camera.supersample > 1)
   std::vector<DrawItem> draw_items;  // reused every frame: no per-frame allocation
   StepResult result;               // views into the state's frame, and its ground truth
   std::uint64_t synced_moment = 0; // EpisodeState::moment that `physics` holds (0: none)

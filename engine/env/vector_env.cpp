@@ -49,8 +49,8 @@ struct VectorEnv::Batch {
 
   Batch(const CompiledWorld& world, int n)
       : cols(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))))),
-        target((world.gpu().renderer.context().make_current(), cols * world.intrinsics().width_px),
-               ((n + cols - 1) / cols) * world.intrinsics().height_px),
+        target((world.gpu().renderer.context().make_current(), cols * world.render_intrinsics().width_px),
+               ((n + cols - 1) / cols) * world.render_intrinsics().height_px),
         items(static_cast<std::size_t>(n)),
         views(static_cast<std::size_t>(n)) {}
 
@@ -74,7 +74,7 @@ VectorEnv::VectorEnv(const SceneSpec& scene, int num_envs, bool batch_render) {
 
 void VectorEnv::render_batch(const std::vector<bool>& was_reset) {
   Batch& b = *batch_;
-  const Intrinsics& k = world_->intrinsics();
+  const Intrinsics& k = world_->render_intrinsics();
   for (int i = 0; i < size(); ++i) {
     const PixelRect tile = b.tile_rect(i, k);
     camera_view(*world_, slots_[i]->scratch, b.items[i], b.views[i].lighting);
@@ -102,7 +102,10 @@ void VectorEnv::advance(const std::vector<bool>& was_reset, const std::vector<st
     render_batch(was_reset);
     return;
   }
-  for (int i = 0; i < size(); ++i) draw_camera(*world_, slots_[i]->scratch);
+  // Every frame is queued before the first read-back waits, so llvmpipe's rasterizer threads
+  // work on frame i while this thread draws frame i + 1; the pixels are those of draw_camera.
+  for (int i = 0; i < size(); ++i) draw_camera_frame(*world_, slots_[i]->scratch);
+  for (int i = 0; i < size(); ++i) slots_[i]->scratch.camera_target.read_pixels();
   for_each_env(size(), [&](int i) { finish_frame(*world_, slots_[i]->state, slots_[i]->scratch, was_reset[i]); });
 }
 

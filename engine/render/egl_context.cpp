@@ -98,8 +98,19 @@ EGLDisplay open_display() {
     throw std::runtime_error("this EGL has no EGL_EXT_platform_base, so no headless display");
   std::vector<EGLDeviceEXT> devices(kMaxDevices);
   EGLint device_count = 0;
-  if (has_extension(client, "EGL_EXT_platform_device") && egl.QueryDevicesEXT && egl.QueryDeviceStringEXT &&
-      egl.QueryDevicesEXT(kMaxDevices, devices.data(), &device_count)) {
+  const bool listed = has_extension(client, "EGL_EXT_platform_device") && egl.QueryDevicesEXT &&
+                      egl.QueryDeviceStringEXT && egl.QueryDevicesEXT(kMaxDevices, devices.data(), &device_count);
+  // $AVT_EGL_DEVICE names one device: that one, or the failure (whose notice names it) rather
+  // than another device.
+  if (const int wanted = requested_egl_device(); wanted >= 0) {
+    if (wanted >= device_count)
+      throw std::runtime_error("AVT_EGL_DEVICE=" + std::to_string(wanted) + ", but EGL lists " +
+                               std::to_string(device_count) + " devices");
+    if (EGLDisplay d = initialised(egl.GetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[wanted], nullptr)))
+      return d;
+    throw std::runtime_error("EGL device " + std::to_string(wanted) + " (AVT_EGL_DEVICE) cannot be initialised");
+  }
+  if (listed) {
     for (EGLint i = 0; i < device_count; ++i) {
       if (has_extension(egl.QueryDeviceStringEXT(devices[i], EGL_EXTENSIONS), "EGL_MESA_device_software")) continue;
       if (EGLDisplay d = initialised(egl.GetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr)))

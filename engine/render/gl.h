@@ -26,7 +26,7 @@ namespace avt {
   X(CreateProgram) X(CreateShader) X(DeleteBuffers) X(DeleteFramebuffers) X(DeleteProgram) X(DeleteRenderbuffers)   \
   X(DeleteShader) X(DeleteTextures) X(DeleteVertexArrays) X(DrawElements) X(Enable) X(EnableVertexAttribArray)      \
   X(FramebufferRenderbuffer) X(FrontFace) X(GenBuffers) X(GenFramebuffers) X(GenRenderbuffers) X(GenTextures)       \
-  X(GenVertexArrays) X(GenerateMipmap) X(GetProgramiv) X(GetShaderInfoLog) X(GetShaderiv)      \
+  X(GenVertexArrays) X(GenerateMipmap) X(GetProgramiv) X(GetShaderInfoLog) X(GetShaderiv) X(GetString)       \
   X(GetUniformLocation) X(LinkProgram) X(PixelStorei) X(ReadPixels) X(RenderbufferStorage) X(ShaderSource)          \
   X(TexImage2D) X(TexParameteri) X(Uniform1f) X(Uniform1i) X(Uniform3fv) X(UniformMatrix3fv) X(UniformMatrix4fv)    \
   X(UseProgram) X(VertexAttribPointer) X(Viewport)

@@ -17,6 +17,12 @@ GlBackend requested_gl_backend();
 // it with the first GlContext). Before that, the requested one (which may still fall back).
 GlBackend active_gl_backend();
 
-const char* to_string(GlBackend backend);  // "egl" or "osmesa", as AVT_GL spells them
+const char* to_string(GlBackend backend);
+
+// $AVT_EGL_DEVICE: the EGL device to render on, by its index in eglQueryDevicesEXT's list
+// (as MUJOCO_EGL_DEVICE_ID picks MuJoCo's), or -1 when unset or empty (the first hardware
+// device, else Mesa's surfaceless platform). Throws InputError naming the variable for
+// anything but a non-negative integer.
+int requested_egl_device();  // "egl" or "osmesa", as AVT_GL spells them
 
 }  // namespace avt

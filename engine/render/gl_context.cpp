@@ -33,6 +33,7 @@ std::string one_line(std::string text) {
 // device and no surfaceless platform): one notice on stderr, then every context is OSMesa's.
 void load_all() {
   const GlBackend requested = requested_gl_backend();  // an InputError for a bad $AVT_GL
+  requested_egl_device();                              // and for a bad $AVT_EGL_DEVICE
   if (requested == GlBackend::Egl) {
     try {
       load_egl();
@@ -69,5 +70,11 @@ GlContext::GlContext() {
 GlContext::~GlContext() = default;
 
 void GlContext::make_current() { native_->make_current(); }
+
+std::string GlContext::renderer() {
+  make_current();
+  const GLubyte* name = gl().GetString(GL_RENDERER);
+  return name ? reinterpret_cast<const char*>(name) : "";
+}
 
 }  // namespace avt

@@ -3,6 +3,7 @@
 // or OSMesa, as $AVT_GL chooses (engine/render/gl_backend.h). The renderer draws into
 // framebuffer objects, so the context has no surface of its own.
 #include <memory>
+#include <string>
 
 namespace avt {
 
@@ -19,6 +20,8 @@ class GlContext {
 
   // Binds this context to the calling thread; cheap when it is already current.
   void make_current();
+  // GL_RENDERER of this context: "llvmpipe (LLVM ...)" on the CPU, the GPU's name on a node.
+  std::string renderer();
 
  private:
   std::unique_ptr<NativeContext> native_;

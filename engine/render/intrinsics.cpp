@@ -21,6 +21,17 @@ Intrinsics Intrinsics::from_camera(const CameraSpec& camera) {
   return k;
 }
 
+Intrinsics Intrinsics::scaled(int factor) const {
+  Intrinsics k = *this;
+  k.fx *= factor;
+  k.fy *= factor;
+  k.cx *= factor;
+  k.cy *= factor;
+  k.width_px *= factor;
+  k.height_px *= factor;
+  return k;
+}
+
 Eigen::Matrix3d Intrinsics::matrix() const {
   Eigen::Matrix3d m;
   m << fx, 0, cx, 0, fy, cy, 0, 0, 1;

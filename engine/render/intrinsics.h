@@ -19,6 +19,9 @@ struct Intrinsics {
   double far_m = 0;    // m, far clip plane
 
   static Intrinsics from_camera(const CameraSpec& camera);
+  // The same view at `factor` times the pixels per axis (focal lengths and principal point
+  // scale with them): what a supersampled camera renders before it averages down.
+  Intrinsics scaled(int factor) const;
 
   // The 3x3 matrix M_intr of Eq. 4.
   Eigen::Matrix3d matrix() const;

@@ -48,7 +48,7 @@ constexpr std::array<SpecField<Chaser>, 7> kChaser = {{
 }};
 
 // $.camera: the chaser's RGB-D camera (paper Eq. 4).
-constexpr std::array<SpecField<Camera>, 6> kCamera = {{
+constexpr std::array<SpecField<Camera>, 7> kCamera = {{
     {.key = "width_px", .member = &Camera::width_px, .unit = "px", .min = 16, .max = 4096,
      .help = "image width W", .step = 1},
     {.key = "height_px", .member = &Camera::height_px, .unit = "px", .min = 16, .max = 4096,
@@ -61,6 +61,11 @@ constexpr std::array<SpecField<Camera>, 6> kCamera = {{
      .help = "near clip plane", .step = 0.01},
     {.key = "far_m", .member = &Camera::far_m, .unit = "m", .min = 0.01, .max = 10000.0,
      .help = "far clip plane; depth is 0 where nothing lies within it", .step = 0.1},
+    {.key = "supersample", .member = &Camera::supersample, .unit = "", .min = 1, .max = 8,
+     .help = "renders `supersample` x W by `supersample` x H and area-averages colour and depth down to W x H "
+             "(the id mask takes each block's centre sample): `64` px with `4` equals a `256` px render "
+             "resized by `cv::resize(INTER_AREA)`. 1 renders W x H directly",
+     .step = 1},
 }};
 
 // $.targets[i]: one rigid target with no control force (its "initial" object follows).
@@ -161,8 +166,14 @@ constexpr std::array<SpecField<Mesh>, 3> kMesh = {{
 }};
 
 // The rules across fields, each placed after the last field it reads.
-constexpr std::array<SpecRule<Camera>, 1> kCameraRules = {{
+constexpr int kMaxRenderPx = 8192;  // px, a rendered side (W or H times supersample): within GL's limits
+constexpr std::array<SpecRule<Camera>, 2> kCameraRules = {{
     {"far_m", "far_m", "must be greater than near_m", [](const Camera& c) { return c.far_m > c.near_m; }},
+    {"supersample", "supersample", "times width_px and times height_px must be at most 8192 px (the rendered size)",
+     [](const Camera& c) {
+       return static_cast<long>(c.width_px) * c.supersample <= kMaxRenderPx &&
+              static_cast<long>(c.height_px) * c.supersample <= kMaxRenderPx;
+     }},
 }};
 constexpr std::array<SpecRule<Target>, 1> kTargetRules = {{
     {"mesh_path", "model", "give exactly one of \"model\" (a library name) or \"mesh_path\"",

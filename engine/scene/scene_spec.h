@@ -48,6 +48,7 @@ struct CameraSpec {
   double fov_y_deg = 60;   // deg, vertical field of view (alpha_y in Eq. 4)
   double near_m = 0.1;     // m, near clip plane
   double far_m = 20.0;     // m, far clip plane; depth is 0 beyond it
+  int supersample = 1;     // renders per axis (1: none), area-averaged down to W x H
 };
 
 // Initial state of a target: either fixed values or the paper's random distribution.

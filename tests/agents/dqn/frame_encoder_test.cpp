@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "agents/dqn/frame_history.h"
 #include "engine/image/cv_image.h"
 
@@ -32,6 +34,30 @@ TEST(FrameEncoder, ResizesToPlanarBytesWithDepthOverTheFarClip) {
   spec.input = QInput::Color;
   FrameEncoder(spec).encode(observation, frame);
   EXPECT_EQ(frame.size(), static_cast<std::size_t>(3 * plane));
+}
+
+// A camera that already has the network's size (camera.supersample) is read as it is: every
+// pixel lands in its plane unchanged.
+TEST(FrameEncoder, ANativeSizeFrameIsReadWithoutResizing) {
+  NetworkSpec spec;
+  spec.resolution_px = 8;
+  spec.depth_far_m = 10;
+  Observation observation;
+  observation.rgb.create(8, 8);
+  observation.depth_m.create(8, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      for (int c = 0; c < 3; ++c) observation.rgb.at(y, x, c) = static_cast<std::uint8_t>(16 * x + 2 * y + c);
+      observation.depth_m.at(y, x) = 0.4f * static_cast<float>(x);  // x / 25 of the far clip
+    }
+  Frame frame;
+  FrameEncoder(spec).encode(observation, frame);
+  const int plane = 64;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(frame[c * plane + 8 * y + x], 16 * x + 2 * y + c);
+      ASSERT_EQ(frame[3 * plane + 8 * y + x], static_cast<int>(std::lround(0.4 * x / 10 * 255)));
+    }
 }
 
 TEST(FrameHistory, StartsFullOfTheFirstFrameThenShiftsOldestFirst) {

@@ -53,6 +53,19 @@ void expect_error(const nlohmann::json& doc, const std::string& field_part, cons
   }
 }
 
+// camera.supersample: 1 when absent (the render is the observation), read when given, and
+// bounded so the rendered size stays within GL's limits.
+TEST(SceneJson, SupersampleDefaultsToOneAndBoundsTheRenderedSize) {
+  EXPECT_EQ(scene_from_json(minimal(), "mem").camera.supersample, 1);
+  nlohmann::json doc = minimal();
+  doc["camera"] = {{"width_px", 64}, {"height_px", 64}, {"supersample", 4}};
+  EXPECT_EQ(scene_from_json(doc, "mem").camera.supersample, 4);
+  doc["camera"] = {{"width_px", 4096}, {"supersample", 4}};
+  expect_error(doc, "$.camera.supersample", "at most 8192 px");
+  doc["camera"] = {{"supersample", 0}};
+  expect_error(doc, "$.camera.supersample", "");
+}
+
 TEST(SceneJson, UnknownKeyIsRejectedWithItsPath) {
   nlohmann::json doc = minimal();
   doc["camera"] = {{"fov_degrees", 60}};
