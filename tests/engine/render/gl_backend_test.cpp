@@ -81,6 +81,29 @@ TEST(GlBackend, DefaultIsEglAndBothNamesParse) {
   }
 }
 
+// $AVT_EGL_DEVICE: unset or empty is "no choice" (-1), an index parses, anything else is an
+// InputError naming the variable.
+TEST(GlBackend, EglDeviceIsAnIndexOrUnset) {
+  {
+    ScopedEnv env("AVT_EGL_DEVICE", "");
+    EXPECT_EQ(requested_egl_device(), -1);
+  }
+  {
+    ScopedEnv env("AVT_EGL_DEVICE", "3");
+    EXPECT_EQ(requested_egl_device(), 3);
+  }
+  for (const char* bad : {"gpu0", "-1", "1.5", "2x"}) {
+    ScopedEnv env("AVT_EGL_DEVICE", bad);
+    try {
+      requested_egl_device();
+      FAIL() << "AVT_EGL_DEVICE=" << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "AVT_EGL_DEVICE");
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+}
+
 // The child: renders the textured default scene through $AVT_GL and writes every frame's RGB
 // then depth (raw bytes) to $AVT_GL_TEST_OUT. Skipped when run as an ordinary test.
 TEST(GlBackendChild, RenderFramesToFile) {

@@ -9,6 +9,7 @@
 
 #include "engine/env/action_set.h"
 #include "engine/env/environment.h"
+#include "engine/env/vector_env.h"
 #include "engine/image/cv_image.h"
 #include "tests/engine/test_scenes.h"
 
@@ -73,6 +74,31 @@ TEST(Supersample, Native64AtFourEqualsA256RenderResizedByInterArea) {
     // The ground truth does not depend on the render.
     EXPECT_EQ(a.info.p_C_T_m, b.info.p_C_T_m);
     EXPECT_EQ(a.reward, b.reward);
+  }
+}
+
+// The batch renderer draws supersampled tiles too: each environment's frame has the observed
+// size, its ground truth is the per-environment run's, and its pixels are within the batch
+// renderer's usual one level.
+TEST(Supersample, TheBatchRendererTilesTheLargerRender) {
+  SceneSpec scene = testing::box_scene({0.3, -0.2, 5}, {10, 20, 30}, {20, 35, 15});
+  scene.camera.width_px = scene.camera.height_px = 48;
+  scene.camera.supersample = 2;
+  VectorEnv batched(scene, 3, true), separate(scene, 3, false);
+  batched.reset(5);
+  separate.reset(5);
+  const std::vector<ChaserCommand> idle(3, command_from_action(0, scene.chaser));
+  for (int step = 0; step < 3; ++step) {
+    for (int i = 0; i < 3; ++i) {
+      const StepResult& a = batched.result(i);
+      const StepResult& b = separate.result(i);
+      ASSERT_EQ(a.observation.rgb.width_px(), 48);
+      EXPECT_EQ(a.info.p_C_T_m, b.info.p_C_T_m);
+      EXPECT_LE(cv::norm(cv_view(a.observation.rgb), cv_view(b.observation.rgb), cv::NORM_INF), 1);
+      EXPECT_GT(cv::countNonZero(cv_view(a.info.mask)), 20);
+    }
+    batched.step(idle);
+    separate.step(idle);
   }
 }
 
