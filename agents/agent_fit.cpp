@@ -62,10 +62,15 @@ std::vector<SpecMismatch> spec_mismatches(const AgentRequirements& r, const Scen
   if (r.camera) {
     const CameraSpec& have = scene.camera;
     const CameraSpec& need = *r.camera;
-    if (have.width_px != need.width_px || have.height_px != need.height_px)
-      found.push_back({"camera.width_px/height_px",
-                       std::to_string(have.width_px) + "x" + std::to_string(have.height_px) + " px",
-                       std::to_string(need.width_px) + "x" + std::to_string(need.height_px) + " px"});
+    // The rendered size is what must agree: 64 px at supersample 4 gives the frames a network
+    // trained on 256 px renders resized to 64 px reads, bit for bit (engine/render/supersample.h).
+    const auto rendered = [](const CameraSpec& c) {
+      return std::to_string(c.width_px * c.supersample) + "x" + std::to_string(c.height_px * c.supersample) + " px" +
+             (c.supersample > 1 ? " rendered" : "");
+    };
+    if (have.width_px * have.supersample != need.width_px * need.supersample ||
+        have.height_px * have.supersample != need.height_px * need.supersample)
+      found.push_back({"camera.width_px/height_px", rendered(have), rendered(need)});
     add_if_differs(found, "camera.fov_x_deg", have.fov_x_deg, need.fov_x_deg, "deg");
     add_if_differs(found, "camera.fov_y_deg", have.fov_y_deg, need.fov_y_deg, "deg");
   }

@@ -24,6 +24,8 @@ nlohmann::json to_json(const AgentRequirements& r) {
     json["camera"] = {{"width_px", r.camera->width_px}, {"height_px", r.camera->height_px},
                       {"fov_x_deg", r.camera->fov_x_deg}, {"fov_y_deg", r.camera->fov_y_deg},
                       {"far_m", r.camera->far_m}};
+  // Written only when set, so a model trained without it keeps its bytes.
+  if (r.camera && r.camera->supersample != 1) json["camera"]["supersample"] = r.camera->supersample;
   return json;
 }
 
@@ -57,6 +59,7 @@ AgentRequirements requirements_from_header(const nlohmann::json& header, const s
       camera.fov_x_deg = c.at("fov_x_deg").get<double>();
       camera.fov_y_deg = c.at("fov_y_deg").get<double>();
       camera.far_m = c.at("far_m").get<double>();
+      camera.supersample = c.value("supersample", 1);
       r.camera = camera;
     }
   } catch (const nlohmann::json::exception& e) {

@@ -63,6 +63,21 @@ TEST(AgentFit, AnotherActuatorIsAnInputErrorNamingBothSides) {
   }
 }
 
+// A model trained on 256 px frames fits a 64 px camera supersampled 4 times (the same rendered
+// pixels), not one rendering 64 px directly.
+TEST(AgentFit, TheRenderedSizeIsWhatMustAgree) {
+  SceneSpec scene = position_scene();
+  scene.camera.width_px = scene.camera.height_px = 64;
+  scene.camera.supersample = 4;
+  EXPECT_TRUE(spec_mismatches(PositionModelStandIn().requirements(), scene).empty());
+  scene.camera.supersample = 1;
+  const std::vector<SpecMismatch> found = spec_mismatches(PositionModelStandIn().requirements(), scene);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].field, "camera.width_px/height_px");
+  EXPECT_EQ(found[0].scene, "64x64 px");
+  EXPECT_EQ(found[0].required, "256x256 px");
+}
+
 TEST(AgentFit, EveryDifferingFieldIsListedInOrder) {
   SceneSpec scene = position_scene();
   scene.chaser.position_step_m = 1.0;

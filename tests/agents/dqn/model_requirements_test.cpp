@@ -25,6 +25,19 @@ TEST(ModelRequirements, RoundTripThroughTheHeader) {
   EXPECT_EQ(r.camera->far_m, 30);
 }
 
+// camera.supersample goes into the header only when set (older and default files keep their
+// bytes) and comes back; a header without it reads as 1.
+TEST(ModelRequirements, SupersampleIsRecordedOnlyWhenSet) {
+  SceneSpec scene;
+  EXPECT_FALSE(to_json(requirements_of(scene))["camera"].contains("supersample"));
+  EXPECT_EQ(requirements_from_header({{"trained_for", to_json(requirements_of(scene))}}, "m").camera->supersample, 1);
+  scene.camera.width_px = scene.camera.height_px = 64;
+  scene.camera.supersample = 2;
+  const nlohmann::json header = {{"trained_for", to_json(requirements_of(scene))}};
+  EXPECT_EQ(header["trained_for"]["camera"]["supersample"], 2);
+  EXPECT_EQ(requirements_from_header(header, "m").camera->supersample, 2);
+}
+
 TEST(ModelRequirements, AnOlderFileGivesTheActuatorOfItsCommandAndItsDepthDivisor) {
   const nlohmann::json header = {{"network", {{"depth_far_m", 20.0}}},
                                  {"info", {{"command", "avt train --net convnet --actuator position --seed 0"}}}};
