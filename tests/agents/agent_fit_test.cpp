@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "agents/agent_loop.h"
 #include "engine/io/input_error.h"
 
@@ -66,16 +69,22 @@ TEST(AgentFit, AnotherActuatorIsAnInputErrorNamingBothSides) {
 // A model trained on 256 px frames fits a 64 px camera supersampled 4 times (the same rendered
 // pixels), not one rendering 64 px directly.
 TEST(AgentFit, TheRenderedSizeIsWhatMustAgree) {
+  // Each mismatch as "field: scene / required".
+  const auto mismatches = [](const SceneSpec& s) {
+    std::vector<std::string> lines;
+    for (const SpecMismatch& m : spec_mismatches(PositionModelStandIn().requirements(), s))
+      lines.push_back(m.field + ": " + m.scene + " / " + m.required);
+    return lines;
+  };
   SceneSpec scene = position_scene();
   scene.camera.width_px = scene.camera.height_px = 64;
   scene.camera.supersample = 4;
-  EXPECT_TRUE(spec_mismatches(PositionModelStandIn().requirements(), scene).empty());
+  EXPECT_TRUE(mismatches(scene).empty());
   scene.camera.supersample = 1;
-  const std::vector<SpecMismatch> found = spec_mismatches(PositionModelStandIn().requirements(), scene);
-  ASSERT_EQ(found.size(), 1u);
-  EXPECT_EQ(found[0].field, "camera.width_px/height_px");
-  EXPECT_EQ(found[0].scene, "64x64 px");
-  EXPECT_EQ(found[0].required, "256x256 px");
+  EXPECT_EQ(mismatches(scene), (std::vector<std::string>{"camera.width_px/height_px: 64x64 px / 256x256 px"}));
+  scene.camera.supersample = 2;
+  EXPECT_EQ(mismatches(scene),
+            (std::vector<std::string>{"camera.width_px/height_px: 128x128 px rendered / 256x256 px"}));
 }
 
 TEST(AgentFit, EveryDifferingFieldIsListedInOrder) {
