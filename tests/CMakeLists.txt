@@ -61,6 +61,7 @@ avt_test_module(engine_tests engine
     engine/render/legacy_lighting_test.cpp
     engine/render/lit_render_test.cpp
     engine/env/episode_lighting_test.cpp
+    engine/render/supersample_test.cpp
     engine/env/reward_test.cpp
     engine/env/episode_seeds_test.cpp
     engine/orbit/two_body_test.cpp
