@@ -63,6 +63,9 @@ void EditorPanel::draw(const PanelContext& ctx, const PanelRect& rect) {
   changed |= section("Chaser", 0, [&] { return edit_chaser(ctx.widgets, scene.chaser); });
   changed |= section("Camera", 0, [&] { return edit_camera(ctx.widgets, scene.camera); });
   changed |= section("Episode", 0, [&] { return edit_episode(ctx.widgets, scene.episode); });
+  changed |= section("Lighting", 0, [&] { return edit_lighting(ctx.widgets, scene.lighting); });
+  changed |= section("Sensors", 0, [&] { return edit_sensors(ctx.widgets, scene.sensors); });
+  changed |= section("Orbit", 0, [&] { return edit_orbit(ctx.widgets, scene.orbit); });
   ImGui::PopItemWidth();
   if (changed) ctx.emit(ui::EditScene{scene});
 }
