@@ -4,6 +4,7 @@
 // and the GL table comes from eglGetProcAddress (GLVND's dispatch to whichever vendor owns the
 // display).
 #include "engine/render/gl.h"
+#include "engine/render/gl_backend.h"
 
 // No X11 types in EGL's platform header: its Xlib macros (None, Bool, Status) would leak into
 // the files a unity build puts beside this one.
