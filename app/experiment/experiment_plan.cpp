@@ -13,77 +13,71 @@ std::filesystem::path experiment_out(const ExperimentOptions& o) {
   return std::filesystem::path("out/experiments") / (o.name + (o.quick ? "_quick" : ""));
 }
 
-Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::path& out) {
-  const std::filesystem::path file = std::filesystem::path(o.folder) / (o.name + ".json");
-  if (!std::filesystem::exists(file)) {
-    std::string known;
-    if (std::filesystem::is_directory(o.folder))
-      for (const auto& entry : std::filesystem::directory_iterator(o.folder))
-        if (entry.path().extension() == ".json" && entry.path().stem() != "base")
-          known += (known.empty() ? "" : ", ") + entry.path().stem().string();
-    throw InputError("command line", "experiment", "unknown experiment \"" + o.name + "\" (known: " + known + ")");
-  }
-  const nlohmann::json document = read_json_file(file, "experiment file");  // JsonReader keeps a reference
-  JsonReader in(document, file.string(), "$");
-  Experiment experiment;
-  experiment.file = file;
-  std::string name, split = "eval", scene = "scenes/experiments/base.json";
-  int repeats = 20, quick_repeats = 2, quick_max_steps = 300;
-  in.string("name", name);
-  in.string("title", experiment.title);
-  in.string("split", split);
-  in.string("scene", scene);
-  in.integer("repeats", repeats, 1, 100000);
-  in.integer("quick_repeats", quick_repeats, 1, 100000);
-  in.integer("quick_max_steps", quick_max_steps, 1, 1000000);
-  in.boolean("per_target", experiment.per_target);
-  if (in.object("paper_per_target")) experiment.paper_per_target = document.at("paper_per_target");
-  experiment.training = read_training_jobs(in, out, o.quick);
-  int index = 0;
-  for (const auto& [element, path] : in.array("runs")) {
-    JsonReader run(*element, file.string(), path);
-    ExperimentRow row;
-    run.string("label", row.label);
-    // A run may fly its own scene (a lighting condition, say); the condition names it in the table.
-    std::string run_scene = scene;
-    run.string("scene", run_scene);
-    run.string("condition", row.condition);
-    run.string("agent", row.eval.agent);
-    run.string("actuator", row.eval.actuator);
-    run.string("perturb", row.eval.perturb);
-    run.string("study", row.study);
-    if (!row.study.empty() && row.study != "motion") run.fail("study", "must be \"motion\" when given");
-    if (run.has("paper_ael") || run.has("paper_aer")) {
-      row.paper = PaperFigure{row.label, 0, 0, 0};
-      run.number("paper_ael", row.paper->ael, 0, 1e6);
-      run.number("paper_aer", row.paper->aer, -1e9, 1e9);
-    }
-    // A slow agent (CSRT at ~40 decisions/s) may run fewer repeats; the report says how many.
-    int run_repeats = repeats;
-    run.integer("repeats", run_repeats, 1, 100000);
-    run.reject_unknown_keys();
-    row.eval.split = split;
-    row.eval.scene = run_scene;
-    row.eval.repeats = o.quick ? std::min(quick_repeats, run_repeats) : run_repeats;
-    if (o.max_repeats > 0) row.eval.repeats = std::min(row.eval.repeats, o.max_repeats);
-    row.eval.max_steps = o.quick ? quick_max_steps : 0;
-    char prefix[32];
-    std::snprintf(prefix, sizeof prefix, "%02d_", index++);
-    std::string slug = row.eval.agent + "_" + row.eval.actuator + "_" + row.eval.perturb +
-                       (row.condition.empty() ? "" : "_" + row.condition);
-    for (char& c : slug)
-      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    row.folder = prefix + slug;
-    row.eval.out = (out / row.folder).string();
-    if (row.eval.agent.rfind("dqn:@", 0) == 0) row.training = row.eval.agent.substr(5);
-    row.eval.agent = resolve_trained_agent(row.eval.agent, experiment.training, file.string());
-    experiment.rows.push_back(row);
-  }
-  in.reject_unknown_keys();
-  if (experiment.rows.empty()) throw InputError(file.string(), "$.runs", "needs at least one run");
+namespace {
 
-  // Work units, numbered within each row group so every shard deal is the same whichever
-  // groups one invocation runs: an evaluation has targets x repeats, a study one.
+// The experiment file NAME.json, or an InputError listing the experiments the folder has.
+std::filesystem::path experiment_file(const ExperimentOptions& o) {
+  const std::filesystem::path file = std::filesystem::path(o.folder) / (o.name + ".json");
+  if (std::filesystem::exists(file)) return file;
+  std::string known;
+  if (std::filesystem::is_directory(o.folder))
+    for (const auto& entry : std::filesystem::directory_iterator(o.folder))
+      if (entry.path().extension() == ".json" && entry.path().stem() != "base")
+        known += (known.empty() ? "" : ", ") + entry.path().stem().string();
+  throw InputError("command line", "experiment", "unknown experiment \"" + o.name + "\" (known: " + known + ")");
+}
+
+// The file-wide settings every run starts from.
+struct RunDefaults {
+  std::string split = "eval";
+  std::string scene = "scenes/experiments/base.json";
+  int repeats = 20, quick_repeats = 2, quick_max_steps = 300;
+};
+
+// One element of "runs": its evaluation, folder (numbered `index`) and the training it needs.
+ExperimentRow read_row(JsonReader& run, const RunDefaults& d, const ExperimentOptions& o,
+                       const std::filesystem::path& out, const Experiment& experiment, int index) {
+  ExperimentRow row;
+  run.string("label", row.label);
+  // A run may fly its own scene (a lighting condition, say); the condition names it in the table.
+  std::string run_scene = d.scene;
+  run.string("scene", run_scene);
+  run.string("condition", row.condition);
+  run.string("agent", row.eval.agent);
+  run.string("actuator", row.eval.actuator);
+  run.string("perturb", row.eval.perturb);
+  run.string("study", row.study);
+  if (!row.study.empty() && row.study != "motion") run.fail("study", "must be \"motion\" when given");
+  if (run.has("paper_ael") || run.has("paper_aer")) {
+    row.paper = PaperFigure{row.label, 0, 0, 0};
+    run.number("paper_ael", row.paper->ael, 0, 1e6);
+    run.number("paper_aer", row.paper->aer, -1e9, 1e9);
+  }
+  // A slow agent (CSRT at ~40 decisions/s) may run fewer repeats; the report says how many.
+  int run_repeats = d.repeats;
+  run.integer("repeats", run_repeats, 1, 100000);
+  run.reject_unknown_keys();
+  row.eval.split = d.split;
+  row.eval.scene = run_scene;
+  row.eval.repeats = o.quick ? std::min(d.quick_repeats, run_repeats) : run_repeats;
+  if (o.max_repeats > 0) row.eval.repeats = std::min(row.eval.repeats, o.max_repeats);
+  row.eval.max_steps = o.quick ? d.quick_max_steps : 0;
+  char prefix[32];
+  std::snprintf(prefix, sizeof prefix, "%02d_", index);
+  std::string slug = row.eval.agent + "_" + row.eval.actuator + "_" + row.eval.perturb +
+                     (row.condition.empty() ? "" : "_" + row.condition);
+  for (char& c : slug)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  row.folder = prefix + slug;
+  row.eval.out = (out / row.folder).string();
+  if (row.eval.agent.rfind("dqn:@", 0) == 0) row.training = row.eval.agent.substr(5);
+  row.eval.agent = resolve_trained_agent(row.eval.agent, experiment.training, experiment.file.string());
+  return row;
+}
+
+// Work units, numbered within each row group so every shard deal is the same whichever
+// groups one invocation runs: an evaluation has targets x repeats, a study one.
+void number_work_units(Experiment& experiment) {
   for (const std::string& group : row_groups(experiment)) {
     long next = 0;
     for (ExperimentRow& row : experiment.rows) {
@@ -93,14 +87,49 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
       next += row.units;
     }
   }
-  nlohmann::json inputs = {{"name", o.name}, {"file", stable_digest(file_bytes(file))},
+}
+
+// A digest of everything the rows' results depend on, for shard markers.
+std::string fingerprint(const ExperimentOptions& o, const Experiment& experiment, const std::string& scene) {
+  nlohmann::json inputs = {{"name", o.name}, {"file", stable_digest(file_bytes(experiment.file))},
                            {"scene", stable_digest(file_bytes(scene))}, {"quick", o.quick},
                            {"max_repeats", o.max_repeats}};
   // Runs with their own scenes: their digests too (the base scene's key stays as it was, so
   // the fingerprints of existing experiments, and their shard markers, are unchanged).
   for (const ExperimentRow& row : experiment.rows)
     if (row.eval.scene != scene) inputs["run_scenes"][row.folder] = stable_digest(file_bytes(row.eval.scene));
-  experiment.fingerprint = stable_digest(inputs.dump());
+  return stable_digest(inputs.dump());
+}
+
+}  // namespace
+
+Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::path& out) {
+  const std::filesystem::path file = experiment_file(o);
+  const nlohmann::json document = read_json_file(file, "experiment file");  // JsonReader keeps a reference
+  JsonReader in(document, file.string(), "$");
+  Experiment experiment;
+  experiment.file = file;
+  std::string name;
+  RunDefaults d;
+  in.string("name", name);
+  in.string("title", experiment.title);
+  in.string("split", d.split);
+  in.string("scene", d.scene);
+  in.integer("repeats", d.repeats, 1, 100000);
+  in.integer("quick_repeats", d.quick_repeats, 1, 100000);
+  in.integer("quick_max_steps", d.quick_max_steps, 1, 1000000);
+  in.boolean("per_target", experiment.per_target);
+  if (in.object("paper_per_target")) experiment.paper_per_target = document.at("paper_per_target");
+  experiment.training = read_training_jobs(in, out, o.quick);
+  int index = 0;
+  for (const auto& [element, path] : in.array("runs")) {
+    JsonReader run(*element, file.string(), path);
+    experiment.rows.push_back(read_row(run, d, o, out, experiment, index++));
+  }
+  in.reject_unknown_keys();
+  if (experiment.rows.empty()) throw InputError(file.string(), "$.runs", "needs at least one run");
+  number_work_units(experiment);
+  experiment.fingerprint = fingerprint(o, experiment, d.scene);
   return experiment;
 }
 

@@ -14,11 +14,11 @@ struct BackgroundCache::Gl {
 BackgroundCache::BackgroundCache() : gl_(std::make_unique<Gl>()) {}
 BackgroundCache::~BackgroundCache() = default;
 
-bool BackgroundCache::holds(const std::vector<float>& key, int width_px, int height_px) const {
-  return !key_.empty() && key == key_ && width_px == width_px_ && height_px == height_px_;
+bool BackgroundCache::holds(const BackgroundKey& key, int width_px, int height_px) const {
+  return holding_ && key == key_ && width_px == width_px_ && height_px == height_px_;
 }
 
-void BackgroundCache::begin(const std::vector<float>& key, int width_px, int height_px) {
+void BackgroundCache::begin(const BackgroundKey& key, int width_px, int height_px) {
   if (width_px != width_px_ || height_px != height_px_) {
     gl().BindRenderbuffer(GL_RENDERBUFFER, gl_->color.get());
     gl().RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_px, height_px);
@@ -30,6 +30,7 @@ void BackgroundCache::begin(const std::vector<float>& key, int width_px, int hei
     height_px_ = height_px;
   }
   key_ = key;
+  holding_ = true;
   gl().BindFramebuffer(GL_FRAMEBUFFER, gl_->framebuffer.get());
   gl().Viewport(0, 0, width_px, height_px);
   gl().ClearColor(0, 0, 0, 0);

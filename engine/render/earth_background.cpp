@@ -99,12 +99,13 @@ GlTexture load_earth_texture() {
 }
 
 // Everything the background's pixels depend on, so equal keys give equal images.
-std::vector<float> background_key(const Intrinsics& k, const EarthView& view, const Eigen::Vector3d& sun_C) {
-  std::vector<float> key{float(k.fx), float(k.fy), float(k.cx), float(k.cy), float(k.width_px), float(k.height_px),
-                         float(view.visible), float(view.stars), float(view.altitude_m), float(view.irradiance),
-                         float(view.star_brightness)};
+BackgroundKey background_key(const Intrinsics& k, const EarthView& view, const Eigen::Vector3d& sun_C) {
+  BackgroundKey key{float(k.fx), float(k.fy), float(k.cx), float(k.cy), float(k.width_px), float(k.height_px),
+                    float(view.visible), float(view.stars), float(view.altitude_m), float(view.irradiance),
+                    float(view.star_brightness)};
+  std::size_t next = 11;
   const auto add = [&](const auto& m) {
-    for (int i = 0; i < m.size(); ++i) key.push_back(float(m.data()[i]));
+    for (int i = 0; i < m.size(); ++i) key[next++] = float(m.data()[i]);
   };
   add(view.nadir_C);
   add(view.R_C_E);
@@ -143,7 +144,7 @@ void EarthBackground::draw(const Intrinsics& k, const EarthView& view, const Eig
   GLint framebuffer = 0, viewport[4] = {0, 0, 0, 0};
   gl().GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
   gl().GetIntegerv(GL_VIEWPORT, viewport);
-  const std::vector<float> key = background_key(k, view, sun_direction_C);
+  const BackgroundKey key = background_key(k, view, sun_direction_C);
   if (!cache_->holds(key, viewport[2], viewport[3])) {
     cache_->begin(key, viewport[2], viewport[3]);
     draw_passes(k, view, sun_direction_C);
