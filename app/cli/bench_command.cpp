@@ -39,19 +39,23 @@ SceneSpec bench_scene(const std::string& model) {
   return scene;
 }
 
-// The scene `--perturb` and `--lighting full` make of `scene`: the sky of issue 29 with
-// everything on (shadows, specular, the Earth behind, camera and depth models) for `full`.
+// The scene `--perturb` and `--lighting` make of `scene`: the sky of issue 29 with everything on
+// (shadows, specular, the Earth behind, camera and depth models) for `full`, or one part of it
+// alone over plain sunlight (`lit`), so the README can say what each part costs.
 SceneSpec bench_variant(SceneSpec scene, const BenchOptions& o) {
   scene = with_perturbations(o.perturb, scene);
-  if (o.lighting == "full") {
+  const std::string& part = o.lighting;
+  if (part == "none") return scene;
+  const bool full = part == "full";
+  if (part != "sensors") {
     scene.lighting.emplace();
-    scene.lighting->shadows = true;
-    scene.lighting->specular = true;
-    scene.lighting->earth.visible = true;
+    scene.lighting->shadows = full || part == "shadows";
+    scene.lighting->specular = full || part == "specular";
+    scene.lighting->earth.visible = full || part == "earth";
     scene.lighting->earth.nadir_I = {0.0, 0.0, 1.0};  // behind the target: the camera looks along +z of I
-    scene.sensors.camera.enabled = true;
-    scene.sensors.depth.enabled = true;
   }
+  scene.sensors.camera.enabled = full || part == "sensors";
+  scene.sensors.depth.enabled = full || part == "sensors";
   return scene;
 }
 
@@ -86,8 +90,10 @@ void add_bench_command(CLI::App& app, BenchOptions& o) {
       ->capture_default_str();
   bench->add_option("--lighting", o.lighting,
                     "full: also measure every target under the sky of a real orbit with everything on (shadows, "
-                    "specular, the Earth behind the target, camera and depth models), alternating with the plain scene")
-      ->check(CLI::IsMember({"none", "full"}))
+                    "specular, the Earth behind the target, camera and depth models), alternating with the plain "
+                    "scene; lit, shadows, specular, earth or sensors: that part alone (the first three over plain "
+                    "sunlight)")
+      ->check(CLI::IsMember({"none", "lit", "shadows", "specular", "earth", "sensors", "full"}))
       ->capture_default_str();
   bench->add_flag("--dqn", o.dqn,
                   "Instead, measure each Q-network at its default resolution: forward and update ms, decisions/s");
@@ -163,7 +169,7 @@ int bench_environment(const BenchOptions& o) {
   const bool compare = o.perturb != "none" || o.lighting != "none";
   // Parsed before any measurement, so a typo fails at once (InputError naming --perturb).
   const std::string perturb_text = describe_perturbations(bench_variant(SceneSpec{}, o)) +
-                                   (o.lighting == "full" ? ", lighting full" : "");
+                                   (o.lighting != "none" ? ", lighting " + o.lighting : "");
   nlohmann::json per_target = nlohmann::json::object(), perturbed_per_target = nlohmann::json::object();
   std::vector<double> rates, perturbed_rates;
   if (!o.json) std::printf("%-14s %9s %12s%s\n", "target", "triangles", "steps/s", compare ? "   perturbed" : "");

@@ -40,13 +40,15 @@ uniform vec3 albedo_direction_C, albedo_rgb;
 uniform mat4 shadow_matrix;
 out vec4 out_color;
 
-// Share of the sun that reaches p: a 3 x 3 percentage-closer filter of bilinear compares.
+// Share of the sun that reaches p: four bilinear compares half a texel apart, a smooth filter
+// over 3 x 3 texels at less than half the cost of nine taps (llvmpipe shades on the CPU).
 float sun_visibility(vec3 p, vec3 n) {
   vec4 s = shadow_matrix * vec4(p + n * normal_offset_m, 1.0);
   float lit = 0.0;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy) lit += texture(shadow_map, vec3(s.xy + vec2(dx, dy) * shadow_texel, s.z));
-  return lit / 9.0;
+  for (int dx = 0; dx < 2; ++dx)
+    for (int dy = 0; dy < 2; ++dy)
+      lit += texture(shadow_map, vec3(s.xy + (vec2(dx, dy) - 0.5) * shadow_texel, s.z));
+  return lit / 4.0;
 }
 
 void main() {

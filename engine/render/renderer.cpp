@@ -10,9 +10,6 @@ namespace avt {
 
 namespace {
 
-// Texels per side of the sun's shadow map: about 1 cm on a 10 m scene.
-constexpr int kShadowMapPx = 2048;
-
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position_M;
 layout(location = 1) in vec3 normal_M;
@@ -93,7 +90,7 @@ void Renderer::draw(RenderTarget& target, const Intrinsics& k, const std::vector
   // The shadow pass before the camera's clear: llvmpipe writes a cleared target out whenever
   // another framebuffer is bound, so drawing the map first saves a full-frame store and load.
   context_.make_current();
-  const ShadowPass shadow = shadow_pass(items, lighting);
+  const ShadowPass shadow = shadow_pass(items, lighting, k.fx);
   begin_frame(target);
   draw_items(k, items, lighting, shadow);
 }
@@ -103,7 +100,7 @@ void Renderer::draw_tiles(RenderTarget& target, const Intrinsics& k, const std::
   begin_frame(target);
   for (const TiledView& view : views) {
     // Each lit view has its own sun's-eye map, drawn between the tiles.
-    const ShadowPass shadow = shadow_pass(*view.items, view.lighting);
+    const ShadowPass shadow = shadow_pass(*view.items, view.lighting, k.fx);
     if (shadow.texture != 0) target.bind();
     // The projection puts image row 0 at GL row 0, so a tile's GL y is its image row.
     gl().Viewport(view.x_px, view.y_px, k.width_px, k.height_px);
@@ -151,15 +148,17 @@ void Renderer::draw_background(const Intrinsics& k, const Lighting& lighting) {
   gl().UseProgram(program_->program.get());
 }
 
-Renderer::ShadowPass Renderer::shadow_pass(const std::vector<DrawItem>& items, const Lighting& lighting) {
+Renderer::ShadowPass Renderer::shadow_pass(const std::vector<DrawItem>& items, const Lighting& lighting,
+                                           double fx_px) {
   ShadowPass pass;
   // A sun that is off casts nothing; the paper's sky has no shadows.
   if (!lighting.physical || !lighting.shadows || lighting.sun_scale <= 0 || items.empty()) return pass;
-  if (!shadow_map_) shadow_map_ = std::make_unique<ShadowMap>(kShadowMapPx);
+  if (!shadow_map_) shadow_map_ = std::make_unique<ShadowMap>();
   casters_.clear();
-  for (const DrawItem& item : items) casters_.push_back({item.mesh, item.T_C_M});
-  if (lighting.shadow_caster.mesh != nullptr) casters_.push_back({lighting.shadow_caster.mesh, lighting.shadow_caster.T_C_M});
-  pass.C_to_shadow = shadow_map_->render(lighting.sun_direction_C, casters_);
+  for (const DrawItem& item : items) casters_.push_back({item.mesh, item.T_C_M, true});
+  if (lighting.shadow_caster.mesh != nullptr)
+    casters_.push_back({lighting.shadow_caster.mesh, lighting.shadow_caster.T_C_M, false});
+  pass.C_to_shadow = shadow_map_->render(lighting.sun_direction_C, casters_, fx_px);
   pass.texture = shadow_map_->depth_texture();
   return pass;
 }

@@ -23,6 +23,7 @@ class ShadowMap;   // engine/render/shadow_map.h, engine-internal (GL)
 struct ShadowCaster {
   const GpuMesh* mesh = nullptr;
   Eigen::Isometry3d T_C_M = Eigen::Isometry3d::Identity();  // mesh frame M into C
+  bool receives = true;  // drawn in the image too (a target), not only casting (the chaser's box)
 };
 struct DrawItem {
   const GpuMesh* mesh = nullptr;
@@ -82,7 +83,7 @@ class Renderer {
     unsigned int texture = 0;  // GL texture name
   };
   // Draws the map when the lighting asks for one (GL: leaves the shadow framebuffer bound).
-  ShadowPass shadow_pass(const std::vector<DrawItem>& items, const Lighting& lighting);
+  ShadowPass shadow_pass(const std::vector<DrawItem>& items, const Lighting& lighting, double fx_px);
   void draw_items(const Intrinsics& k, const std::vector<DrawItem>& items, const Lighting& lighting,
                   const ShadowPass& shadow);
   void draw_background(const Intrinsics& k, const Lighting& lighting);  // the Earth and stars

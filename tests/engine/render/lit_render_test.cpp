@@ -174,6 +174,35 @@ TEST(LitRender, ShadowEdgeFallsOnTheAnalyticProjection) {
   }
 }
 
+// The sun straight behind the chaser: its box (which only casts, never drawn) throws a square
+// shadow on a plate 5 m ahead, as large as the box, since the light is parallel.
+TEST(LitRender, ChaserBoxShadowsTheTargetWhenTheSunIsBehindIt) {
+  Renderer renderer;
+  const Intrinsics k = camera_256();
+  RenderTarget target(renderer.context(), k.width_px, k.height_px);
+  const double plate_z = 5, box_half_m = 0.5;
+  const GpuMesh& plate = renderer.upload(box_mesh({4.0, 4.0, 0.05}));
+  const GpuMesh& box = renderer.upload(box_mesh({2 * box_half_m, 2 * box_half_m, 0.5}));
+  const std::vector<DrawItem> items = {{&plate, Eigen::Isometry3d(Eigen::Translation3d(0, 0, plate_z)), 1}};
+  Lighting light = sun({0, 0, 1}, false, true);
+  light.shadow_caster = {&box, Eigen::Isometry3d::Identity(), 0};
+  renderer.draw(target, k, items, light);
+  CameraImages im;
+  target.read_back(k, im);
+  const int v = k.height_px / 2;
+  const double lit_level = luminance(im, v, static_cast<int>(k.project({1.5, 0, plate_z - 0.025}).x()));
+  EXPECT_LT(luminance(im, v, k.width_px / 2), 0.1 * lit_level) << "the plate's centre is in the box's shadow";
+  int first_lit_u = -1;
+  for (int u = k.width_px / 2; u < k.width_px && first_lit_u < 0; ++u)
+    if (luminance(im, v, u) > 0.5 * lit_level) first_lit_u = u;
+  EXPECT_NEAR(first_lit_u, k.project({box_half_m, 0, plate_z - 0.025}).x(), 2.0);
+  // Without the caster the centre is lit.
+  light.shadow_caster = {};
+  renderer.draw(target, k, items, light);
+  target.read_back(k, im);
+  EXPECT_NEAR(luminance(im, v, k.width_px / 2), lit_level, 3.0);
+}
+
 // Without `physical`, specular data on the mesh changes nothing: the paper's shader ignores Ks.
 TEST(LitRender, LegacyLightingIgnoresSpecular) {
   Renderer renderer;
