@@ -32,6 +32,7 @@ struct RunDefaults {
   std::string split = "eval";
   std::string scene = "scenes/experiments/base.json";
   int repeats = 20, quick_repeats = 2, quick_max_steps = 300;
+  std::string quick_targets;  // comma list flown under --quick instead of the split ("" : the split)
 };
 
 // One element of "runs": its evaluation, folder (numbered `index`) and the training it needs.
@@ -62,6 +63,9 @@ ExperimentRow read_row(JsonReader& run, const RunDefaults& d, const ExperimentOp
   row.eval.repeats = o.quick ? std::min(d.quick_repeats, run_repeats) : run_repeats;
   if (o.max_repeats > 0) row.eval.repeats = std::min(row.eval.repeats, o.max_repeats);
   row.eval.max_steps = o.quick ? d.quick_max_steps : 0;
+  if (o.quick) row.eval.targets = d.quick_targets;
+  // The paper's figures are for its own scene: a row flying another (a lighting condition) has none.
+  row.own_scene = run_scene != d.scene;
   char prefix[32];
   std::snprintf(prefix, sizeof prefix, "%02d_", index);
   std::string slug = row.eval.agent + "_" + row.eval.actuator + "_" + row.eval.perturb +
@@ -118,6 +122,7 @@ Experiment load_experiment(const ExperimentOptions& o, const std::filesystem::pa
   in.integer("repeats", d.repeats, 1, 100000);
   in.integer("quick_repeats", d.quick_repeats, 1, 100000);
   in.integer("quick_max_steps", d.quick_max_steps, 1, 1000000);
+  in.string("quick_targets", d.quick_targets);
   in.boolean("per_target", experiment.per_target);
   if (in.object("paper_per_target")) experiment.paper_per_target = document.at("paper_per_target");
   experiment.training = read_training_jobs(in, out, o.quick);

@@ -20,6 +20,7 @@ struct ExperimentRow {
   EvalOptions eval;                   // the evaluation it runs (eval.out: OUT/folder)
   std::string study;                  // "" (evaluation) or "motion" (paper Fig. 16, same agent and targets)
   std::optional<PaperFigure> paper;   // the file's paper_ael/paper_aer, else the built-in tables
+  bool own_scene = false;             // flies a scene of its own, not the file's base scene
   std::string folder;                 // "NN_agent_actuator_perturb", the row's folder name
   std::string training;               // the training job its agent needs ("" : none)
   long unit_offset = 0;               // number of its first work unit within its row group

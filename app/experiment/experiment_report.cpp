@@ -101,9 +101,11 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
       const nlohmann::json& a = s.at("overall");
       const std::string perturbations = s.at("perturbations");
       const std::string condition = row.condition.empty() ? perturbations : row.condition + ", " + perturbations;
+      // The built-in paper figures hold only for the paper's scene, not for a row's own scene.
       const std::optional<PaperFigure> paper =
-          row.paper ? row.paper
-                    : paper_reference(row.eval.agent, s.value("agent_name", ""), row.eval.actuator, perturbations);
+          row.paper       ? row.paper
+          : row.own_scene ? std::nullopt
+                          : paper_reference(row.eval.agent, s.value("agent_name", ""), row.eval.actuator, perturbations);
       md << "| " << row.label << " | " << row.eval.actuator << " | " << condition << " | "
          << a.at("episodes").get<int>() << " | " << markdown_number(a.at("ael")) << " | "
          << markdown_number(a.at("aer")) << " | " << markdown_number(a.at("decisions_per_s"), 0) << " | "

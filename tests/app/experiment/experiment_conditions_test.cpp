@@ -34,6 +34,18 @@ TEST(ExperimentConditions, EachRunEvaluatesItsOwnScene) {
   const std::string report = read_text(dir / "report.md");
   EXPECT_NE(report.find("| condition |"), std::string::npos) << report;
   EXPECT_NE(report.find("| reward2, none |"), std::string::npos) << report;
+  // --quick flies the file's quick_targets only, in their order.
+  EXPECT_EQ(base_overall["episodes"], 2);
+  const std::string results = read_text(base / "results.csv");
+  EXPECT_LT(results.find("satellite_03"), results.find("capsule_03")) << results;
+  EXPECT_EQ(results.find("asteroid"), std::string::npos) << results;
+  // The paper's Table 2 figure for random force stands beside the paper's scene only.
+  const std::size_t base_line = report.find("| base, none |"), reward2_line = report.find("| reward2, none |");
+  ASSERT_NE(base_line, std::string::npos) << report;
+  const std::string base_row = report.substr(base_line, report.find('\n', base_line) - base_line);
+  const std::string reward2_row = report.substr(reward2_line, report.find('\n', reward2_line) - reward2_line);
+  EXPECT_NE(base_row.find("| 60.72 | -863.89 |"), std::string::npos) << base_row;
+  EXPECT_NE(reward2_row.find("| - | - |"), std::string::npos) << reward2_row;
   // One frame strip per condition, each pointing at a file that exists.
   for (const fs::path& row : {base, reward2}) {
     const std::string link = "(" + row.filename().string() + "/frames.png)";
