@@ -127,7 +127,7 @@ class PyEnv {
     {
       py::gil_scoped_release release;
       if (!observer_) observer_ = std::make_unique<ObserverCamera>(env_->world());
-      images = &observer_->render(env_->last().info);
+      images = &observer_->render(env_->last().info, env_->state());
     }
     py::array_t<std::uint8_t> rgb({images->rgb.height_px(), images->rgb.width_px(), 3});
     copy_packed(images->rgb, rgb.mutable_data());

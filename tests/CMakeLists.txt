@@ -62,6 +62,7 @@ avt_test_module(engine_tests engine
     engine/render/lit_render_test.cpp
     engine/render/shadow_fit_test.cpp
     engine/env/episode_lighting_test.cpp
+    engine/env/observer_camera_test.cpp
     engine/render/supersample_test.cpp
     engine/env/reward_test.cpp
     engine/env/episode_seeds_test.cpp

@@ -101,7 +101,7 @@ int run_command(const RunOptions& o) {
     else actions.start_episode(r);
     if (video) {
       const FrameOverlay overlay{r.observation.step, r.reward, r.info.error_m, r.info.in_view, agent->name()};
-      compose_video_frame(r.observation.rgb, observer->render(r.info).rgb, overlay, frame);
+      compose_video_frame(r.observation.rgb, observer->render(r.info, env.state()).rgb, overlay, frame);
       video->write(frame);
     }
     if (!command) return;

@@ -28,7 +28,7 @@ cv::Mat annotated_frame(const StepResult& r, const AgentTelemetry& telemetry) {
 
 EpisodeObserver::EpisodeObserver(const EpisodeRecording& recording, EpisodeTrace trace, const Agent& agent,
                                  Environment& env)
-    : recording_(recording), trace_(std::move(trace)), agent_(agent) {
+    : recording_(recording), trace_(std::move(trace)), agent_(agent), env_(env) {
   // The video shows the chaser's view and the observer's side by side.
   if (recording_.video.empty()) return;
   create_output_folder(recording_.video.parent_path());
@@ -53,7 +53,7 @@ void EpisodeObserver::operator()(const StepResult& r, const ChaserCommand* comma
     strip_candidates_.push_back(annotated_frame(r, agent_.telemetry()));
   if (video_) {
     const FrameOverlay overlay{r.observation.step, r.reward, r.info.error_m, r.info.in_view, agent_.name()};
-    compose_video_frame(r.observation.rgb, observer_->render(r.info).rgb, overlay, video_frame_);
+    compose_video_frame(r.observation.rgb, observer_->render(r.info, env_.state()).rgb, overlay, video_frame_);
     video_->write(video_frame_);
   }
 }

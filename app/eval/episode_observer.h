@@ -42,6 +42,7 @@ class EpisodeObserver {
   EpisodeRecording recording_;
   EpisodeTrace trace_;
   const Agent& agent_;
+  const Environment& env_;  // the episode's environment: its state lights the video's observer
   ActionStatistics actions_;
   std::vector<cv::Mat> strip_candidates_;
   std::unique_ptr<ObserverCamera> observer_;  // the video's third-person half

@@ -182,6 +182,9 @@ void add_experiment_command(CLI::App& app, ExperimentOptions& o) {
                          "Only the rows of one group: \"untrained\", or those using training ID (runs no training)");
   experiment->add_option("--train-job", o.train_job, "Run only the training job ID (into OUT/train_ID)");
   experiment->add_flag("--merge", o.merge, "Merge OUT/shards/*-of-N into OUT's usual layout");
+  experiment->add_flag("--partial", o.partial,
+                       "With --merge: merge only the rows every shard has finished (a run still going, or "
+                       "stopped); the report lists the others as unfinished");
   experiment->add_flag("--status", o.status, "Show which shards, rows and trainings have finished");
   experiment->add_flag("--slurm", o.slurm, "Write sbatch scripts into OUT/slurm and submit them in dependency order");
   experiment->add_option("--shards", o.shards, "With --slurm: array tasks per evaluation group (default 4)")
@@ -201,6 +204,7 @@ int experiment_command(const ExperimentOptions& o) {
   if (!o.slurm && (o.dry_run || o.wait || o.shards > 0 || !o.partition.empty() || !o.time.empty()))
     throw InputError("command line", o.dry_run ? "--dry-run" : o.wait ? "--wait" : o.shards > 0 ? "--shards" : o.partition.empty() ? "--time" : "--partition",
                      "applies to --slurm only (to run one shard here, give --shard K/N)");
+  if (o.partial && !o.merge) throw InputError("command line", "--partial", "applies to --merge only");
   const std::filesystem::path out = experiment_out(o);
   const Experiment experiment = load_experiment(o, out);
   if (o.merge) return merge_experiment(o, experiment, out);

@@ -24,6 +24,7 @@ struct ExperimentOptions {
   std::string row_group;                     // "untrained" or a training ID: only those rows, no training
   std::string train_job;                     // run only this training job (into OUT/train_ID)
   bool merge = false;                        // fold OUT/shards into OUT's usual layout
+  bool partial = false;                      // with merge: only the rows every shard finished
   bool status = false;                       // print what has finished, run nothing
 
   // Slurm (app/experiment/slurm_plan.h).

@@ -2,8 +2,10 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "app/eval/eval_merge.h"
+#include "app/eval/shard.h"
 #include "app/experiment/experiment_report.h"
 #include "engine/io/input_error.h"
 
@@ -28,20 +30,39 @@ nlohmann::json merge_study_row(const ExperimentRow& row, const std::vector<std::
   return summary;
 }
 
+// Whether every shard finished this row with these inputs (a marker of other inputs is an
+// error even here: those results must not be mixed in).
+bool row_finished(const std::vector<std::filesystem::path>& parts, const std::string& fingerprint) {
+  for (const std::filesystem::path& part : parts) {
+    const std::optional<ShardMarker> marker = read_shard_marker(part);
+    if (!marker) return false;
+    require_shard_marker(part, fingerprint);
+  }
+  return true;
+}
+
 }  // namespace
 
 int merge_experiment(const ExperimentOptions& o, const Experiment& experiment, const std::filesystem::path& out) {
   const std::vector<std::filesystem::path> shards = complete_shard_set(out);
   std::vector<nlohmann::json> summaries;
   std::map<std::string, double> wall_s;  // per shard, over its rows
+  // With --partial, the report covers the finished rows only and names the rest.
+  Experiment merged = experiment;
+  merged.rows.clear();
   for (const ExperimentRow& row : experiment.rows) {
+    std::vector<std::filesystem::path> parts;
+    for (const std::filesystem::path& shard : shards) parts.push_back(shard / row.folder);
+    if (o.partial && !row_finished(parts, experiment.fingerprint)) {
+      merged.unfinished.push_back(row.label + (row.condition.empty() ? "" : ", " + row.condition) + " (" +
+                                  row.folder + ")");
+      continue;
+    }
     std::fprintf(stderr, "merging %s (%s, %s) from %zu shards\n", row.folder.c_str(), row.label.c_str(),
                  row.eval.actuator.c_str(), shards.size());
-    std::vector<std::filesystem::path> parts;
-    for (const std::filesystem::path& shard : shards) {
-      parts.push_back(shard / row.folder);
-      wall_s[shard.filename().string()] += require_shard_marker(parts.back(), experiment.fingerprint).wall_s;
-    }
+    for (const std::filesystem::path& part : parts)
+      wall_s[part.parent_path().filename().string()] += require_shard_marker(part, experiment.fingerprint).wall_s;
+    merged.rows.push_back(row);
     if (row.study == "motion") {
       summaries.push_back(merge_study_row(row, shards, experiment.fingerprint, out));
       continue;
@@ -53,8 +74,11 @@ int merge_experiment(const ExperimentOptions& o, const Experiment& experiment, c
   nlohmann::json per_shard = nlohmann::json::array();
   for (const std::filesystem::path& shard : shards)
     per_shard.push_back({{"shard", shard.filename().string()}, {"wall_s", wall_s[shard.filename().string()]}});
-  write_experiment_report(o, experiment, summaries, out, per_shard);
-  std::printf("%s: merged %zu rows from %zu shards -> %s\n", o.name.c_str(), summaries.size(), shards.size(),
+  if (merged.rows.empty())
+    throw InputError((shards.front()).string(), "finished", "no row has finished in every shard yet (see --status)");
+  write_experiment_report(o, merged, summaries, out, per_shard);
+  std::printf("%s: merged %zu rows from %zu shards%s -> %s\n", o.name.c_str(), summaries.size(), shards.size(),
+              merged.unfinished.empty() ? "" : (", " + std::to_string(merged.unfinished.size()) + " unfinished").c_str(),
               (out / "report.md").string().c_str());
   return 0;
 }

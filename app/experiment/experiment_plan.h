@@ -35,6 +35,7 @@ struct Experiment {
   nlohmann::json paper_per_target = nlohmann::json::object();  // {row label: {target: [AEL, AER]}}
   std::filesystem::path file;         // the experiment file
   std::string fingerprint;            // digest of the file, its base scene, --quick and --max-repeats
+  std::vector<std::string> unfinished;  // rows a partial merge left out ("label, condition (folder)")
 };
 
 // The group name of rows that need no training; the other groups are training IDs.

@@ -77,7 +77,15 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
                            : "")
      << "- Protocol: one-shot, " << experiment.rows.front().eval.split
      << " split, fixed seeds; repeats per target as in the episodes column (targets x repeats).\n"
-     << "- Reward: " << reward_description(base.episode) << ".\n\n";
+     << "- Reward: " << reward_description(base.episode) << ".\n";
+  // A partial merge says what is missing before any figure.
+  if (!experiment.unfinished.empty()) {
+    md << "- **Partial:** " << experiment.rows.size() << " of " << experiment.rows.size() + experiment.unfinished.size()
+       << " rows finished in every shard; not yet finished:";
+    for (const std::string& row : experiment.unfinished) md << (&row == &experiment.unfinished.front() ? " " : "; ") << row;
+    md << ". Resume the shards and merge again for the whole table.\n";
+  }
+  md << "\n";
   const bool motion_only = std::all_of(experiment.rows.begin(), experiment.rows.end(),
                                        [](const ExperimentRow& r) { return r.study == "motion"; });
   if (motion_only) {
@@ -132,6 +140,7 @@ void write_experiment_report(const ExperimentOptions& o, const Experiment& exper
   }
   write_file_atomically(out / "report.md", md.str());
   nlohmann::json summary = {{"experiment", o.name}, {"quick", o.quick}, {"rows", summaries}};
+  if (!experiment.unfinished.empty()) summary["unfinished_rows"] = experiment.unfinished;
   if (!shards.is_null()) summary["shards"] = shards;
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
 }

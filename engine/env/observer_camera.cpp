@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "engine/env/episode_lighting.h"
 #include "engine/env/gpu_scene.h"
 #include "engine/env/view_constants.h"
 #include "engine/render/render_target.h"
@@ -41,16 +42,17 @@ ObserverCamera::ObserverCamera(std::shared_ptr<const CompiledWorld> world)
 
 ObserverCamera::~ObserverCamera() = default;
 
-const CameraImages& ObserverCamera::render(const StepInfo& info) {
+const CameraImages& ObserverCamera::render(const StepInfo& info, const EpisodeState& episode) {
   const BodyState& chaser = info.chaser;
   const BodyState& target = info.targets.at(0);
   const Eigen::Vector3d focus = (chaser.p_I_m + target.p_I_m) / 2;
   const double separation = (target.p_I_m - chaser.p_I_m).norm();
   const Eigen::Vector3d eye = chaser.p_I_m + Eigen::Vector3d(-0.55, -0.45, -0.7).normalized() * std::max(6.0, 0.9 * separation + 4.0);
-  return render(info, look_at(eye, focus));
+  return render(info, episode, look_at(eye, focus));
 }
 
-const CameraImages& ObserverCamera::render(const StepInfo& info, const Eigen::Isometry3d& T_I_O) {
+const CameraImages& ObserverCamera::render(const StepInfo& info, const EpisodeState& episode,
+                                           const Eigen::Isometry3d& T_I_O) {
   GpuScene& gpu = world_->gpu();
   const Eigen::Isometry3d T_O_I = T_I_O.inverse();
   std::vector<DrawItem>& items = gl_->items;
@@ -59,8 +61,15 @@ const CameraImages& ObserverCamera::render(const StepInfo& info, const Eigen::Is
   for (std::size_t i = 0; i < info.targets.size(); ++i)
     items.push_back({gpu.target_meshes[i], T_O_I * info.targets[i].T_I_body() * gpu.T_T_M[i],
                      static_cast<std::uint8_t>(kTrackedTargetId + i)});
+  // The same sky as the chaser's camera, seen from O; the observer draws the chaser itself, so
+  // its box needs no separate caster.
+  const std::optional<LightingSpec>& sky = world_->constants().lighting;
   Lighting lighting;
-  lighting.sun_direction_C = T_O_I.linear() * sun_direction_I();
+  if (sky) {
+    lighting = frame_lighting(*sky, episode.lighting, T_O_I.linear(), episode.time_s);
+  } else {
+    lighting.sun_direction_C = T_O_I.linear() * sun_direction_I();
+  }
   gpu.renderer.draw(gl_->target, world_->observer_intrinsics(), items, lighting);
   gl_->target.read_back(world_->observer_intrinsics(), images_);
   return images_;

@@ -244,7 +244,7 @@ void SimSession::fill(SimSnapshot& out, double steps_per_s) {
   colorize_depth(cv_view(r.observation.depth_m), k.far_m, out.depth_color);
   const Eigen::Vector3d follow_point_I = (r.info.chaser.p_I_m + r.info.targets.at(0).p_I_m) / 2;
   out.T_I_O = orbit_.pose(follow_point_I);
-  const CameraImages& view = observer_->render(r.info, out.T_I_O);
+  const CameraImages& view = observer_->render(r.info, env_->state(), out.T_I_O);
   cv_view(view.rgb).copyTo(out.observer_rgb);
   cv_view(view.mask).copyTo(out.observer_mask);
   out.T_I_C = camera_pose_I(*env_->world(), r.info.chaser);

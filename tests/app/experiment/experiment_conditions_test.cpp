@@ -55,3 +55,31 @@ TEST(ExperimentConditions, EachRunEvaluatesItsOwnScene) {
 }
 
 }  // namespace
+
+namespace {
+
+// A sharded run stopped half-way: --merge refuses, --merge --partial merges the rows every
+// shard finished and names the others in the report and summary.json.
+TEST(ExperimentConditions, PartialMergeTakesTheFinishedRowsOnly) {
+  const fs::path dir = avt::testing::fresh_dir("experiment_partial_merge");
+  const std::string common = "experiment tiny_conditions --folder tests/testdata/experiments --quick --out " + dir.string();
+  for (const char* shard : {"1/2", "2/2"})
+    ASSERT_EQ(avt::testing::run_avt(common + " --shard " + shard, dir / "shard.txt"), 0) << read_text(dir / "shard.txt");
+  // Shard 2 "did not finish" the second row.
+  fs::remove(dir / "shards/2-of-2/01_random_force_none_reward2/shard.json");
+  EXPECT_EQ(avt::testing::run_avt(common + " --merge", dir / "merge.txt"), 2) << read_text(dir / "merge.txt");
+  EXPECT_NE(read_text(dir / "merge.txt").find("01_random_force_none_reward2/shard.json"), std::string::npos)
+      << read_text(dir / "merge.txt");
+  ASSERT_EQ(avt::testing::run_avt(common + " --merge --partial", dir / "partial.txt"), 0) << read_text(dir / "partial.txt");
+  const nlohmann::json summary = read_json(dir / "summary.json");
+  ASSERT_EQ(summary["rows"].size(), 1u);
+  EXPECT_EQ(summary["rows"][0]["overall"]["episodes"], 2);
+  ASSERT_EQ(summary["unfinished_rows"].size(), 1u);
+  EXPECT_NE(summary["unfinished_rows"][0].get<std::string>().find("reward2"), std::string::npos);
+  const std::string report = read_text(dir / "report.md");
+  EXPECT_NE(report.find("**Partial:** 1 of 2 rows"), std::string::npos) << report;
+  EXPECT_EQ(report.find("| reward2, none |"), std::string::npos) << report;
+  EXPECT_EQ(avt::testing::run_avt(common + " --partial", dir / "alone.txt"), 2) << "--partial needs --merge";
+}
+
+}  // namespace
