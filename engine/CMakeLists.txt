@@ -12,6 +12,7 @@ add_library(avt_engine
   io/target_library.cpp
   io/video_writer.cpp
   io/csv_writer.cpp
+  io/utc_date.cpp
   scene/enum_names.cpp
   scene/scene_json.cpp
   scene/scene_fields.cpp
@@ -46,6 +47,9 @@ add_library(avt_engine
   sensors/camera_model.cpp
   sensors/depth_model.cpp
   orbit/relative_dynamics.cpp
+  orbit/sun_ephemeris.cpp
+  orbit/earth_shadow.cpp
+  orbit/orbit_sky.cpp
   env/action_set.cpp
   env/reward.cpp
   env/perturbation.cpp

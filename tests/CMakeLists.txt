@@ -68,6 +68,10 @@ avt_test_module(engine_tests engine
     engine/orbit/two_body_test.cpp
     engine/orbit/hcw_test.cpp
     engine/orbit/propellant_test.cpp
+    engine/orbit/sun_ephemeris_test.cpp
+    engine/orbit/earth_shadow_test.cpp
+    engine/orbit/orbit_sky_test.cpp
+    engine/env/orbit_lighting_test.cpp
     engine/env/orbit_step_test.cpp
     engine/env/perturbation_test.cpp
     engine/env/environment_test.cpp
@@ -85,6 +89,7 @@ avt_test_module(engine_tests engine
     engine/io/mesh_wire_test.cpp
     engine/io/texture_path_test.cpp
     engine/io/csv_writer_test.cpp
+    engine/io/utc_date_test.cpp
     engine/io/video_writer_test.cpp
     engine/image/image_test.cpp
     engine/image/cv_image_test.cpp

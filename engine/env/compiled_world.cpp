@@ -69,6 +69,9 @@ StepConstants compile_constants(const SceneSpec& scene) {
   k.lighting = scene.lighting;
   k.lighting_randomisation = scene.randomisation.lighting;
   if (k.lighting_randomisation && !k.lighting) k.lighting.emplace();
+  // The sky follows the orbit only when the block asks (the scene's rules require an orbit model).
+  if (k.lighting && k.lighting->from_orbit && scene.orbit.model != OrbitModel::Free)
+    k.orbit_sky = orbit_sky_model(scene.orbit, k.lighting->eclipse.model);
   return k;
 }
 

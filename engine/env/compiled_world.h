@@ -11,6 +11,7 @@
 
 #include "engine/env/perturbation.h"
 #include "engine/env/reward.h"
+#include "engine/orbit/orbit_sky.h"
 #include "engine/physics/physics_world.h"
 #include "engine/render/intrinsics.h"
 #include "engine/scene/scene_spec.h"
@@ -33,6 +34,8 @@ struct StepConstants {
   // absent: the paper's fixed sun and shader.
   std::optional<LightingSpec> lighting;
   std::optional<LightingRandomisationSpec> lighting_randomisation;
+  // `lighting.from_orbit`: the sun, the Earth and the eclipse of the reference orbit, per frame.
+  std::optional<OrbitSkyModel> orbit_sky;
 };
 
 class CompiledWorld {

@@ -74,32 +74,42 @@ double earth_lit_fraction(const Eigen::Vector3d& nadir_I, const Eigen::Vector3d&
 }
 
 Lighting frame_lighting(const LightingSpec& lighting, const EpisodeLighting& episode, const Eigen::Matrix3d& R_C_I,
-                        double time_s) {
+                        double time_s, const OrbitSky* orbit) {
+  // What the orbit decides, or the block's fixed sky.
+  const EarthSpec& earth = lighting.earth;
+  const Eigen::Vector3d sun_direction_I = orbit != nullptr ? orbit->sun_direction_I : episode.sun_direction_I;
+  const Eigen::Vector3d nadir_I = orbit != nullptr ? orbit->nadir_I : earth.nadir_I.normalized();
+  const double altitude_km = orbit != nullptr ? orbit->altitude_m * 1e-3 : earth.altitude_km;
+  const double eclipse = orbit != nullptr && lighting.eclipse.model != EclipseModel::Schedule
+                             ? orbit->sun_factor
+                             : eclipse_sun_factor(lighting.eclipse, time_s);
   Lighting l;
   l.physical = true;
-  l.sun_direction_C = R_C_I * episode.sun_direction_I;
-  l.sun_scale = episode.irradiance * eclipse_sun_factor(lighting.eclipse, time_s);
+  l.sun_direction_C = R_C_I * sun_direction_I;
+  l.sun_scale = episode.irradiance * eclipse;
   l.ambient = lighting.ambient;
   l.specular = lighting.specular;
   l.shadows = lighting.shadows;
-  const EarthSpec& earth = lighting.earth;
-  l.albedo_direction_C = R_C_I * -earth.nadir_I.normalized();
+  l.albedo_direction_C = R_C_I * -nadir_I;
   if (episode.earth_visible) {
     // A sphere's view factor from a small plate facing it: (R / (R + h))^2.
-    const double view_factor = std::pow(kEarthRadiusKm / (kEarthRadiusKm + earth.altitude_km), 2);
-    const double share = episode.irradiance * earth.albedo * view_factor *
-                         earth_lit_fraction(earth.nadir_I, episode.sun_direction_I);
+    const double view_factor = std::pow(kEarthRadiusKm / (kEarthRadiusKm + altitude_km), 2);
+    // (earth_lit_fraction normalises the block's nadir itself: the same bits as before the orbit.)
+    const Eigen::Vector3d& phase_nadir_I = orbit != nullptr ? orbit->nadir_I : earth.nadir_I;
+    const double share =
+        episode.irradiance * earth.albedo * view_factor * earth_lit_fraction(phase_nadir_I, sun_direction_I);
     l.albedo_rgb = share * kEarthTint;
   }
-  // The Earth's disc behind the targets (engine/render/earth_background.h), lit by the same sun;
-  // it does not turn under the chaser within an episode, so its texture frame is I's.
+  // The Earth's disc behind the targets (engine/render/earth_background.h), lit by the same sun.
+  // A fixed sky's Earth does not turn under the chaser within an episode (its texture frame is
+  // I's); the orbit's turns at the Earth's rate, and its stars are fixed in E.
   l.earth.visible = episode.earth_visible;
-  l.earth.nadir_C = R_C_I * earth.nadir_I.normalized();
-  l.earth.altitude_m = earth.altitude_km * 1e3;
-  l.earth.R_C_E = R_C_I;
+  l.earth.nadir_C = R_C_I * nadir_I;
+  l.earth.altitude_m = altitude_km * 1e3;
+  l.earth.R_C_E = orbit != nullptr ? Eigen::Matrix3d(R_C_I * orbit->R_I_F) : R_C_I;
   l.earth.irradiance = l.sun_scale;
   l.earth.stars = lighting.stars;
-  l.earth.R_C_I = R_C_I;
+  l.earth.R_C_I = orbit != nullptr ? Eigen::Matrix3d(R_C_I * orbit->R_I_E) : R_C_I;
   return l;
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 
+#include "engine/orbit/orbit_sky.h"
 #include "engine/render/renderer.h"
 #include "engine/scene/scene_spec.h"
 
@@ -39,8 +40,11 @@ double eclipse_sun_factor(const EclipseSpec& eclipse, double time_s);
 // phase angle (the fraction of a sphere's visible disc the sun lights, seen from far away).
 double earth_lit_fraction(const Eigen::Vector3d& nadir_I, const Eigen::Vector3d& sun_direction_I);
 
-// The frame's lights in C (R_C_I: I into the camera frame), at episode time time_s.
+// The frame's lights in C (R_C_I: I into the camera frame), at episode time time_s. With
+// `orbit` (lighting.from_orbit) the sun's direction, the Earth's direction and altitude, and
+// under a shadow model the eclipse, are the reference orbit's of this frame; the Earth's
+// texture turns with the Earth and the stars stay fixed in E.
 Lighting frame_lighting(const LightingSpec& lighting, const EpisodeLighting& episode, const Eigen::Matrix3d& R_C_I,
-                        double time_s);
+                        double time_s, const OrbitSky* orbit = nullptr);
 
 }  // namespace avt

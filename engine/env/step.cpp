@@ -173,6 +173,9 @@ void reset_physics(const CompiledWorld& world, EpisodeState& state, StepScratch&
   if (const auto& sky = world.constants().lighting)
     state.lighting = draw_episode_lighting(*sky, world.constants().lighting_randomisation ? &*world.constants().lighting_randomisation : nullptr,
                                            T_I_C0, targets[0].p_I_m, seed);
+  // An orbit's sky: the episode's sun is the orbit's at t = 0 (each frame turns it on).
+  if (const auto& sky_model = world.constants().orbit_sky)
+    state.lighting.sun_direction_I = orbit_sky(*sky_model, state.physics.orbit, 0).sun_direction_I;
   const int blur_level = world.constants().perturbations.blur_frames - 1;
   state.rgb_blur = FrameBlur<Image8u3>(blur_level);
   state.depth_blur = FrameBlur<Image32f1>(blur_level);
@@ -237,7 +240,12 @@ void camera_view(const CompiledWorld& world, const EpisodeState& state, const St
     lighting.sun_direction_C = T_C_I.linear() * sun_direction_I();
     return;
   }
-  lighting = frame_lighting(*sky, state.lighting, T_C_I.linear(), state.time_s);
+  if (const auto& sky_model = world.constants().orbit_sky) {
+    const OrbitSky orbit = orbit_sky(*sky_model, state.physics.orbit, state.time_s);
+    lighting = frame_lighting(*sky, state.lighting, T_C_I.linear(), state.time_s, &orbit);
+  } else {
+    lighting = frame_lighting(*sky, state.lighting, T_C_I.linear(), state.time_s);
+  }
   // The chaser's box: centred on B, and C sits at p_B_C with B's axes.
   if (gpu.chaser_box != nullptr)
     lighting.shadow_caster = {gpu.chaser_box, Eigen::Isometry3d(Eigen::Translation3d(-world.p_B_C())), 0};

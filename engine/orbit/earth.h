@@ -6,6 +6,7 @@ namespace avt {
 inline constexpr double kEarthMu_m3ps2 = 3.986004418e14;  // m^3/s^2, gravitational parameter
 inline constexpr double kEarthRadius_m = 6378137.0;       // m, equatorial radius
 inline constexpr double kEarthJ2 = 1.08263e-3;            // unitless, second zonal harmonic
+inline constexpr double kEarthRotation_radps = 7.2921159e-5;  // rad/s, the Earth's sidereal spin about z of E
 inline constexpr double kStandardGravity_mps2 = 9.80665;  // m/s^2, g0 of the rocket equation
 
 }  // namespace avt

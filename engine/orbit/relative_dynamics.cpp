@@ -38,6 +38,13 @@ OrbitState reference_orbit_start(const OrbitSpec& orbit) {
                              orbit.argument_of_latitude_deg * kRadPerDeg);
 }
 
+OrbitState reference_state_at(const OrbitSpec& orbit, const OrbitalState& state, double time_s) {
+  if (orbit.model == OrbitModel::TwoBody) return state.reference;
+  const double u_rad = orbit.argument_of_latitude_deg * kRadPerDeg + reference_mean_motion(orbit) * time_s;
+  return orbit_from_elements(reference_semi_major_axis_m(orbit), 0, orbit.inclination_deg * kRadPerDeg,
+                             orbit.raan_deg * kRadPerDeg, 0, u_rad);
+}
+
 RelativeDynamics::RelativeDynamics(const OrbitSpec& orbit)
     : model_(orbit.model),
       j2_(orbit.j2),

@@ -32,6 +32,10 @@ struct OrbitalState {
   std::vector<OrbitState> bodies_E;      // two_body: per body (chaser first), in E
 };
 
+// The reference point in E at episode time time_s: hcw's circular orbit at argument of
+// latitude u0 + n t (the state does not carry it), two_body's integrated `state.reference`.
+OrbitState reference_state_at(const OrbitSpec& orbit, const OrbitalState& state, double time_s);
+
 class RelativeDynamics {
  public:
   explicit RelativeDynamics(const OrbitSpec& orbit = {});

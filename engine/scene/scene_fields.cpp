@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "engine/io/utc_date.h"
+
 namespace avt {
 
 namespace {
@@ -264,7 +266,7 @@ constexpr std::array<SpecField<Episode>, 10> kEpisode = {{
 }};
 
 // $.orbit: the reference orbit and the relative dynamics (docs/orbit.md).
-constexpr std::array<SpecField<Orbit>, 10> kOrbit = {{
+constexpr std::array<SpecField<Orbit>, 12> kOrbit = {{
     {.key = "model", .member = &Orbit::model, .unit = "",
      .help = "`free`: free-floating (the paper); `hcw`: Hill-Clohessy-Wiltshire about a circular reference orbit; "
              "`two_body`: every body in the Earth's point-mass field (+ J2), seen in the reference LVLH frame"},
@@ -286,6 +288,15 @@ constexpr std::array<SpecField<Orbit>, 10> kOrbit = {{
     {.key = "boresight", .member = &Orbit::boresight, .unit = "",
      .help = "the LVLH axis the camera (z of I) looks along: `v_bar` (direction of flight, image down towards the "
              "Earth) or `r_bar` (radially up)"},
+    {.key = "sun_direction_E", .member = &Orbit::sun_direction_E, .unit = "", .min = -1.0, .max = 1.0,
+     .help = "for `lighting.from_orbit`: unit direction the sunlight travels (from the sun to the Earth) in the "
+             "Earth-centred inertial frame E (x: the equinox, z: the Earth's axis), fixed; `[0, 0, 0]`: from `date`",
+     .step = 0.01},
+    {.key = "date", .member = &Orbit::date, .unit = "",
+     .help = "for `lighting.from_orbit` without `sun_direction_E`: the UTC date (ISO 8601, `2026-03-20` or "
+             "`2026-03-20T12:00:00Z`) at t = 0, for the solar ephemeris (the Astronomical Almanac's, 0.01 deg) and "
+             "the Earth's turn (sidereal time)",
+     .omit_empty = true},
 }};
 
 // $.mesh_import: bounds of the child process that imports mesh_path files.
@@ -299,7 +310,7 @@ constexpr std::array<SpecField<Mesh>, 3> kMesh = {{
 }};
 
 // $.lighting: the sun of issue 29 (the Earth and eclipse objects follow in scene_json.cpp).
-constexpr std::array<SpecField<Light>, 8> kLight = {{
+constexpr std::array<SpecField<Light>, 9> kLight = {{
     {.key = "sun_direction_I", .member = &Light::sun_direction_I, .unit = "", .min = -1.0, .max = 1.0,
      .help = "unit direction the sunlight travels (from the sun to the scene) in I, fixed for the episode; "
              "`[0, 0, 0]`: place the sun by `sun_azimuth_deg` and `sun_elevation_deg` instead",
@@ -325,6 +336,11 @@ constexpr std::array<SpecField<Light>, 8> kLight = {{
     {.key = "stars", .member = &Light::stars, .unit = "",
      .help = "a dim star field fixed in I behind the targets and the Earth (a camera exposed for a sunlit target "
              "would not see them: off by default)"},
+    {.key = "from_orbit", .member = &Light::from_orbit, .unit = "",
+     .help = "the sky of the `orbit` block (model `hcw` or `two_body`): each frame the sun of `orbit.sun_direction_E` "
+             "or `orbit.date` as the reference point's LVLH frame sees it, the Earth at nadir at the orbit's "
+             "altitude (the sun's angles, `earth.nadir_I` and `earth.altitude_km` are not read; the stars stay "
+             "fixed in E), and with `eclipse.model` `cylindrical` or `conical` the Earth's shadow (docs/orbit.md)"},
 }};
 
 // $.lighting.earth: the Earth's albedo light (its disc in the image is the background pass).
@@ -342,7 +358,11 @@ constexpr std::array<SpecField<Earth>, 4> kEarth = {{
 }};
 
 // $.lighting.eclipse: the sun off between two episode times.
-constexpr std::array<SpecField<Eclipse>, 3> kEclipse = {{
+constexpr std::array<SpecField<Eclipse>, 4> kEclipse = {{
+    {.key = "model", .member = &Eclipse::model, .unit = "",
+     .help = "`schedule`: the sun off between `start_s` and `end_s`; `cylindrical`: off in the Earth's cylindrical "
+             "shadow; `conical`: the sun's disc (0.2666 deg) hidden by the Earth's, umbra and penumbra. The shadow "
+             "models need `lighting.from_orbit` and do not read the times"},
     {.key = "start_s", .member = &Eclipse::start_s, .unit = "s", .min = 0.0, .max = kMaxEpisodeS,
      .help = "episode time at which the sun is fully off (the umbra begins)", .step = 0.1},
     {.key = "end_s", .member = &Eclipse::end_s, .unit = "s", .min = 0.0, .max = kMaxEpisodeS,
@@ -398,9 +418,13 @@ constexpr std::array<SpecRule<Target>, 1> kTargetRules = {{
     {"mesh_path", "model", "give exactly one of \"model\" (a library name) or \"mesh_path\"",
      [](const Target& t) { return t.model.empty() != t.mesh_path.empty(); }},
 }};
-constexpr std::array<SpecRule<Orbit>, 1> kOrbitRules = {{
+constexpr std::array<SpecRule<Orbit>, 3> kOrbitRules = {{
     {"boresight", "eccentricity", "must be 0 for model hcw (a circular reference orbit)",
      [](const Orbit& o) { return o.model != OrbitModel::Hcw || o.eccentricity == 0; }},
+    {"sun_direction_E", "sun_direction_E", "must be a unit vector (norm 1 within 1e-3), or [0, 0, 0] to use date",
+     [](const Orbit& o) { return o.sun_direction_E.squaredNorm() == 0 || is_unit(o.sun_direction_E); }},
+    {"date", "date", "must be a UTC date in ISO 8601 form, YYYY-MM-DD or YYYY-MM-DDTHH:MM:SSZ",
+     [](const Orbit& o) { return o.date.empty() || julian_date_utc(o.date).has_value(); }},
 }};
 constexpr std::array<SpecRule<Initial>, 1> kInitialRules = {{
     {"max_spin_degps", "depth_max_m", "must be >= depth_min_m",

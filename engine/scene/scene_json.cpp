@@ -6,6 +6,7 @@
 #include "engine/io/json_reader.h"
 #include "engine/scene/enum_names.h"
 #include "engine/scene/scene_fields.h"
+#include "engine/scene/scene_validation.h"
 
 namespace avt {
 
@@ -129,6 +130,7 @@ SceneSpec scene_from_json(const nlohmann::json& document, const std::string& fil
   if (auto r = in.object("randomisation")) scene.randomisation = read_randomisation(*r);
   if (auto o = in.object("orbit")) read_object(*o, scene.orbit);
   in.reject_unknown_keys();
+  check_lighting_orbit(scene, file_label);
   return scene;
 }
 

@@ -112,6 +112,11 @@ struct PerturbationSpec {
 // mean level (auto-exposure).
 enum class ExposureMode { Fixed, Auto };
 
+// $.lighting.eclipse.model: where the sun goes off. `schedule`: between two episode times;
+// `cylindrical` / `conical`: inside the Earth's shadow at the reference orbit's position
+// (needs `lighting.from_orbit`, docs/orbit.md "Lighting from the orbit").
+enum class EclipseModel { Schedule, Cylindrical, Conical };
+
 // $.sensors.camera: exposure, full well, blooming, shot and read noise, applied to the
 // rendered (and blurred) colour at read-out (engine/sensors/camera_model.h).
 struct CameraSensorSpec {
@@ -188,6 +193,9 @@ struct OrbitSpec {
   double argument_of_perigee_deg = 0.0;  // deg, eccentric orbits only
   double argument_of_latitude_deg = 0.0; // deg, of the reference point at t = 0
   Boresight boresight = Boresight::VBar;
+  // The sun for `lighting.from_orbit`: a direction in E, or a date for the solar ephemeris.
+  Eigen::Vector3d sun_direction_E{0.0, 0.0, 0.0};  // unit, the sunlight's travel direction in E; zero: from `date`
+  std::string date;                      // UTC ISO 8601 date (and time) at t = 0; "": use sun_direction_E
 };
 
 // $.lighting.earth: the Earth below the orbit, as a second (diffuse, bluish) light.
@@ -200,6 +208,7 @@ struct EarthSpec {
 
 // $.lighting.eclipse: a scheduled pass through the Earth's shadow (off when end_s <= start_s).
 struct EclipseSpec {
+  EclipseModel model = EclipseModel::Schedule;
   double start_s = 0.0;     // s of episode time, the sun is fully off from here
   double end_s = 0.0;       // s, to here
   double penumbra_s = 0.0;  // s, linear ramp of the sun 1 -> 0 before start_s and 0 -> 1 after end_s
@@ -216,6 +225,7 @@ struct LightingSpec {
   bool specular = true;              // Blinn-Phong highlights from the materials' Ks/Ns
   bool shadows = true;               // shadow map from the sun (targets and the chaser's box cast)
   bool stars = false;                // a star field fixed in I behind everything
+  bool from_orbit = false;           // the sun, the Earth's direction and altitude follow the `orbit` block
   EarthSpec earth;
   EclipseSpec eclipse;
 };
@@ -258,5 +268,6 @@ const char* to_string(MotionPreset preset);
 const char* to_string(ActionSpace space);
 const char* to_string(OrbitModel model);
 const char* to_string(Boresight boresight);
+const char* to_string(EclipseModel model);
 
 }  // namespace avt

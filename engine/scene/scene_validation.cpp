@@ -75,6 +75,18 @@ void validate_scene(const SceneSpec& scene, const std::string& file) {
   }
   if (scene.randomisation.lighting) check_fields(file, "$.randomisation.lighting", *scene.randomisation.lighting);
   check_fields(file, "$.orbit", scene.orbit);
+  check_lighting_orbit(scene, file);
+}
+
+void check_lighting_orbit(const SceneSpec& scene, const std::string& file) {
+  if (!scene.lighting) return;
+  const LightingSpec& l = *scene.lighting;
+  if (l.from_orbit && scene.orbit.model == OrbitModel::Free)
+    throw InputError(file, "$.lighting.from_orbit", "needs an \"orbit\" block with model hcw or two_body");
+  if (l.from_orbit && scene.orbit.sun_direction_E.squaredNorm() == 0 && scene.orbit.date.empty())
+    throw InputError(file, "$.lighting.from_orbit", "needs the sun: orbit.sun_direction_E or orbit.date");
+  if (l.eclipse.model != EclipseModel::Schedule && !l.from_orbit)
+    throw InputError(file, "$.lighting.eclipse.model", "cylindrical and conical need \"from_orbit\": true");
 }
 
 }  // namespace avt

@@ -10,5 +10,8 @@ namespace avt {
 // Throws the InputError that scene_from_json(scene_to_json(scene), file_label) would throw,
 // or returns when the scene's fields are acceptable. Meshes are not opened.
 void validate_scene(const SceneSpec& scene, const std::string& file_label);
+// The rules between the `lighting` and `orbit` blocks (a sky from the orbit needs an orbit
+// model and a sun; the Earth's shadow needs that sky). Throws InputError; the reader runs it too.
+void check_lighting_orbit(const SceneSpec& scene, const std::string& file_label);
 
 }  // namespace avt

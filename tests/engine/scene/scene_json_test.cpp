@@ -173,5 +173,68 @@ TEST(LightingJson, ValidatorChecksWhatTheReaderChecks) {
   }
 }
 
+// The sky from the orbit (issue 31 item 3): `lighting.from_orbit`, `lighting.eclipse.model`,
+// `orbit.sun_direction_E` and `orbit.date`, round-tripped and checked across the two blocks.
+nlohmann::json orbit_lit() {
+  nlohmann::json doc = minimal();
+  doc["orbit"] = {{"model", "hcw"}, {"date", "2026-03-20T14:46:00Z"}};
+  doc["lighting"] = {{"from_orbit", true}, {"eclipse", {{"model", "conical"}}}};
+  return doc;
+}
+
+TEST(LightingJson, OrbitSkyFieldsRoundTrip) {
+  const SceneSpec a = scene_from_json(orbit_lit(), "mem");
+  ASSERT_TRUE(a.lighting);
+  EXPECT_TRUE(a.lighting->from_orbit);
+  EXPECT_EQ(a.lighting->eclipse.model, EclipseModel::Conical);
+  EXPECT_EQ(a.orbit.date, "2026-03-20T14:46:00Z");
+  const nlohmann::json saved = scene_to_json(a);
+  EXPECT_EQ(saved["lighting"]["eclipse"]["model"], "conical");
+  EXPECT_EQ(scene_to_json(scene_from_json(saved, "mem")), saved);
+  EXPECT_NO_THROW(validate_scene(a, "mem"));
+  // Without a date the key is not written (a sun vector instead).
+  nlohmann::json vector_sun = orbit_lit();
+  vector_sun["orbit"] = {{"model", "two_body"}, {"sun_direction_E", {-1, 0, 0}}};
+  EXPECT_FALSE(scene_to_json(scene_from_json(vector_sun, "mem"))["orbit"].contains("date"));
+  // The defaults: a scheduled eclipse and a fixed sky.
+  nlohmann::json plain = minimal();
+  plain["lighting"] = nlohmann::json::object();
+  const SceneSpec p = scene_from_json(plain, "mem");
+  EXPECT_FALSE(p.lighting->from_orbit);
+  EXPECT_EQ(p.lighting->eclipse.model, EclipseModel::Schedule);
+}
+
+TEST(LightingJson, OrbitSkyNeedsAnOrbitAndASun) {
+  nlohmann::json doc = orbit_lit();
+  doc.erase("orbit");
+  expect_error(doc, "$.lighting.from_orbit", "model hcw or two_body");
+  doc = orbit_lit();
+  doc["orbit"].erase("date");
+  expect_error(doc, "$.lighting.from_orbit", "orbit.sun_direction_E or orbit.date");
+  doc = orbit_lit();
+  doc["lighting"].erase("from_orbit");
+  expect_error(doc, "$.lighting.eclipse.model", "from_orbit");
+  doc = orbit_lit();
+  doc["lighting"]["eclipse"]["model"] = "umbral";
+  expect_error(doc, "$.lighting.eclipse.model", "schedule, cylindrical, conical");
+  for (const char* bad : {"2026-02-30", "2026-3-20", "2026-03-20T25:00:00Z", "20 March 2026", "2026-03-20T12:00:00Zx"}) {
+    doc = orbit_lit();
+    doc["orbit"]["date"] = bad;
+    expect_error(doc, "$.orbit.date", "ISO 8601");
+  }
+  doc = orbit_lit();
+  doc["orbit"]["sun_direction_E"] = {1, 1, 0};
+  expect_error(doc, "$.orbit.sun_direction_E", "unit vector");
+  // The validator (the studio's drafts) says the same.
+  SceneSpec s = scene_from_json(orbit_lit(), "mem");
+  s.orbit.model = OrbitModel::Free;
+  try {
+    validate_scene(s, "edited.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "$.lighting.from_orbit");
+  }
+}
+
 }  // namespace
 }  // namespace avt
