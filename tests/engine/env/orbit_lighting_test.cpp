@@ -11,6 +11,8 @@
 #include <opencv2/core.hpp>
 
 #include "engine/env/environment.h"
+#include "engine/env/step.h"
+#include "engine/env/step_scratch.h"
 #include "engine/image/cv_image.h"
 #include "engine/orbit/earth.h"
 #include "engine/orbit/earth_shadow.h"
@@ -132,6 +134,33 @@ TEST(OrbitLighting, OrbitSunLightsAsTheSameSunFixedInI) {
   EXPECT_LE(max_diff, 1.0);
   EXPECT_GT(target_mean(ra), 20);
   EXPECT_EQ(a.state().lighting.sun_direction_I, fixed.lighting->sun_direction_I);
+}
+
+TEST(OrbitLighting, StepTurnsTheSunAtTheMeanMotionUnderEitherModel) {
+  // Physics steps alone (no render), then the frame's lights: the chaser holds its attitude in
+  // LVLH, so the camera sees the in-plane sun turn at n, under hcw's circular reference and
+  // two_body's integrated one alike; the Earth stays straight down the image.
+  for (const OrbitModel model : {OrbitModel::Hcw, OrbitModel::TwoBody}) {
+    SceneSpec scene = orbit_lit_box(30, EclipseModel::Conical);
+    scene.orbit.model = model;
+    const auto world = CompiledWorld::compile(scene);
+    auto scratch = std::make_unique<StepScratch>(*world);
+    EpisodeState state;
+    reset_physics(*world, state, *scratch, 1);
+    std::vector<DrawItem> items;
+    Lighting start, later;
+    camera_view(*world, state, *scratch, items, start);
+    for (int i = 0; i < 200; ++i) step_physics(*world, state, *scratch, ChaserCommand{});  // 100 s
+    camera_view(*world, state, *scratch, items, later);
+    const double n = reference_mean_motion(scene.orbit);
+    const double turned = std::atan2(start.sun_direction_C.cross(later.sun_direction_C).norm(),
+                                     start.sun_direction_C.dot(later.sun_direction_C));
+    EXPECT_NEAR(turned, n * state.time_s, 1e-6) << to_string(model);
+    EXPECT_NEAR(state.time_s, 100, 1e-9);
+    EXPECT_LT((later.earth.nadir_C - Eigen::Vector3d::UnitY()).norm(), 1e-9) << to_string(model);
+    EXPECT_NEAR(later.earth.altitude_m, 500e3, 1.0) << to_string(model);
+    EXPECT_EQ(later.sun_scale, 0.6) << "u = 36 deg: full sun";
+  }
 }
 
 }  // namespace
