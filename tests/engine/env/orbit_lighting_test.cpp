@@ -17,6 +17,7 @@
 #include "engine/orbit/earth.h"
 #include "engine/orbit/earth_shadow.h"
 #include "engine/orbit/orbit_sky.h"
+#include "engine/scene/scene_json.h"
 #include "tests/engine/test_scenes.h"
 
 namespace avt {
@@ -161,6 +162,25 @@ TEST(OrbitLighting, StepTurnsTheSunAtTheMeanMotionUnderEitherModel) {
     EXPECT_NEAR(later.earth.altitude_m, 500e3, 1.0) << to_string(model);
     EXPECT_EQ(later.sun_scale, 0.6) << "u = 36 deg: full sun";
   }
+}
+
+TEST(OrbitLighting, ExampleScenePassesThroughTheShadowWhereItsDocsSay) {
+  // scenes/examples/orbit_eclipse.json (docs/orbit.md): penumbra 30.0-38.4 s, umbra to 2175.6 s,
+  // full sun again from 2184.0 s, inside its 2220 s.
+  const SceneSpec scene = load_scene(std::string(AVT_SOURCE_DIR) + "/scenes/examples/orbit_eclipse.json");
+  ASSERT_TRUE(scene.lighting && scene.lighting->from_orbit);
+  const OrbitSkyModel model = orbit_sky_model(scene.orbit, scene.lighting->eclipse.model);
+  const auto factor = [&](double t) { return orbit_sky(model, OrbitalState{}, t).sun_factor; };
+  EXPECT_EQ(factor(0), 1.0);
+  EXPECT_EQ(factor(29.9), 1.0);
+  EXPECT_LT(factor(30.2), 1.0);
+  EXPECT_GT(factor(38.2), 0.0);
+  EXPECT_EQ(factor(38.6), 0.0);
+  EXPECT_EQ(factor(2175.4), 0.0);
+  EXPECT_GT(factor(2175.8), 0.0);
+  EXPECT_LT(factor(2183.8), 1.0);
+  EXPECT_EQ(factor(2184.2), 1.0);
+  EXPECT_GT(scene.episode.max_steps * scene.episode.control_period_s, 2184.2 + 20);
 }
 
 }  // namespace
