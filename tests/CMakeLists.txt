@@ -62,6 +62,7 @@ avt_test_module(engine_tests engine
     engine/render/lit_render_test.cpp
     engine/render/shadow_fit_test.cpp
     engine/env/episode_lighting_test.cpp
+    engine/env/live_sky_test.cpp
     engine/render/supersample_test.cpp
     engine/env/reward_test.cpp
     engine/env/episode_seeds_test.cpp
@@ -187,12 +188,16 @@ avt_test_module(studio_tests studio
     app/studio/model/edit_history_test.cpp
     app/studio/model/orbit_camera_test.cpp
     app/studio/model/agent_choices_test.cpp
+    app/studio/model/live_sky_edit_test.cpp
+    app/studio/panels/sky_overlay_test.cpp
+    app/studio/panels/sun_drag_test.cpp
     app/studio/sim/sim_session_test.cpp
     app/studio/sim/sim_thread_test.cpp
     app/studio/script/ui_script_test.cpp
     app/studio/studio_offscreen_test.cpp
     app/studio/studio_study_test.cpp
     app/studio/studio_editing_test.cpp
+    app/studio/studio_sky_test.cpp
     app/studio/studio_window_test.cpp
   LIBS avt_studio opencv_imgcodecs)
 add_dependencies(studio_tests avt)

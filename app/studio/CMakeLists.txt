@@ -46,6 +46,8 @@ add_library(avt_studio
   panels/panel_window.cpp
   panels/view_projector.cpp
   panels/target_drag.cpp
+  panels/sky_overlay.cpp
+  panels/sun_drag.cpp
   panels/edit_fields.cpp
   panels/controls_panel.cpp
   panels/status_bar.cpp

@@ -8,6 +8,9 @@
 #include "engine/io/mesh_loader.h"
 #include "engine/io/target_library.h"
 #include "engine/physics/mass_properties.h"
+#include "engine/scene/scene_json.h"
+
+#include <stdexcept>
 
 namespace avt {
 
@@ -87,7 +90,7 @@ CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
       render_intrinsics_(intrinsics_.scaled(scene.camera.supersample)),
       observer_intrinsics_(Intrinsics::from_camera(observer_camera())) {
   if (scene_.targets.empty()) throw InputError(scene.source_file.string(), "$.targets", "needs at least one target");
-  if (upload) gpu_ = std::make_unique<GpuScene>();
+  if (upload) gpu_ = std::make_shared<GpuScene>();
   for (std::size_t i = 0; i < scene_.targets.size(); ++i) {
     const TargetSpec& t = scene_.targets[i];
     const MeshData mesh = load_target_mesh(scene_, i);
@@ -109,8 +112,46 @@ CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
   if (gpu_ && std::filesystem::exists(chaser_file))
     gpu_->chaser_mesh = &gpu_->renderer.upload(load_mesh(chaser_file, 1.0));
   p_B_C_ = Eigen::Vector3d(0, 0, scene_.chaser.size_m.z() / 2);
+  upload_chaser_box();
+}
+
+namespace {
+// The scene without the parts with_sky() may change, as JSON: equal means the same world.
+std::string world_part(SceneSpec scene) {
+  scene.lighting.reset();
+  scene.sensors = SensorsSpec{};
+  scene.randomisation = RandomisationSpec{};
+  return scene_to_json(scene).dump();
+}
+}  // namespace
+
+bool differs_only_in_sky(const SceneSpec& a, const SceneSpec& b) {
+  // Relative mesh paths mean the same files only from the same folder.
+  return a.source_file.parent_path() == b.source_file.parent_path() && world_part(a) == world_part(b);
+}
+
+std::shared_ptr<const CompiledWorld> CompiledWorld::with_sky(const SceneSpec& scene) const {
+  if (!differs_only_in_sky(scene, scene_))
+    throw std::invalid_argument("with_sky: the scene differs in more than lighting, sensors and randomisation");
+  return std::shared_ptr<const CompiledWorld>(new CompiledWorld(*this, scene));
+}
+
+CompiledWorld::CompiledWorld(const CompiledWorld& base, const SceneSpec& scene)
+    : scene_(scene),
+      constants_(compile_constants(scene)),
+      intrinsics_(base.intrinsics_),
+      render_intrinsics_(base.render_intrinsics_),
+      observer_intrinsics_(base.observer_intrinsics_),
+      target_models_(base.target_models_),
+      p_B_C_(base.p_B_C_),
+      warnings_(base.warnings_),
+      gpu_(base.gpu_) {
+  upload_chaser_box();
+}
+
+void CompiledWorld::upload_chaser_box() {
   // The chaser's box casts the sun's shadow (only a lit scene with shadows uploads it).
-  if (gpu_ && constants_.lighting && constants_.lighting->shadows)
+  if (gpu_ && !gpu_->chaser_box && constants_.lighting && constants_.lighting->shadows)
     gpu_->chaser_box = &gpu_->renderer.upload(box_mesh(scene_.chaser.size_m));
 }
 

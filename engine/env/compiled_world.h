@@ -35,6 +35,10 @@ struct StepConstants {
   std::optional<LightingRandomisationSpec> lighting_randomisation;
 };
 
+// True when `a` and `b` describe the same compiled world apart from the sky (`lighting`,
+// `sensors`, `randomisation`): what CompiledWorld::with_sky accepts.
+bool differs_only_in_sky(const SceneSpec& a, const SceneSpec& b);
+
 class CompiledWorld {
  public:
   // Loads meshes, computes inertia, uploads to the GPU. Throws InputError on bad targets.
@@ -43,6 +47,11 @@ class CompiledWorld {
   // or an upload: what `avt scene validate` needs. Throws InputError like compile(); returns
   // the warnings (a missing texture drawn in a flat colour).
   static std::vector<std::string> validate(const SceneSpec& scene);
+  // The same world under another sky, for the studio's live edits: `scene` may differ from
+  // scene() only in `lighting`, `sensors` and `randomisation` (anything else throws
+  // std::invalid_argument). Shares the meshes, mass properties and GL context; nothing is
+  // loaded again.
+  std::shared_ptr<const CompiledWorld> with_sky(const SceneSpec& scene) const;
   ~CompiledWorld();
   CompiledWorld(const CompiledWorld&) = delete;
   CompiledWorld& operator=(const CompiledWorld&) = delete;
@@ -69,6 +78,9 @@ class CompiledWorld {
 
  private:
   CompiledWorld(const SceneSpec& scene, bool upload);
+  CompiledWorld(const CompiledWorld& base, const SceneSpec& scene);  // with_sky()
+  // The chaser's box, the sun's shadow caster, once a lit scene with shadows needs it.
+  void upload_chaser_box();
 
   SceneSpec scene_;
   StepConstants constants_;
@@ -78,7 +90,7 @@ class CompiledWorld {
   std::vector<TargetModel> target_models_;
   Eigen::Vector3d p_B_C_ = Eigen::Vector3d::Zero();
   std::vector<std::string> warnings_;
-  std::unique_ptr<GpuScene> gpu_;
+  std::shared_ptr<GpuScene> gpu_;  // shared by the worlds with_sky() makes
 };
 
 }  // namespace avt

@@ -28,4 +28,9 @@ void Environment::push_target(std::size_t i, const Eigen::Vector3d& force_I_N) {
   avt::push_target(*world_, state_, i, force_I_N);
 }
 
+const StepResult& Environment::change_sky(const SceneSpec& scene) {
+  world_ = world_->with_sky(scene);
+  return avt::change_sky(*world_, state_, scratch_);
+}
+
 }  // namespace avt

@@ -40,6 +40,10 @@ class Environment {
   // index is an InputError.
   const StepResult& place_target(std::size_t i, const Eigen::Vector3d& p_C_T_m, const Eigen::Quaterniond& q_C_T);
   void push_target(std::size_t i, const Eigen::Vector3d& force_I_N);
+  // engine/env/step.h's change_sky under CompiledWorld::with_sky(scene): this environment
+  // then has a world of its own. Throws std::invalid_argument when `scene` changes more than
+  // the sky (lighting, sensors, randomisation).
+  const StepResult& change_sky(const SceneSpec& scene);
 
   // The compiled world (scene, intrinsics, constants); shared with other environments.
   const std::shared_ptr<const CompiledWorld>& world() const { return world_; }

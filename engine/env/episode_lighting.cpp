@@ -19,20 +19,41 @@ double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
 }  // namespace
 
+namespace {
+// The line-of-sight frame: forward to the target, up the image's -y made square to it, right.
+struct LineOfSight {
+  Eigen::Vector3d forward, up, right;  // unit, in I
+};
+LineOfSight line_of_sight(const Eigen::Isometry3d& T_I_C, const Eigen::Vector3d& p_I_target_m) {
+  LineOfSight f;
+  f.forward = p_I_target_m - T_I_C.translation();
+  f.forward = f.forward.norm() > 1e-9 ? f.forward.normalized() : Eigen::Vector3d(T_I_C.linear().col(2));
+  f.up = -T_I_C.linear().col(1);
+  f.up = (f.up - f.up.dot(f.forward) * f.forward);
+  if (f.up.norm() < 1e-9) f.up = T_I_C.linear().col(0).cross(f.forward);
+  f.up.normalize();
+  f.right = f.forward.cross(f.up);
+  return f;
+}
+}  // namespace
+
 Eigen::Vector3d sun_direction_from_line_of_sight(const Eigen::Isometry3d& T_I_C, const Eigen::Vector3d& p_I_target_m,
                                                   double azimuth_deg, double elevation_deg) {
-  // The line-of-sight frame: forward to the target, up the image's -y made square to it.
-  Eigen::Vector3d forward = p_I_target_m - T_I_C.translation();
-  forward = forward.norm() > 1e-9 ? forward.normalized() : Eigen::Vector3d(T_I_C.linear().col(2));
-  Eigen::Vector3d up = -T_I_C.linear().col(1);
-  up = (up - up.dot(forward) * forward);
-  if (up.norm() < 1e-9) up = T_I_C.linear().col(0).cross(forward);
-  up.normalize();
-  const Eigen::Vector3d right = forward.cross(up);
+  const LineOfSight f = line_of_sight(T_I_C, p_I_target_m);
   const double az = radians(azimuth_deg), el = radians(elevation_deg);
   // Towards the sun, from the target; the light travels the other way.
-  const Eigen::Vector3d to_sun = std::cos(el) * (-std::cos(az) * forward + std::sin(az) * right) + std::sin(el) * up;
+  const Eigen::Vector3d to_sun = std::cos(el) * (-std::cos(az) * f.forward + std::sin(az) * f.right) + std::sin(el) * f.up;
   return -to_sun.normalized();
+}
+
+SunAngles sun_angles_from_line_of_sight(const Eigen::Isometry3d& T_I_C, const Eigen::Vector3d& p_I_target_m,
+                                        const Eigen::Vector3d& sun_direction_I) {
+  const LineOfSight f = line_of_sight(T_I_C, p_I_target_m);
+  const Eigen::Vector3d to_sun = -sun_direction_I.normalized();
+  constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+  double azimuth_deg = std::atan2(to_sun.dot(f.right), -to_sun.dot(f.forward)) * kDegPerRad;
+  if (azimuth_deg <= -180.0) azimuth_deg += 360.0;  // atan2(-0, -1): straight behind is +180
+  return {azimuth_deg, std::asin(std::clamp(to_sun.dot(f.up), -1.0, 1.0)) * kDegPerRad};
 }
 
 EpisodeLighting draw_episode_lighting(const LightingSpec& lighting, const LightingRandomisationSpec* randomise,

@@ -25,6 +25,15 @@ struct EpisodeLighting {
 Eigen::Vector3d sun_direction_from_line_of_sight(const Eigen::Isometry3d& T_I_C, const Eigen::Vector3d& p_I_target_m,
                                                   double azimuth_deg, double elevation_deg);
 
+// The inverse: the azimuth and elevation (deg) of a sunlight direction in I, azimuth in
+// (-180, 180], elevation in [-90, 90] (the studio's sun gizmo turns a given direction).
+struct SunAngles {
+  double azimuth_deg = 0;    // deg
+  double elevation_deg = 0;  // deg
+};
+SunAngles sun_angles_from_line_of_sight(const Eigen::Isometry3d& T_I_C, const Eigen::Vector3d& p_I_target_m,
+                                        const Eigen::Vector3d& sun_direction_I);
+
 // The episode's sun, irradiance and Earth: from the block, or drawn from the randomisation's
 // ranges with a generator of its own (seeded from `episode_seed`), so no other draw changes.
 EpisodeLighting draw_episode_lighting(const LightingSpec& lighting, const LightingRandomisationSpec* randomise,

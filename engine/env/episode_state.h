@@ -38,6 +38,9 @@ struct EpisodeState {
   // knows whether its Bullet world already holds `physics` (engine/env/step_scratch.h).
   std::uint64_t moment = 0;
   EpisodeLighting lighting;    // this episode's sun and Earth (scenes with a `lighting` block)
+  // What the reset drew the sky from, so a live change of the sky (change_sky) draws it again.
+  std::uint64_t seed = 0;                                 // the reset's seed
+  Eigen::Vector3d p_I_target0_m = Eigen::Vector3d::Zero();  // m, the tracked target at reset, in I
 };
 
 }  // namespace avt

@@ -135,6 +135,14 @@ void fill_outcome(const StepConstants& k, const EpisodeState& state, StepResult&
   r.truncated = stepped && !r.terminated && state.step >= k.ending.max_steps;
 }
 
+// The episode's sun and Earth (scenes with a `lighting` block), from the line of sight at reset.
+void draw_sky(const CompiledWorld& world, EpisodeState& state) {
+  const StepConstants& k = world.constants();
+  if (!k.lighting) return;
+  state.lighting = draw_episode_lighting(*k.lighting, k.lighting_randomisation ? &*k.lighting_randomisation : nullptr,
+                                         camera_start_I(world), state.p_I_target0_m, state.seed);
+}
+
 void check_target_index(const CompiledWorld& world, std::size_t i, const char* what) {
   if (i >= world.target_count())
     throw InputError(world.scene().source_file.string(), what,
@@ -143,6 +151,10 @@ void check_target_index(const CompiledWorld& world, std::size_t i, const char* w
 }
 
 }  // namespace
+
+Eigen::Isometry3d camera_start_I(const CompiledWorld& world) {
+  return Eigen::Translation3d(world.p_B_C()) * Eigen::Isometry3d::Identity();
+}
 
 Eigen::Isometry3d camera_pose_I(const CompiledWorld& world, const BodyState& chaser) {
   Eigen::Isometry3d T = chaser.T_I_body();
@@ -156,7 +168,7 @@ void reset_physics(const CompiledWorld& world, EpisodeState& state, StepScratch&
   reset_sensor_state(world.constants().sensors, sensor_seed(seed), state.sensors);
   // The chaser starts at rest at the origin, B aligned with I.
   BodyState chaser;
-  const Eigen::Isometry3d T_I_C0 = Eigen::Translation3d(world.p_B_C()) * Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d T_I_C0 = camera_start_I(world);
   std::vector<BodyState> targets;
   for (const TargetSpec& t : scene.targets) {
     const TargetStart start = draw_target_start(t, scene.episode, scene.orbit, world.p_B_C(), world.intrinsics(), state.rng);
@@ -170,9 +182,9 @@ void reset_physics(const CompiledWorld& world, EpisodeState& state, StepScratch&
   scratch.physics.reset(chaser, targets);
   record_physics(state, scratch);
   // The episode's sky, from the start's line of sight (its own generator: no draw above moves).
-  if (const auto& sky = world.constants().lighting)
-    state.lighting = draw_episode_lighting(*sky, world.constants().lighting_randomisation ? &*world.constants().lighting_randomisation : nullptr,
-                                           T_I_C0, targets[0].p_I_m, seed);
+  state.seed = seed;
+  state.p_I_target0_m = targets[0].p_I_m;
+  draw_sky(world, state);
   const int blur_level = world.constants().perturbations.blur_frames - 1;
   state.rgb_blur = FrameBlur<Image8u3>(blur_level);
   state.depth_blur = FrameBlur<Image32f1>(blur_level);
@@ -306,6 +318,15 @@ const StepResult& place_target(const CompiledWorld& world, EpisodeState& state, 
   target.q_I_body = Eigen::Quaterniond(T_I_C.linear()) * q_C_T;
   physics.set_target(i, target);
   record_physics(state, scratch);
+  draw_camera(world, state, scratch);
+  return finish_frame(world, state, scratch, true);
+}
+
+const StepResult& change_sky(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch) {
+  sync_physics(state, scratch);
+  // As a reset with this seed would draw them; the sensors' stream restarts with their values.
+  draw_sky(world, state);
+  reset_sensor_state(world.constants().sensors, sensor_seed(state.seed), state.sensors);
   draw_camera(world, state, scratch);
   return finish_frame(world, state, scratch, true);
 }

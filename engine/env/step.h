@@ -42,6 +42,12 @@ const StepResult& observe(const CompiledWorld& world, const EpisodeState& state,
 // and generator go on. For studies and the editor.
 const StepResult& place_target(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch, std::size_t i,
                                const Eigen::Vector3d& p_C_T_m, const Eigen::Quaterniond& q_C_T);
+// The moment of `state` under the sky of `world`, a CompiledWorld::with_sky of the world it
+// ran in (the studio's live lighting and sensor edits): the episode's sun, Earth and sensor
+// values are drawn again as a reset with the episode's seed draws them (the sensors' noise
+// stream restarts), and the camera renders the moment anew as a first frame (the blur history
+// restarts; the step count, lost count and physics go on).
+const StepResult& change_sky(const CompiledWorld& world, EpisodeState& state, StepScratch& scratch);
 // Pushes target i with `force_I_N` (N in I, through its centre of mass) during the next step
 // only, as a user's hand would (the studio's Ctrl+drag).
 void push_target(const CompiledWorld& world, EpisodeState& state, std::size_t i, const Eigen::Vector3d& force_I_N);
@@ -68,5 +74,8 @@ const StepResult& finish_frame(const CompiledWorld& world, EpisodeState& state, 
 
 // The camera's pose in I for a chaser state (C is axis-aligned with B, at its front face).
 Eigen::Isometry3d camera_pose_I(const CompiledWorld& world, const BodyState& chaser);
+// The camera's pose at reset: the chaser starts at rest at I's origin, B aligned with I (the
+// line of sight the sun's azimuth and elevation are measured from).
+Eigen::Isometry3d camera_start_I(const CompiledWorld& world);
 
 }  // namespace avt

@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "app/studio/model/scene_edits.h"
+#include "engine/env/compiled_world.h"
 #include "engine/io/input_error.h"
 #include "engine/scene/scene_json.h"
 
@@ -72,7 +73,18 @@ void UiModel::show_history_step(const char* verb) {
               false);
 }
 
-void UiModel::on(const ui::EditScene& i, UiEffects&) { edit_draft(i.scene); }
+void UiModel::apply_live(UiEffects& e) {
+  if (!draft_pending_ || !draft_refusal_.empty() || !differs_only_in_sky(draft_, running_)) return;
+  previous_running_ = running_;
+  running_ = draft_;
+  draft_pending_ = false;
+  e.sim.push_back(sim::ChangeSky{draft_});
+}
+
+void UiModel::on(const ui::EditScene& i, UiEffects& e) {
+  edit_draft(i.scene);
+  apply_live(e);
+}
 
 void UiModel::on(const ui::SelectTarget& i, UiEffects&) {
   if (i.index >= 0 && i.index < static_cast<int>(draft_.targets.size())) selection_ = i.index;
@@ -217,21 +229,24 @@ void UiModel::on(const ui::PlaceTarget& i, UiEffects& e) { e.sim.push_back(sim::
 
 void UiModel::on(const ui::PushTarget& i, UiEffects& e) { e.sim.push_back(sim::PushTarget{i.index, i.force_I_N}); }
 
-void UiModel::on(const ui::Undo&, UiEffects&) {
+void UiModel::on(const ui::Undo&, UiEffects& e) {
   if (!history_.can_undo()) return set_message("nothing to undo", false);
   history_.undo();
   show_history_step("undo");
+  apply_live(e);
 }
 
-void UiModel::on(const ui::Redo&, UiEffects&) {
+void UiModel::on(const ui::Redo&, UiEffects& e) {
   if (!history_.can_redo()) return set_message("nothing to redo", false);
   history_.redo();
   show_history_step("redo");
+  apply_live(e);
 }
 
-void UiModel::on(const ui::JumpToEdit& i, UiEffects&) {
+void UiModel::on(const ui::JumpToEdit& i, UiEffects& e) {
   history_.jump_to(i.index);
   show_history_step("history");
+  apply_live(e);
 }
 
 }  // namespace avt

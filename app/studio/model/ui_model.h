@@ -46,7 +46,8 @@ class UiModel {
 
   void apply(const UiIntent& intent, UiEffects& effects);
 
-  // The scene as edited; it reaches the simulation at the next reset.
+  // The scene as edited; it reaches the simulation at the next reset, except an edit of the
+  // sky alone (lighting, sensors), which the running episode takes at once (sim::ChangeSky).
   const SceneSpec& draft() const { return draft_; }
   // The scene the simulation was last told to run.
   const SceneSpec& running() const { return running_; }
@@ -117,6 +118,9 @@ class UiModel {
   void set_draft(const SceneSpec& scene);
   // set_draft for an edit the history records (label: describe_edit's when empty).
   void edit_draft(const SceneSpec& scene, const std::string& label = "");
+  // A valid draft that differs from the running scene only in its sky goes to the running
+  // episode now (sim::ChangeSky) and is no longer pending.
+  void apply_live(UiEffects& e);
   // The draft at a history entry, said in the status line.
   void show_history_step(const char* verb);
 

@@ -8,6 +8,8 @@ struct ViewOptions {
   bool frustum = true;            // observer: the chaser camera's view pyramid
   bool trajectories = true;       // observer: chaser and target paths this episode
   bool axes = true;               // observer: I's axes at the origin and the r* marker
+  bool lvlh = false;              // observer: the LVLH axes, the direction of flight and the nadir (Earth)
+  bool sun_line = false;          // observer: the sun line and its draggable gizmo
   bool help = false;              // the F1 key and mouse help overlay
   bool study = false;             // the Study panel in place of the observer and plots (F2)
 };

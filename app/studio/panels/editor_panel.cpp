@@ -16,6 +16,17 @@ namespace avt {
 namespace {
 const ImVec4 kErrorColour(1.0f, 0.4f, 0.35f, 1);
 const ImVec4 kPendingColour(1.0f, 0.8f, 0.3f, 1);
+const ImVec4 kNoteColour(0.6f, 0.8f, 1.0f, 1);
+
+// Sky edits reach the running episode at once (UiModel::apply_live) while nothing else waits.
+void live_note() {
+  ImGui::TextColored(kNoteColour, "applied live: the episode goes on under the new sky");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The next frame renders with these settings; the physics and the step count go on.\n"
+                      "The episode's sun, Earth and sensor values are drawn again as a reset with its\n"
+                      "seed would (the sensor noise restarts). While other edits are pending, Reset\n"
+                      "applies everything together. The sun can be dragged in the observer (sun on).");
+}
 
 // A collapsible section with its own ID scope (sections share labels such as "mass kg");
 // true when `edit` changed something.
@@ -63,8 +74,14 @@ void EditorPanel::draw(const PanelContext& ctx, const PanelRect& rect) {
   changed |= section("Chaser", 0, [&] { return edit_chaser(ctx.widgets, scene.chaser); });
   changed |= section("Camera", 0, [&] { return edit_camera(ctx.widgets, scene.camera); });
   changed |= section("Episode", 0, [&] { return edit_episode(ctx.widgets, scene.episode); });
-  changed |= section("Lighting", 0, [&] { return edit_lighting(ctx.widgets, scene.lighting); });
-  changed |= section("Sensors", 0, [&] { return edit_sensors(ctx.widgets, scene.sensors); });
+  changed |= section("Lighting", 0, [&] {
+    live_note();
+    return edit_lighting(ctx.widgets, scene.lighting);
+  });
+  changed |= section("Sensors", 0, [&] {
+    live_note();
+    return edit_sensors(ctx.widgets, scene.sensors);
+  });
   changed |= section("Orbit", 0, [&] { return edit_orbit(ctx.widgets, scene.orbit); });
   ImGui::PopItemWidth();
   if (changed) ctx.emit(ui::EditScene{scene});

@@ -81,6 +81,14 @@ void ObserverPanel::draw(const PanelContext& ctx, const PanelRect& rect) {
   changed |= named_checkbox(ctx.widgets, "observer/paths", "paths", &view.trajectories);
   ImGui::SameLine();
   changed |= named_checkbox(ctx.widgets, "observer/axes", "axes, r*", &view.axes);
+  ImGui::SameLine();
+  changed |= named_checkbox(ctx.widgets, "observer/lvlh", "LVLH", &view.lvlh);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the reference orbit's LVLH axes at the target (x radial, y along-track, z normal),\n"
+                      "the direction of flight and the nadir towards the Earth");
+  ImGui::SameLine();
+  changed |= named_checkbox(ctx.widgets, "observer/sun-line", "sun", &view.sun_line);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the sun line from the target; drag its sun to turn it (lit scenes)");
   if (changed) ctx.emit(ui::SetView{view});
 
   // The rendered view, as large as fits, centred.
@@ -118,6 +126,22 @@ void ObserverPanel::mark_targets(const PanelContext& ctx, const ViewProjector& v
                             WidgetRect{p->x - kSpotPx, p->y - kSpotPx, 2 * kSpotPx, 2 * kSpotPx});
 }
 
+SkyOverlay ObserverPanel::sky_overlay_of(const PanelContext& ctx) const {
+  const SimSnapshot& s = ctx.snapshot;
+  const std::optional<LightingSpec>& lighting = ctx.model.draft().lighting;
+  const Eigen::Vector3d sun_I =
+      sun_drag_.active() && lighting ? sun_direction_of(*lighting, s.sky) : s.sky.sun_direction_I;
+  const Eigen::Vector3d target_I = s.info.targets.empty() ? Eigen::Vector3d::Zero() : s.info.targets[0].p_I_m;
+  return sky_overlay(s.sky, target_I, s.info.chaser.p_I_m, sun_I);
+}
+
+bool ObserverPanel::on_sun_gizmo(const PanelContext& ctx, const ViewProjector& view, ImVec2 mouse) const {
+  constexpr float kGrabRadiusPx = 12;
+  if (!ctx.model.view().sun_line || !ctx.model.draft().lighting) return false;
+  const auto p = view.point(sky_overlay_of(ctx).sun.to_I_m);
+  return p && std::hypot(mouse.x - p->x, mouse.y - p->y) <= kGrabRadiusPx;
+}
+
 void ObserverPanel::handle_mouse(const PanelContext& ctx, ImVec2 origin, float scale) {
   const ImGuiIO& io = ImGui::GetIO();
   const SimSnapshot& s = ctx.snapshot;
@@ -125,6 +149,17 @@ void ObserverPanel::handle_mouse(const PanelContext& ctx, ImVec2 origin, float s
   mark_targets(ctx, view);
   OrbitCamera orbit = ctx.model.orbit();
   bool moved = false;
+  // The sun gizmo, as a named spot for scripts.
+  if (ctx.model.view().sun_line)
+    if (const auto p = view.point(sky_overlay_of(ctx).sun.to_I_m))
+      ctx.widgets.mark_rect("observer/sun", WidgetRect{p->x - 6, p->y - 6, 12, 12});
+  if (ImGui::IsItemActivated() && io.MouseDown[ImGuiMouseButton_Left] && on_sun_gizmo(ctx, view, io.MousePos))
+    sun_drag_.begin(ctx.model, s.sky, io.MousePos);
+  if (sun_drag_.active()) {
+    if (ImGui::IsItemActive()) sun_drag_.update(ctx, io.MousePos);
+    if (ImGui::IsItemDeactivated()) sun_drag_.end();
+    return;
+  }
   if (ImGui::IsItemActivated()) {
     dragged_px_ = 0;
     // A press on a target grabs it: left moves (Ctrl: pushes), right sets its velocity.
@@ -192,6 +227,19 @@ void ObserverPanel::draw_overlays(const PanelContext& ctx, ImVec2 origin, float 
     draw_path(list, projector, s.series.target_I_m, kTargetPathColour);
   }
   target_drag_.draw(list, projector, s);
+  if (view.lvlh || view.sun_line) {
+    const SkyOverlay sky = sky_overlay_of(ctx);
+    if (view.lvlh)
+      for (const OverlayLine& line : sky.orbit) draw_overlay_line(list, projector, line);
+    if (view.sun_line) {
+      draw_overlay_line(list, projector, sky.sun);
+      if (const auto p = projector.point(sky.sun.to_I_m)) {
+        draw_sun_marker(list, *p, sun_drag_.active());
+        if (!ctx.model.draft().lighting)
+          list.AddText(ImVec2(p->x + 14, p->y + 6), IM_COL32(255, 220, 60, 200), "(fixed: no lighting block)");
+      }
+    }
+  }
   // The push on the tracked target in the last step, in the telemetry's words.
   if (!s.info.push_I_N.isZero()) {
     char push[64];

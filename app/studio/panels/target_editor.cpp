@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <cstddef>
+
 #include "app/studio/model/scene_edits.h"
 #include "app/studio/panels/spec_field_widgets.h"
 #include "app/studio/widgets/named_widgets.h"
@@ -10,25 +12,40 @@ namespace avt {
 
 namespace {
 
+// The paper's Fig. 16 patterns, drift and tumble (sized by motion_speed_mps).
 constexpr MotionPreset kPresets[] = {MotionPreset::None,    MotionPreset::Left,     MotionPreset::Right,
                                      MotionPreset::Up,      MotionPreset::Down,     MotionPreset::Forward,
                                      MotionPreset::Backward, MotionPreset::Drift,   MotionPreset::Tumble};
+// Natural relative motion about the reference orbit (sized by motion_size_m; the Orbit section
+// gives the mean motion).
+constexpr MotionPreset kOrbitalPresets[] = {MotionPreset::Ellipse,     MotionPreset::AlongTrack,
+                                            MotionPreset::RadialHop,   MotionPreset::VBarStation,
+                                            MotionPreset::RBarStation, MotionPreset::RandomOrbit};
 
 // Preset buttons, three to a row; the active one is highlighted.
-bool edit_motion(WidgetRegistry& widgets, TargetSpec& t) {
+template <std::size_t N>
+bool preset_buttons(WidgetRegistry& widgets, TargetSpec& t, const MotionPreset (&presets)[N]) {
   bool changed = false;
-  for (int i = 0; i < static_cast<int>(std::size(kPresets)); ++i) {
-    const MotionPreset preset = kPresets[i];
+  for (std::size_t i = 0; i < N; ++i) {
+    const MotionPreset preset = presets[i];
     if (i % 3) ImGui::SameLine();
     const bool active = t.motion == preset;
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-    if (named_button(widgets, std::string("editor/motion-") + to_string(preset), to_string(preset), ImVec2(90, 0))) {
+    if (named_button(widgets, std::string("editor/motion-") + to_string(preset), to_string(preset), ImVec2(100, 0))) {
       set_motion_preset(t, preset);
       changed = true;
     }
     if (active) ImGui::PopStyleColor();
   }
+  return changed;
+}
+
+bool edit_motion(WidgetRegistry& widgets, TargetSpec& t) {
+  bool changed = preset_buttons(widgets, t, kPresets);
   changed |= edit_field(widgets, t, &TargetSpec::motion_speed_mps);
+  ImGui::TextUnformatted("orbital motion (docs/orbit.md)");
+  changed |= preset_buttons(widgets, t, kOrbitalPresets);
+  changed |= edit_field(widgets, t, &TargetSpec::motion_size_m);
   return changed;
 }
 

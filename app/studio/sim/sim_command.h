@@ -24,6 +24,11 @@ struct Reset {
   std::optional<SceneSpec> scene;
   std::uint64_t seed = 0;
 };
+// The running episode under the sky of `scene` (its lighting, sensors and randomisation;
+// everything else as running): the studio's live lighting edits (Environment::change_sky).
+struct ChangeSky {
+  SceneSpec scene;
+};
 struct Speed {
   double factor = 1.0;              // unitless, simulated time per wall time
   bool as_fast_as_possible = false;
@@ -70,7 +75,7 @@ struct PushTarget {
 
 namespace avt {
 
-using SimCommand = std::variant<sim::Play, sim::Step, sim::Reset, sim::Speed, sim::SwitchAgent, sim::TeleopKey,
+using SimCommand = std::variant<sim::Play, sim::Step, sim::Reset, sim::ChangeSky, sim::Speed, sim::SwitchAgent, sim::TeleopKey,
                                 sim::TeleopButton, sim::ReleaseTeleop, sim::Observer, sim::CameraVideo,
                                 sim::ExportTrajectory, sim::PlaceTarget, sim::PushTarget>;
 

@@ -9,6 +9,7 @@
 #include "app/studio/sim/sim_session.h"
 
 #include <cstdio>
+#include <stdexcept>
 #include <opencv2/imgproc.hpp>
 
 #include "agents/agent_fit.h"
@@ -19,6 +20,8 @@
 #include "app/study/held_chaser_agent.h"
 #include "engine/env/episode_seeds.h"
 #include "engine/env/step.h"
+#include "engine/env/view_constants.h"
+#include "engine/orbit/relative_dynamics.h"
 #include "engine/io/input_error.h"
 
 namespace avt {
@@ -77,6 +80,17 @@ void SimSession::on(const sim::Reset& c) {
   reset_seed_ = c.seed;
   episodes_since_reset_ = 0;
   start_episode(c.seed);
+}
+
+void SimSession::on(const sim::ChangeSky& c) {
+  // The episode goes on from this moment under the new sky; refused, the old one stays.
+  try {
+    env_->change_sky(c.scene);
+  } catch (const std::invalid_argument& e) {
+    ++scene_refusals_;
+    throw InputError(c.scene.source_file.string(), "$", std::string("not a live edit: ") + e.what());
+  }
+  post(false, "sky applied live at step " + std::to_string(env_->last().observation.step));
 }
 
 void SimSession::on(const sim::Speed& c) {
@@ -231,6 +245,20 @@ void SimSession::post(bool error, std::string text) {
   message_.text = std::move(text);
 }
 
+void SimSession::fill_sky(SkyView& sky) const {
+  const SceneSpec& scene = env_->world()->scene();
+  const EpisodeState& state = env_->state();
+  sky.lit = scene.lighting.has_value();
+  // Without a block the renderer's fixed sun (engine/env/view_constants.h).
+  sky.sun_direction_I = env_->world()->constants().lighting ? state.lighting.sun_direction_I : sun_direction_I();
+  sky.earth_visible = sky.lit && state.lighting.earth_visible;
+  if (scene.lighting) sky.earth_nadir_I = scene.lighting->earth.nadir_I.normalized();
+  sky.orbit_model = scene.orbit.model;
+  sky.R_L_I = R_L_I(scene.orbit.boresight);
+  sky.T_I_C0 = camera_start_I(*env_->world());
+  sky.p_I_target0_m = state.p_I_target0_m;
+}
+
 ManualAgent* SimSession::manual_agent() { return dynamic_cast<ManualAgent*>(agent_.get()); }
 
 void SimSession::fill(SimSnapshot& out, double steps_per_s) {
@@ -251,6 +279,7 @@ void SimSession::fill(SimSnapshot& out, double steps_per_s) {
   out.camera = k;
   out.observer = env_->world()->observer_intrinsics();
   out.r_star_m = env_->world()->scene().episode.r_star_m;
+  fill_sky(out.sky);
 
   // Episode state.
   out.info = r.info;

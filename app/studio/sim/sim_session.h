@@ -53,6 +53,7 @@ class SimSession {
   void on(const sim::Play& c);
   void on(const sim::Step& c);
   void on(const sim::Reset& c);
+  void on(const sim::ChangeSky& c);
   void on(const sim::Speed& c);
   void on(const sim::SwitchAgent& c);
   void on(const sim::TeleopKey& c);
@@ -68,6 +69,7 @@ class SimSession {
   void start_episode(std::uint64_t seed);
   void record(const StepResult& result, int action);
   void post(bool error, std::string text);
+  void fill_sky(SkyView& sky) const;
   ManualAgent* manual_agent();
 
   std::unique_ptr<Environment> env_;
@@ -95,7 +97,7 @@ class SimSession {
   Image8u3 camera_bgr_;             // staging frame for the camera video, BGR
   SimMessage message_;
   std::uint64_t commands_applied_ = 0;
-  std::uint64_t scene_refusals_ = 0;  // Reset scenes the engine refused
+  std::uint64_t scene_refusals_ = 0;  // Reset and ChangeSky scenes the engine refused
 };
 
 }  // namespace avt

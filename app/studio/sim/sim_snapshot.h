@@ -17,6 +17,7 @@
 #include "app/studio/sim/q_history.h"
 #include "engine/env/observation.h"
 #include "engine/render/intrinsics.h"
+#include "engine/scene/scene_spec.h"
 
 namespace avt {
 
@@ -25,6 +26,19 @@ struct SimMessage {
   std::uint64_t id = 0;  // increments with every new message; 0 = none yet
   bool error = false;
   std::string text;
+};
+
+// The sun, the Earth and the orbit's frames, for the observer's sky overlays (panels/sky_overlay.h).
+struct SkyView {
+  bool lit = false;                       // the running scene has a `lighting` block (the sun gizmo edits it)
+  Eigen::Vector3d sun_direction_I = Eigen::Vector3d::UnitZ();  // unit, sunlight's travel direction this episode
+  bool earth_visible = false;             // the lighting block's Earth is in this episode's sky
+  Eigen::Vector3d earth_nadir_I = Eigen::Vector3d::UnitY();    // unit, the lighting block's Earth direction
+  OrbitModel orbit_model = OrbitModel::Free;
+  Eigen::Matrix3d R_L_I = Eigen::Matrix3d::Identity();  // I into the reference orbit's LVLH frame L (boresight)
+  // The line of sight at reset, which the sun's azimuth and elevation are measured from.
+  Eigen::Isometry3d T_I_C0 = Eigen::Isometry3d::Identity();  // the camera at reset
+  Eigen::Vector3d p_I_target0_m = Eigen::Vector3d::Zero();   // m, the tracked target at reset
 };
 
 struct SimSnapshot {
@@ -41,6 +55,7 @@ struct SimSnapshot {
   Intrinsics camera;                                         // chaser camera model
   Intrinsics observer;                                       // observer view model
   Eigen::Vector3d r_star_m = Eigen::Vector3d(0, 0, 5);       // m, desired target position in C
+  SkyView sky;                                               // sun, Earth and LVLH of the running episode
 
   // State of the episode (ground truth; the UI may show it, agents never get it).
   StepInfo info;              // mask released

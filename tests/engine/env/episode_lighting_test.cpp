@@ -31,6 +31,18 @@ TEST(EpisodeLighting, AzimuthAndElevationPlaceTheSunAboutTheLineOfSight) {
   EXPECT_TRUE(sun_direction_from_line_of_sight(T_I_C, off_axis, 0, 0).isApprox(off_axis.normalized()));
 }
 
+TEST(EpisodeLighting, AnglesOfADirectionInvertThePlacement) {
+  const Eigen::Isometry3d T_I_C(Eigen::Translation3d(0, 0, 0.25) * Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  const Eigen::Vector3d target(0.5, -1, 6);
+  for (const auto& [az, el] : {std::pair{0.0, 0.0}, std::pair{-24.0, 17.0}, std::pair{150.0, 35.0}, std::pair{-120.0, -60.0}}) {
+    const SunAngles a = sun_angles_from_line_of_sight(T_I_C, target, sun_direction_from_line_of_sight(T_I_C, target, az, el));
+    EXPECT_NEAR(a.azimuth_deg, az, 1e-9);
+    EXPECT_NEAR(a.elevation_deg, el, 1e-9);
+  }
+  // Straight behind the target: azimuth 180.
+  EXPECT_NEAR(sun_angles_from_line_of_sight(Eigen::Isometry3d::Identity(), {0, 0, 5}, {0, 0, -1}).azimuth_deg, 180, 1e-9);
+}
+
 TEST(EpisodeLighting, EclipseFactorRampsOverThePenumbra) {
   EclipseSpec e;
   e.start_s = 10;

@@ -189,3 +189,59 @@ TEST(SimSession, CameraVideoHoldsEachStepsCameraFrame) {
 
 }  // namespace
 }  // namespace avt
+
+namespace avt {
+namespace {
+
+// The tracked target's mean grey level in the observation.
+double target_mean(const StepResult& r) {
+  return cv::mean(cv_view(r.observation.rgb), cv_view(r.info.mask) == 1)[0];
+}
+
+TEST(SimSession, LiveLightingEditRendersTheNextFrameUnderTheNewSun) {
+  SceneSpec front = box_scene({0, 0, 5}, {10, 20, 0});
+  front.lighting.emplace();
+  front.lighting->sun_azimuth_deg = 0;  // behind the camera: the faces it sees are lit
+  front.lighting->sun_elevation_deg = 0;
+  SimSession session(front, "manual", 1);
+  UiModel model(front, "manual", std::filesystem::temp_directory_path());
+  session.step();
+  session.step();
+  const double front_level = target_mean(session.environment().last());
+  // The sun behind the target, through the editor's path.
+  SceneSpec back = model.draft();
+  back.lighting->sun_azimuth_deg = 180;
+  UiEffects effects;
+  model.apply(ui::EditScene{back}, effects);
+  ASSERT_EQ(effects.sim.size(), 1u);
+  for (const SimCommand& c : effects.sim) session.apply(c);
+  const StepResult& now = session.environment().last();
+  EXPECT_EQ(now.observation.step, 2) << "no reset";
+  const double back_level = target_mean(now);
+  EXPECT_LT(back_level, 0.5 * front_level) << "front " << front_level << ", back " << back_level;
+  EXPECT_NEAR(snapshot_of(session).sky.sun_direction_I.z(), -1, 1e-12) << "light travelling towards the camera";
+  session.step();
+  EXPECT_NEAR(target_mean(session.environment().last()), back_level, 0.05 * front_level);
+  // The next reset starts the episode as a session that had the new sun all along.
+  UiEffects reset;
+  model.apply(ui::ResetEpisode{}, reset);
+  for (const SimCommand& c : reset.sim) session.apply(c);
+  SimSession fresh(back, "manual", 1);
+  EXPECT_EQ(cv::norm(cv_view(session.environment().last().observation.rgb),
+                     cv_view(fresh.environment().last().observation.rgb), cv::NORM_INF),
+            0);
+}
+
+TEST(SimSession, ALiveEditOfMoreThanTheSkyIsRefusedAndCounted) {
+  SimSession session(box_scene(), "manual", 1);
+  SceneSpec camera = box_scene();
+  camera.camera.fov_x_deg = 50;
+  session.apply(sim::ChangeSky{camera});
+  const SimSnapshot s = snapshot_of(session);
+  EXPECT_EQ(s.scene_refusals, 1u);
+  EXPECT_TRUE(s.message.error);
+  EXPECT_NE(s.message.text.find("not a live edit"), std::string::npos) << s.message.text;
+}
+
+}  // namespace
+}  // namespace avt
