@@ -29,6 +29,7 @@ constexpr HelpLine kLines[] = {
     {"right drag", "pan the observer view"},
     {"wheel", "zoom the observer view"},
     {"click", "select the target under the mouse"},
+    {"drag the sun", "turn the sun, 0.5 deg/px (observer: sun on, a lit scene)"},
 };
 }  // namespace
 

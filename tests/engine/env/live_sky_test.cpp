@@ -65,6 +65,23 @@ TEST(LiveSky, ShadowsSwitchedOnLiveUploadTheChaserBox) {
   EXPECT_TRUE(same_pixels(edited.change_sky(shadows).observation.rgb, reference.last().observation.rgb));
 }
 
+TEST(LiveSky, EarthAndEclipseSwitchedOnLiveRenderAsAFreshEpisode) {
+  const SceneSpec sunlit = lit(testing::box_scene({0, 0, 5}, {10, 20, 0}), 0);
+  SceneSpec earth = sunlit;
+  earth.lighting->earth.visible = true;
+  earth.lighting->earth.nadir_I = Eigen::Vector3d(0, 0.8, 0.6);  // the Earth behind the target, below
+  earth.lighting->eclipse = {.start_s = 0.1, .end_s = 10, .penumbra_s = 0};
+  Environment edited(sunlit), reference(earth);
+  edited.reset(2);
+  reference.reset(2);
+  drift(edited, 3);
+  drift(reference, 3);
+  const double sunlit_mean = cv::mean(cv_view(edited.last().observation.rgb))[0];
+  const StepResult& changed = edited.change_sky(earth);
+  EXPECT_TRUE(same_pixels(changed.observation.rgb, reference.last().observation.rgb));
+  EXPECT_NE(cv::mean(cv_view(changed.observation.rgb))[0], sunlit_mean) << "the Earth's disc and the eclipse";
+}
+
 TEST(LiveSky, AnythingButTheSkyIsRefused) {
   const SceneSpec base = testing::box_scene();
   Environment env(base);
