@@ -219,6 +219,8 @@ TEST(SimSession, LiveLightingEditRendersTheNextFrameUnderTheNewSun) {
   EXPECT_EQ(now.observation.step, 2) << "no reset";
   const double back_level = target_mean(now);
   EXPECT_LT(back_level, 0.5 * front_level) << "front " << front_level << ", back " << back_level;
+  RecordProperty("front_lit_mean", std::to_string(front_level));
+  RecordProperty("back_lit_mean", std::to_string(back_level));
   EXPECT_NEAR(snapshot_of(session).sky.sun_direction_I.z(), -1, 1e-12) << "light travelling towards the camera";
   session.step();
   EXPECT_NEAR(target_mean(session.environment().last()), back_level, 0.05 * front_level);
