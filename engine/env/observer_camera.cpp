@@ -66,7 +66,13 @@ const CameraImages& ObserverCamera::render(const StepInfo& info, const EpisodeSt
   const std::optional<LightingSpec>& sky = world_->constants().lighting;
   Lighting lighting;
   if (sky) {
-    lighting = frame_lighting(*sky, episode.lighting, T_O_I.linear(), episode.time_s);
+    // An orbit's sky turns with the orbit, as step.cpp's camera view turns it.
+    if (const auto& sky_model = world_->constants().orbit_sky) {
+      const OrbitSky orbit = orbit_sky(*sky_model, episode.physics.orbit, episode.time_s);
+      lighting = frame_lighting(*sky, episode.lighting, T_O_I.linear(), episode.time_s, &orbit);
+    } else {
+      lighting = frame_lighting(*sky, episode.lighting, T_O_I.linear(), episode.time_s);
+    }
   } else {
     lighting.sun_direction_C = T_O_I.linear() * sun_direction_I();
   }
