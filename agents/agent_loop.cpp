@@ -46,8 +46,10 @@ EpisodeStats run_episode(Environment& env, Agent& agent, std::uint64_t seed, int
     ++stats.length;
     stats.episode_return += result->reward;
     stats.collisions += result->info.collision ? 1 : 0;
+    stats.pointing_error_deg += result->info.pointing_error_deg;
     if (on_step) on_step(*result, &command);
   }
+  if (stats.length > 0) stats.pointing_error_deg /= stats.length;
   stats.terminated = result->terminated;
   stats.truncated = result->truncated;
   const ChaserSpec& chaser = env.world()->scene().chaser;

@@ -21,6 +21,7 @@ struct EpisodeStats {
   int collisions = 0;          // steps with chaser-target contact
   double delta_v_mps = 0;      // m/s, the chaser's delta-v spent (StepInfo::delta_v_mps at the end)
   double propellant_kg = 0;    // kg, what that delta-v burns (rocket equation, the scene's chaser.isp_s)
+  double pointing_error_deg = 0;  // deg, mean over the steps of StepInfo::pointing_error_deg (0 without steps)
   double agent_seconds = 0;    // s spent in Agent::act
   double env_seconds = 0;      // s spent in Environment::step
 

@@ -17,6 +17,7 @@ add_library(avt_engine
   scene/scene_fields.cpp
   scene/scene_validation.cpp
   scene/scene_docs.cpp
+  physics/attitude_controller.cpp
   physics/mass_properties.cpp
   physics/physics_world.cpp
   render/intrinsics.cpp
@@ -47,6 +48,7 @@ add_library(avt_engine
   sensors/depth_model.cpp
   orbit/relative_dynamics.cpp
   env/action_set.cpp
+  env/pointing_law.cpp
   env/reward.cpp
   env/perturbation.cpp
   env/initial_state.cpp

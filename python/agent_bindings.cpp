@@ -85,7 +85,10 @@ class CallbackAgent : public Agent {
  public:
   explicit CallbackAgent(py::object policy) : policy_(std::move(policy)) {}
   std::string name() const override { return "python"; }
-  void reset(const AgentContext& context) override { chaser_ = context.chaser; }
+  void reset(const AgentContext& context) override {
+    chaser_ = context.chaser;
+    control_period_s_ = context.control_period_s;
+  }
   ChaserCommand act(const Observation& observation) override {
     py::gil_scoped_acquire acquire;
     py::array_t<std::uint8_t> rgb({observation.rgb.height_px(), observation.rgb.width_px(), 3});
@@ -97,9 +100,11 @@ class CallbackAgent : public Agent {
     obs["depth"] = depth;
     const py::object action = policy_(obs);
     if (chaser_.action_space == ActionSpace::Continuous) {
-      const auto a = py::array_t<double, py::array::forcecast>::ensure(action);
-      if (!a || a.size() != 3) throw py::value_error("the policy must return 3 numbers for a continuous scene");
-      return command_from_continuous({a.at(0), a.at(1), a.at(2)}, chaser_);
+      const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
+      const int size = continuous_action_size(chaser_);
+      if (!a || a.size() != size)
+        throw py::value_error("the policy must return " + std::to_string(size) + " numbers for this continuous scene");
+      return command_from_continuous_action(a.data(), chaser_, control_period_s_);
     }
     const long index = action.cast<long>();
     if (index < 0 || index >= kActionCount) throw py::value_error("the policy returned action " + std::to_string(index));
@@ -109,6 +114,7 @@ class CallbackAgent : public Agent {
  private:
   py::object policy_;
   ChaserSpec chaser_;
+  double control_period_s_ = 0.1;  // s, the scene's period (a continuous turn's scale)
 };
 
 // The protocol installs its own SIGINT handler (Ctrl-C keeps finished rows); this puts

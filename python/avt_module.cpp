@@ -42,8 +42,9 @@ SceneSpec scene_with_overrides(const std::string& path, const std::string& overr
   return scene;
 }
 
-// A discrete action is an int in 0..10; a continuous one three finite numbers.
-ChaserCommand command_of(const py::handle& action, const ChaserSpec& chaser) {
+// A discrete action is an int in 0..10; a continuous one 3 finite numbers, or 6 when the
+// chaser's attitude is controlled (translation, then turn: engine/env/action_set.h).
+ChaserCommand command_of(const py::handle& action, const ChaserSpec& chaser, double control_period_s) {
   if (chaser.action_space == ActionSpace::Discrete) {
     if (!py::isinstance<py::int_>(action) && !py::hasattr(action, "__index__"))
       throw py::type_error("a discrete action is an int in 0..10 (got " + std::string(py::str(py::type::of(action))) +
@@ -53,11 +54,13 @@ ChaserCommand command_of(const py::handle& action, const ChaserSpec& chaser) {
     return command_from_action(static_cast<int>(a), chaser);
   }
   const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
-  if (!array || array.size() != 3)
-    throw py::value_error("a continuous action is 3 numbers in [-1, 1] (Box(-1, 1, (3,)))");
-  const Eigen::Vector3d a(array.data()[0], array.data()[1], array.data()[2]);
-  if (!a.allFinite()) throw py::value_error("a continuous action must be finite");
-  return command_from_continuous(a, chaser);
+  const int size = continuous_action_size(chaser);
+  if (!array || array.size() != size)
+    throw py::value_error("a continuous action is " + std::to_string(size) + " numbers in [-1, 1] (Box(-1, 1, (" +
+                          std::to_string(size) + ",)))");
+  for (int k = 0; k < size; ++k)
+    if (!std::isfinite(array.data()[k])) throw py::value_error("a continuous action must be finite");
+  return command_from_continuous_action(array.data(), chaser, control_period_s);
 }
 
 void copy_observation(const Observation& obs, std::uint8_t* rgb, float* depth) {
@@ -93,6 +96,7 @@ py::dict info_dict(const StepResult& r) {
   d["collision"] = i.collision;
   d["lost_steps"] = i.lost_steps;
   d["delta_v_mps"] = i.delta_v_mps;  // m/s, the chaser's spend since reset (docs/orbit.md)
+  d["pointing_error_deg"] = i.pointing_error_deg;  // deg, optical axis to the target's centre
   d["step"] = r.observation.step;
   d["time_s"] = r.observation.time_s;
   return d;
@@ -113,7 +117,8 @@ class PyEnv {
   }
 
   py::tuple step(const py::handle& action) {
-    const ChaserCommand command = command_of(action, env_->world()->scene().chaser);
+    const SceneSpec& scene = env_->world()->scene();
+    const ChaserCommand command = command_of(action, scene.chaser, scene.episode.control_period_s);
     const StepResult* r = nullptr;
     {
       py::gil_scoped_release release;
@@ -142,6 +147,8 @@ class PyEnv {
     d["height"] = s.camera.height_px;
     d["far_m"] = s.camera.far_m;
     d["action_space"] = to_string(s.chaser.action_space);
+    d["action_size"] = continuous_action_size(s.chaser);  // numbers in a continuous action (3, or 6 when turning)
+    d["attitude"] = to_string(s.chaser.attitude);
     d["actuator"] = to_string(s.chaser.actuator);
     d["max_steps"] = s.episode.max_steps;
     d["control_period_s"] = s.episode.control_period_s;
@@ -174,9 +181,9 @@ class PyVectorEnv {
       throw py::value_error("actions must hold " + std::to_string(vec_->size()) + " actions (got " +
                             std::to_string(py::len(actions)) + ")");
     std::vector<ChaserCommand> commands;
-    const ChaserSpec& chaser = vec_->world()->scene().chaser;
+    const SceneSpec& scene = vec_->world()->scene();
     for (py::ssize_t i = 0; i < static_cast<py::ssize_t>(py::len(actions)); ++i)
-      commands.push_back(command_of(actions[py::int_(i)], chaser));
+      commands.push_back(command_of(actions[py::int_(i)], scene.chaser, scene.episode.control_period_s));
     {
       py::gil_scoped_release release;
       vec_->step(commands);

@@ -52,6 +52,7 @@ avt_test_module(engine_tests engine
     engine/scene/scene_fields_test.cpp
     engine/physics/mass_properties_test.cpp
     engine/physics/physics_world_test.cpp
+    engine/physics/attitude_controller_test.cpp
     engine/render/intrinsics_test.cpp
     engine/render/camera_render_test.cpp
     engine/render/depth_conversion_test.cpp
@@ -69,6 +70,8 @@ avt_test_module(engine_tests engine
     engine/orbit/hcw_test.cpp
     engine/orbit/propellant_test.cpp
     engine/env/orbit_step_test.cpp
+    engine/env/pointing_step_test.cpp
+    engine/env/pointing_law_test.cpp
     engine/env/perturbation_test.cpp
     engine/env/environment_test.cpp
     engine/env/episode_state_test.cpp

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "engine/env/action_set.h"
+#include "engine/env/pointing_law.h"
 #include "engine/image/cv_image.h"
 
 namespace avt {
@@ -50,7 +51,10 @@ ChaserCommand DiscreteOracleAgent::act(const Observation&) {
   telemetry_.tracker_ok = true;
   telemetry_.has_estimate = true;
   telemetry_.p_C_T_estimate = truth.p_C_T_m;
-  return command_from_action(best, context_.chaser);
+  ChaserCommand command = command_from_action(best, context_.chaser);
+  // A controlled chaser points at the true centre (engine/env/pointing_law.h).
+  if (context_.chaser.attitude == AttitudeMode::Controlled) command.turn_C_rad = turn_towards_C(truth.p_C_T_m);
+  return command;
 }
 
 }  // namespace avt

@@ -2,12 +2,14 @@
 
 #include <cassert>
 
+#include "engine/env/pointing_law.h"
 #include "engine/image/cv_image.h"
 
 namespace avt {
 
 void OracleAgent::reset(const AgentContext& context) {
   servo_.reset(context);
+  turns_ = context.chaser.attitude == AttitudeMode::Controlled;
   p_C_T_true_m_.reset();
   telemetry_ = AgentTelemetry{};
 }
@@ -24,8 +26,10 @@ ChaserCommand OracleAgent::act(const Observation& observation) {
   telemetry_.tracker_ok = true;
   telemetry_.has_estimate = true;
   telemetry_.p_C_T_estimate = *p_C_T_true_m_;
-  const ChaserCommand command = servo_.command(*p_C_T_true_m_, observation.step);
+  ChaserCommand command = servo_.command(*p_C_T_true_m_, observation.step);
   servo_.report(telemetry_);
+  // A controlled chaser points at the true centre (engine/env/pointing_law.h).
+  if (turns_) command.turn_C_rad = turn_towards_C(*p_C_T_true_m_);
   return command;
 }
 

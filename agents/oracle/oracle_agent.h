@@ -24,6 +24,7 @@ class OracleAgent : public Agent {
   PositionServo servo_;
   std::optional<Eigen::Vector3d> p_C_T_true_m_;  // m, target in C at the current step
   cv::Rect true_box_;                            // px, box of the target's mask (for overlays)
+  bool turns_ = false;                           // chaser.attitude controlled: point at the true centre
 };
 
 }  // namespace avt

@@ -7,6 +7,10 @@
 // force mode that leaves the chaser coasting at its current velocity; in velocity mode it
 // stops. Replaying the last command instead would keep thrusting blindly. The same hold is
 // used for a step whose box has no valid depth, and before the first box is found.
+//
+// A chaser whose attitude is controlled also turns its camera onto the box's centre each
+// step (the pointing law, engine/env/pointing_law.h), from the tracker's box alone: it keeps
+// pointing while the box has no depth, and holds its attitude once the tracker is lost.
 #include <optional>
 
 #include "agents/agent.h"
@@ -28,6 +32,8 @@ class PbvsAgent : public Agent {
   enum class Phase { WaitingForTarget, Tracking, Lost };
   // Finds and follows the box; false when there is none to measure this step.
   bool locate(const Observation& observation);
+  // The camera's turn onto the box centre (controlled attitude), zero without a box.
+  Eigen::Vector3d pointing_turn(bool located) const;
 
   AgentContext context_;
   VisualTracker tracker_;

@@ -57,6 +57,7 @@ void write_run_summary(const RunOptions& o, std::uint64_t seed, const EpisodeSta
       {"collision_steps", stats.collisions},
       {"delta_v_mps", stats.delta_v_mps},
       {"propellant_kg", stats.propellant_kg},
+      {"pointing_error_deg", stats.pointing_error_deg},
       {"env_steps_per_s", stats.env_steps_per_s()},
       {"agent_decisions_per_s", stats.decisions_per_s()},
       {"video_frames", video_frames},
@@ -121,10 +122,11 @@ int run_command(const RunOptions& o) {
                           out / "actions.png");
 
   write_run_summary(o, seed, stats, video ? video->frames_written() : 0, actions, mismatches, out / "summary.json");
-  std::printf("%s: %d steps, return %.2f, %s, delta-v %.3f m/s, propellant %.4f kg, %.0f env steps/s -> %s\n",
+  std::printf("%s: %d steps, return %.2f, %s, delta-v %.3f m/s, propellant %.4f kg, pointing error %.2f deg, "
+              "%.0f env steps/s -> %s\n",
               scene.name.c_str(), stats.length, stats.episode_return,
               stats.terminated ? "terminated" : (stats.truncated ? "truncated" : "stopped"), stats.delta_v_mps,
-              stats.propellant_kg, stats.env_steps_per_s(), out.string().c_str());
+              stats.propellant_kg, stats.pointing_error_deg, stats.env_steps_per_s(), out.string().c_str());
   return stats.interrupted ? kExitInterrupted : 0;
 }
 

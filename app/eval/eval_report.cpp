@@ -22,6 +22,7 @@ nlohmann::json aggregate_json(const Aggregate& a) {
     json["delta_v_mps"] = a.delta_v_mps;
     json["propellant_kg"] = a.propellant_kg;
   }
+  if (a.pointing_known) json["pointing_error_deg"] = a.pointing_error_deg;
   return json;
 }
 
@@ -148,16 +149,25 @@ void write_eval_report(const EvalResult& r, const std::filesystem::path& path) {
         "rather than absolute returns.\n\n";
 
   // The fuel columns only for results that carry them (older results report as before).
+  const int columns = 6 + (all.fuel_known ? 2 : 0) + (all.pointing_known ? 1 : 0);
   md << "## Per target\n\n| target | episodes | AEL | AER | truncated share | collisions (steps) |"
-     << (all.fuel_known ? " delta-v (m/s) | propellant (kg) |\n|---|---|---|---|---|---|---|---|\n" : "\n|---|---|---|---|---|---|\n");
+     << (all.fuel_known ? " delta-v (m/s) | propellant (kg) |" : "") << (all.pointing_known ? " pointing error (deg) |" : "")
+     << "\n|";
+  for (int c = 0; c < columns; ++c) md << "---|";
+  md << "\n";
   std::map<std::string, int> collisions;
   for (const EpisodeRow& row : r.rows) collisions[row.target] += row.collisions;
   for (const auto& [target, a] : aggregate_by_target(r.rows)) {
     md << "| " << target << " | " << a.episodes << " | " << markdown_number(a.ael) << " | " << markdown_number(a.aer)
        << " | " << markdown_number(a.truncated_share) << " | " << collisions[target] << " |";
     if (all.fuel_known) md << " " << markdown_number(a.delta_v_mps, 3) << " | " << markdown_number(a.propellant_kg, 4) << " |";
+    if (all.pointing_known) md << " " << markdown_number(a.pointing_error_deg, 2) << " |";
     md << "\n";
   }
+  if (all.pointing_known)
+    md << "\nPointing error: the mean over an episode's steps of the angle between the optical axis and the line of "
+          "sight to the target's centre (docs/orbit.md, \"Pointing\"); the camera turns only when chaser.attitude is "
+       << (base.chaser.attitude == AttitudeMode::Controlled ? "controlled, as here" : "controlled (here: fixed)") << ".\n";
   if (all.fuel_known)
     md << "\nMean delta-v and propellant per episode (rocket equation, Isp " << markdown_number(base.chaser.isp_s, 0)
        << " s, chaser " << markdown_number(base.chaser.mass_kg, 1) << " kg).\n";

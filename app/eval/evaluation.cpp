@@ -110,13 +110,15 @@ std::map<EpisodeKey, EpisodeRow> kept_rows(const EvalOptions& o, const std::file
 EpisodeRow episode_row(const std::string& target, int repeat, std::uint64_t seed, const EpisodeStats& stats,
                        const ActionStatistics& actions) {
   EpisodeRow row{target, repeat, seed, stats.length, stats.episode_return, stats.decisions_per_s(),
-                 stats.env_steps_per_s(), stats.terminated, stats.truncated, stats.collisions, {}, 0, 0, false};
+                 stats.env_steps_per_s(), stats.terminated, stats.truncated, stats.collisions, {}, 0, 0, false, 0, false};
   for (int p = 0; p < kPhaseCount; ++p)
     for (int a = 0; a < kActionCount; ++a)
       row.action_counts[p][a] = static_cast<int>(actions.count(static_cast<EpisodePhase>(p), a));
   row.delta_v_mps = stats.delta_v_mps;
   row.propellant_kg = stats.propellant_kg;
   row.fuel_known = true;
+  row.pointing_error_deg = stats.pointing_error_deg;
+  row.pointing_known = true;
   return row;
 }
 

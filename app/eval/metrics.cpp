@@ -33,6 +33,11 @@ Aggregate aggregate(const std::vector<EpisodeRow>& rows) {
     a.delta_v_mps += r.delta_v_mps / n;
     a.propellant_kg += r.propellant_kg / n;
   }
+  a.pointing_known = true;
+  for (const EpisodeRow& r : rows) {
+    a.pointing_known = a.pointing_known && r.pointing_known;
+    a.pointing_error_deg += r.pointing_error_deg / n;
+  }
   for (const EpisodeRow& r : rows) {
     a.ael_std += (r.length - a.ael) * (r.length - a.ael);
     a.aer_std += (r.episode_return - a.aer) * (r.episode_return - a.aer);

@@ -28,6 +28,9 @@ struct EpisodeRow {
   double delta_v_mps = 0;        // m/s, delta-v of the episode
   double propellant_kg = 0;      // kg, its propellant by the rocket equation
   bool fuel_known = false;       // the row carries delta_v_mps and propellant_kg
+  // The camera's aim; results written before this column read pointing_known = false.
+  double pointing_error_deg = 0; // deg, mean over the episode's steps of the angle from z_C to the target
+  bool pointing_known = false;   // the row carries pointing_error_deg
 };
 
 struct Aggregate {
@@ -42,6 +45,8 @@ struct Aggregate {
   double delta_v_mps = 0;        // m/s, mean delta-v per episode (when fuel_known)
   double propellant_kg = 0;      // kg, mean propellant per episode (when fuel_known)
   bool fuel_known = false;       // every row carried its delta-v
+  double pointing_error_deg = 0; // deg, mean of the episodes' mean pointing errors (when pointing_known)
+  bool pointing_known = false;   // every row carried its pointing error
 };
 
 Aggregate aggregate(const std::vector<EpisodeRow>& rows);

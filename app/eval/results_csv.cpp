@@ -13,15 +13,17 @@ namespace avt {
 namespace {
 
 // results.csv: ten columns of the episode, then (since the action statistics) the count of
-// each action in each phase, then (since the orbit issue) delta-v and propellant; files of
-// ten columns are read with zero counts, files without the last two with fuel_known false.
+// each action in each phase, then (since the orbit issue) delta-v and propellant, then (since
+// pointing) the mean pointing error; files of ten columns are read with zero counts, files
+// without the fuel columns with fuel_known false, without the last with pointing_known false.
 constexpr std::size_t kEpisodeColumns = 10;
 constexpr std::size_t kActionColumns = static_cast<std::size_t>(kPhaseCount * kActionCount);
 constexpr std::size_t kFuelColumns = 2;
+constexpr std::size_t kFuelEnd = kEpisodeColumns + kActionColumns + kFuelColumns;
 
 bool known_width(std::size_t cells) {
   return cells == kEpisodeColumns || cells == kEpisodeColumns + kActionColumns ||
-         cells == kEpisodeColumns + kActionColumns + kFuelColumns;
+         cells == kFuelEnd || cells == kFuelEnd + 1;
 }
 
 // The cells of one CSV line (cells hold no commas: names, numbers, flags).
@@ -42,15 +44,19 @@ std::optional<EpisodeRow> parse_result_cells(const std::vector<std::string>& cel
   if (!known_width(cells.size())) return std::nullopt;
   try {
     EpisodeRow row{cells[0], std::stoi(cells[1]), std::stoull(cells[2]), std::stoi(cells[3]), std::stod(cells[4]),
-                   std::stod(cells[5]), std::stod(cells[6]), cells[7] == "1", cells[8] == "1", std::stoi(cells[9]), {}, 0, 0, false};
+                   std::stod(cells[5]), std::stod(cells[6]), cells[7] == "1", cells[8] == "1", std::stoi(cells[9]), {}, 0, 0, false, 0, false};
     if (cells.size() > kEpisodeColumns)
       for (int p = 0; p < kPhaseCount; ++p)
         for (int a = 0; a < kActionCount; ++a)
           row.action_counts[p][a] = std::stoi(cells[kEpisodeColumns + static_cast<std::size_t>(p * kActionCount + a)]);
-    if (cells.size() == kEpisodeColumns + kActionColumns + kFuelColumns) {
+    if (cells.size() >= kFuelEnd) {
       row.delta_v_mps = std::stod(cells[kEpisodeColumns + kActionColumns]);
       row.propellant_kg = std::stod(cells[kEpisodeColumns + kActionColumns + 1]);
       row.fuel_known = true;
+    }
+    if (cells.size() == kFuelEnd + 1) {
+      row.pointing_error_deg = std::stod(cells[kFuelEnd]);
+      row.pointing_known = true;
     }
     return row;
   } catch (const std::exception&) {
@@ -91,6 +97,7 @@ std::vector<std::string> results_header() {
       header.push_back(std::string(to_string(static_cast<EpisodePhase>(p))) + "_a" + std::to_string(a));
   header.push_back("delta_v_mps");
   header.push_back("propellant_kg");
+  header.push_back("pointing_error_deg");
   return header;
 }
 
@@ -103,6 +110,7 @@ std::vector<std::string> results_cells(const EpisodeRow& r) {
     for (int n : phase) cells.push_back(std::to_string(n));
   cells.push_back(csv_number(r.delta_v_mps));
   cells.push_back(csv_number(r.propellant_kg));
+  cells.push_back(csv_number(r.pointing_error_deg));
   return cells;
 }
 

@@ -1,6 +1,7 @@
 #include "engine/env/action_set.h"
 
 #include <cassert>
+#include <numbers>
 
 namespace avt {
 
@@ -28,6 +29,20 @@ ChaserCommand command_from_action(int action, const ChaserSpec& chaser) {
 ChaserCommand command_from_continuous(const Eigen::Vector3d& a, const ChaserSpec& chaser) {
   ChaserCommand command;
   command.u_B = a.cwiseMax(-1.0).cwiseMin(1.0) * action_unit(chaser);
+  return command;
+}
+
+int continuous_action_size(const ChaserSpec& chaser) { return chaser.attitude == AttitudeMode::Controlled ? 6 : 3; }
+
+Eigen::Vector3d turn_from_continuous(const Eigen::Vector3d& b, const ChaserSpec& chaser, double control_period_s) {
+  const double max_turn_rad = chaser.max_body_rate_degps * std::numbers::pi / 180.0 * control_period_s;
+  return b.cwiseMax(-1.0).cwiseMin(1.0) * max_turn_rad;
+}
+
+ChaserCommand command_from_continuous_action(const double* a, const ChaserSpec& chaser, double control_period_s) {
+  ChaserCommand command = command_from_continuous(Eigen::Vector3d(a[0], a[1], a[2]), chaser);
+  if (continuous_action_size(chaser) == 6)
+    command.turn_C_rad = turn_from_continuous(Eigen::Vector3d(a[3], a[4], a[5]), chaser, control_period_s);
   return command;
 }
 

@@ -23,4 +23,16 @@ ChaserCommand command_from_action(int action, const ChaserSpec& chaser);
 // axis of B (action_unit). Components outside [-1, 1] are clipped; action stays -1.
 ChaserCommand command_from_continuous(const Eigen::Vector3d& a, const ChaserSpec& chaser);
 
+// The length of a continuous action: 3 (translation), or 6 when chaser.attitude is controlled
+// (translation, then the turn: Box(-1, 1, (6,))).
+int continuous_action_size(const ChaserSpec& chaser);
+
+// rad, the turn of C a continuous action's last three components b in [-1, 1]^3 stand for:
+// b times the most the rate bound turns in one period, max_body_rate x control_period_s, per
+// axis of C (clipped like the translation).
+Eigen::Vector3d turn_from_continuous(const Eigen::Vector3d& b, const ChaserSpec& chaser, double control_period_s);
+
+// The command of a whole continuous action `a` of continuous_action_size(chaser) numbers.
+ChaserCommand command_from_continuous_action(const double* a, const ChaserSpec& chaser, double control_period_s);
+
 }  // namespace avt

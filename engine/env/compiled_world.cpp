@@ -62,6 +62,7 @@ StepConstants compile_constants(const SceneSpec& scene) {
   k.action_bound = action_unit(scene.chaser);
   k.control_period_s = e.control_period_s;
   k.substep_s = e.control_period_s / e.substeps;
+  k.attitude_controlled = scene.chaser.attitude == AttitudeMode::Controlled;
   k.perturbations = PerturbationModel::from(scene.perturbations);
   k.sensors = scene.sensors;
   k.reward = RewardRule::from(e);

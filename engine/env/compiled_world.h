@@ -25,6 +25,7 @@ struct StepConstants {
   double action_bound = 50;         // N, m/s or m: |u|inf bound of a command (one action unit)
   double control_period_s = 0.1;    // s, nominal period of one step
   double substep_s = 0.01;          // s, Bullet's fixed substep
+  bool attitude_controlled = false; // chaser.attitude controlled: commands turn the chaser (turn_C_rad)
   PerturbationModel perturbations;  // actuator noise, delay and blur frame count
   SensorsSpec sensors;              // camera and depth models and their randomisation (plain numbers)
   RewardRule reward;                // r_vis - lambda * e, and r*

@@ -22,6 +22,7 @@ struct StepInfo {
   Eigen::Quaterniond q_C_T = Eigen::Quaterniond::Identity();  // attitude of T in C
   bool in_view = false;           // centre inside the view pyramid, within the clips
   double error_m = 0;             // m, e = |p_C_T - r*|
+  double pointing_error_deg = 0;  // deg, angle between the optical axis z_C and the line of sight to p_C_T
   bool collision = false;         // chaser touched a target during the step
   double delta_v_mps = 0;         // m/s, chaser delta-v spent since reset (|F|/m dt, or the servo's velocity changes)
   int lost_steps = 0;             // steps, consecutive lost count of the delayed ending

@@ -7,6 +7,7 @@
 #include "engine/env/view_constants.h"
 #include "engine/env/episode_seeds.h"
 #include "engine/env/initial_state.h"
+#include "engine/env/pointing_law.h"
 #include "engine/image/cv_image.h"
 #include "engine/io/input_error.h"
 #include "engine/render/renderer.h"
@@ -110,6 +111,7 @@ void fill_info(const CompiledWorld& world, const EpisodeState& state, StepScratc
   info.q_C_T = Eigen::Quaterniond(T_C_T.linear());
   info.in_view = world.intrinsics().in_view(info.p_C_T_m);
   info.error_m = (info.p_C_T_m - world.constants().reward.r_star_m).norm();
+  info.pointing_error_deg = pointing_error_deg(info.p_C_T_m);
   info.collision = state.collision;
   info.delta_v_mps = state.delta_v_mps;
   info.noise_factor = state.noise_factor;
@@ -202,6 +204,14 @@ void step_physics(const CompiledWorld& world, EpisodeState& state, StepScratch& 
   if (k.actuator == ActuatorMode::Position) {
     actuation.value_I /= k.control_period_s;  // the servo covers the step in one nominal period
     actuation.active_s = k.control_period_s;
+  }
+  // The wheels turn C (B's axes) by the command's rotation from where it is now.
+  if (k.attitude_controlled) {
+    const Eigen::Vector3d& turn_C = command.turn_C_rad;
+    const double angle_rad = turn_C.norm();
+    const Eigen::Quaterniond q_C_target =
+        angle_rad > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle_rad, turn_C / angle_rad)) : Eigen::Quaterniond::Identity();
+    actuation.q_I_B_target = (physics.chaser_state().q_I_body * q_C_target).normalized();
   }
   // A user's push lasts this one step.
   actuation.target_force_I_N = std::move(state.pending_push_I_N);

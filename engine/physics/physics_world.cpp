@@ -64,7 +64,9 @@ struct PhysicsWorld::Bullet {
 };
 
 PhysicsWorld::PhysicsWorld(const ChaserSpec& chaser, std::vector<TargetModel> targets, const OrbitSpec& orbit)
-    : chaser_spec_(chaser), targets_(std::move(targets)), dynamics_(orbit), bullet_(std::make_unique<Bullet>()) {
+    : chaser_spec_(chaser),
+      attitude_(AttitudeLimits::from_chaser(chaser)),
+      targets_(std::move(targets)), dynamics_(orbit), bullet_(std::make_unique<Bullet>()) {
   bullet_->chaser_shape = std::make_unique<btBoxShape>(bt(chaser.size_m / 2));
   // Shapes are built once per physics world (one per step scratch); bodies are rebuilt per
   // episode and on every restore.
@@ -186,6 +188,7 @@ bool PhysicsWorld::orbital_substep(const Actuation& actuation, double elapsed, d
   }
   result.delta_v_mps += apply_actuation(actuation, elapsed);
   if (actuation.mode == ActuatorMode::Force) result.delta_v_mps += actuation.value_I.norm() / chaser_spec_.mass_kg * h;
+  apply_wheel_torque(actuation, h);
   b.world->stepSimulation(h, 0);
   // The natural motion in double; Bullet's part is its change of velocity (actuation,
   // contact impulses), which moves the body by dv h as its semi-implicit step does. While a
@@ -213,15 +216,23 @@ void PhysicsWorld::rebuild(const PhysicsState& state) {
                                                       b.solver.get(), &b.configuration);
   b.world->setGravity(btVector3(0, 0, 0));
 
-  // Chaser: a box that translates only (attitude control is out of scope, paper §II-A).
+  // Chaser: a box that translates only (paper §II-A), unless its wheels control its attitude.
+  const bool turns = chaser_spec_.attitude == AttitudeMode::Controlled;
   btVector3 chaser_inertia;
   b.chaser_shape->calculateLocalInertia(chaser_spec_.mass_kg, chaser_inertia);
+  if (turns) chaser_inertia = bt(attitude_.inertia_kgm2);
   b.chaser_motion = std::make_unique<btDefaultMotionState>(bt_transform(state.chaser));
   b.chaser = std::make_unique<btRigidBody>(btRigidBody::btRigidBodyConstructionInfo(
       chaser_spec_.mass_kg, b.chaser_motion.get(), b.chaser_shape.get(), chaser_inertia));
   configure_free_floating(*b.chaser);
-  b.chaser->setAngularFactor(0);
   b.chaser->setLinearVelocity(bt(state.chaser.v_I_mps));
+  if (turns) {
+    // J dw/dt = tau: the wheels' controller cancels the gyroscopic term (attitude_controller.h).
+    b.chaser->setFlags(0);
+    b.chaser->setAngularVelocity(bt(state.chaser.w_I_radps));
+  } else {
+    b.chaser->setAngularFactor(0);
+  }
   b.world->addRigidBody(b.chaser.get());
 
   for (std::size_t i = 0; i < targets_.size(); ++i) {
@@ -240,6 +251,15 @@ void PhysicsWorld::rebuild(const PhysicsState& state) {
     b.world->addRigidBody(body.get());
     b.targets.push_back(std::move(body));
   }
+}
+
+void PhysicsWorld::apply_wheel_torque(const Actuation& actuation, double h_s) {
+  if (!actuation.q_I_B_target || chaser_spec_.attitude != AttitudeMode::Controlled) return;
+  btRigidBody& chaser = *bullet_->chaser;
+  const Eigen::Quaterniond q_I_B = eigen(chaser.getOrientation()).normalized();
+  const Eigen::Vector3d w_B = q_I_B.conjugate() * eigen(chaser.getAngularVelocity());
+  const Eigen::Vector3d tau_B = attitude_torque_B(attitude_, q_I_B, w_B, *actuation.q_I_B_target, h_s);
+  chaser.applyTorque(bt(q_I_B * tau_B));
 }
 
 double PhysicsWorld::set_chaser_velocity(const Eigen::Vector3d& v_I_mps) {
@@ -282,6 +302,7 @@ AdvanceResult PhysicsWorld::advance(const Actuation& actuation, double duration_
     }
     result.delta_v_mps += apply_actuation(actuation, elapsed);
     if (actuation.mode == ActuatorMode::Force) result.delta_v_mps += actuation.value_I.norm() / chaser_spec_.mass_kg * h;
+    apply_wheel_torque(actuation, h);
     // maxSubSteps = 0: Bullet takes exactly one step of h, no interpolation.
     bullet_->world->stepSimulation(h, 0);
     elapsed += h;

@@ -6,10 +6,12 @@
 // change of velocity (actuation, contacts) and writes it back to Bullet. Attitudes stay
 // Bullet's, integrated in I as if I were inertial (docs/orbit.md).
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "engine/io/mesh_data.h"
 #include "engine/orbit/relative_dynamics.h"
+#include "engine/physics/attitude_controller.h"
 #include "engine/physics/body_state.h"
 #include "engine/physics/mass_properties.h"
 #include "engine/scene/scene_spec.h"
@@ -29,6 +31,9 @@ struct Actuation {
   // studio's Ctrl+drag, as MuJoCo's simulate perturbs bodies). Empty, or shorter than the
   // targets: no push on the rest.
   std::vector<Eigen::Vector3d> target_force_I_N;
+  // The attitude the wheels turn the chaser towards all period (chaser.attitude controlled);
+  // empty: no torque (a fixed chaser never turns).
+  std::optional<Eigen::Quaterniond> q_I_B_target;
 };
 
 // What one advance did beside moving the bodies.
@@ -92,6 +97,8 @@ class PhysicsWorld {
   std::size_t target_count() const { return targets_.size(); }
   const TargetModel& target_model(std::size_t i) const { return targets_[i]; }
   double chaser_mass_kg() const { return chaser_spec_.mass_kg; }
+  // The attitude loop's bounds and the chaser's inertia (used when chaser.attitude is controlled).
+  const AttitudeLimits& attitude_limits() const { return attitude_; }
 
  private:
   struct Bullet;  // the Bullet objects, owned with RAII in world.cpp
@@ -108,7 +115,11 @@ class PhysicsWorld {
   // Writes the double-precision translations into Bullet.
   void write_orbital_state();
 
+  // The wheels' torque towards the actuation's target attitude, for this substep.
+  void apply_wheel_torque(const Actuation& actuation, double h_s);
+
   ChaserSpec chaser_spec_;
+  AttitudeLimits attitude_;
   std::vector<TargetModel> targets_;
   RelativeDynamics dynamics_;
   OrbitalState orbital_;  // this world's translations in double (dynamics_.active())

@@ -43,6 +43,11 @@ const NameTable<Boresight>& boresight_names() {
   return names;
 }
 
+const NameTable<AttitudeMode>& attitude_names() {
+  static const NameTable<AttitudeMode> names = {{"fixed", AttitudeMode::Fixed}, {"controlled", AttitudeMode::Controlled}};
+  return names;
+}
+
 std::string name_list(const std::vector<std::string>& names) {
   std::string text;
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -64,5 +69,6 @@ const char* to_string(MotionPreset preset) { return name_of(preset, motion_names
 const char* to_string(ActionSpace space) { return name_of(space, action_space_names()); }
 const char* to_string(OrbitModel model) { return name_of(model, orbit_model_names()); }
 const char* to_string(Boresight boresight) { return name_of(boresight, boresight_names()); }
+const char* to_string(AttitudeMode mode) { return name_of(mode, attitude_names()); }
 
 }  // namespace avt

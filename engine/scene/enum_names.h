@@ -18,6 +18,7 @@ const NameTable<ActionSpace>& action_space_names();  // discrete, continuous
 const NameTable<ExposureMode>& exposure_names();     // fixed, auto
 const NameTable<OrbitModel>& orbit_model_names();    // free, hcw, two_body
 const NameTable<Boresight>& boresight_names();       // v_bar, r_bar
+const NameTable<AttitudeMode>& attitude_names();     // fixed, controlled
 
 // The table of each scene enum by its type, for code generic over a spec's fields
 // (engine/scene/spec_field.h).
@@ -27,6 +28,7 @@ inline const NameTable<ActionSpace>& enum_names(ActionSpace) { return action_spa
 inline const NameTable<ExposureMode>& enum_names(ExposureMode) { return exposure_names(); }
 inline const NameTable<OrbitModel>& enum_names(OrbitModel) { return orbit_model_names(); }
 inline const NameTable<Boresight>& enum_names(Boresight) { return boresight_names(); }
+inline const NameTable<AttitudeMode>& enum_names(AttitudeMode) { return attitude_names(); }
 
 // The names alone, in table order (for a command line's choice check and for messages).
 template <typename Enum>

@@ -43,7 +43,7 @@ constexpr std::array<SpecField<Top>, 2> kTop = {{
 }};
 
 // $.chaser: the free-floating box that carries the camera (paper §II-A).
-constexpr std::array<SpecField<Chaser>, 8> kChaser = {{
+constexpr std::array<SpecField<Chaser>, 14> kChaser = {{
     {.key = "mass_kg", .member = &Chaser::mass_kg, .unit = "kg", .min = 1.0, .max = 1e5,
      .help = "chaser mass", .step = 0.5},
     {.key = "actuator", .member = &Chaser::actuator, .unit = "",
@@ -63,6 +63,22 @@ constexpr std::array<SpecField<Chaser>, 8> kChaser = {{
      .help = "specific impulse: the propellant an episode's delta-v costs, by the rocket equation from mass_kg "
              "(220 s: a hydrazine monopropellant thruster)",
      .step = 1.0},
+    {.key = "attitude", .member = &Chaser::attitude, .unit = "",
+     .help = "`fixed`: B (and the camera C) stays aligned with I, the paper's chaser. `controlled`: reaction wheels "
+             "turn B towards each step's pointing command, under the torque and rate bounds below (see "
+             "[docs/orbit.md](orbit.md#pointing))"},
+    {.key = "max_wheel_torque_nm", .member = &Chaser::max_wheel_torque_nm, .unit = "N m", .min = 1e-6, .max = 1e4,
+     .help = "controlled: bound of each axis of the wheels' torque on B", .step = 0.01},
+    {.key = "max_body_rate_degps", .member = &Chaser::max_body_rate_degps, .unit = "deg/s", .min = 1e-3,
+     .max = kMaxSpinDegps, .help = "controlled: bound of the body rate |w| the controller commands", .step = 0.1},
+    {.key = "attitude_bandwidth_radps", .member = &Chaser::attitude_bandwidth_radps, .unit = "rad/s", .min = 1e-3,
+     .max = 100.0, .help = "controlled: natural frequency w_n of the PD attitude loop (unsaturated)", .step = 0.01},
+    {.key = "attitude_damping", .member = &Chaser::attitude_damping, .unit = "", .min = 0.1, .max = 10.0,
+     .help = "controlled: damping ratio zeta of the attitude loop (1: critically damped)", .step = 0.01},
+    {.key = "inertia_kgm2", .member = &Chaser::inertia_kgm2, .unit = "kg m^2", .min = 0.0, .max = 1e7,
+     .help = "controlled: principal moments of inertia about x, y, z of B; `[0, 0, 0]`: the solid box of "
+             "`mass_kg` and `size_m`, `m (b^2 + c^2) / 12`",
+     .step = 0.1},
 }};
 
 // $.camera: the chaser's RGB-D camera (paper Eq. 4).
@@ -394,6 +410,10 @@ constexpr std::array<SpecRule<Randomise>, 4> kRandomiseRules = {{
     {"depth_k_max_per_m", "depth_k_max_per_m", "must be >= depth_k_min_per_m",
      [](const Randomise& r) { return r.depth_k_max_per_m >= r.depth_k_min_per_m; }},
 }};
+constexpr std::array<SpecRule<Chaser>, 1> kChaserRules = {{
+    {"inertia_kgm2", "inertia_kgm2", "must be [0, 0, 0] (the box's) or three positive moments",
+     [](const Chaser& c) { return c.inertia_kgm2.isZero() || c.inertia_kgm2.minCoeff() > 0; }},
+}};
 constexpr std::array<SpecRule<Target>, 1> kTargetRules = {{
     {"mesh_path", "model", "give exactly one of \"model\" (a library name) or \"mesh_path\"",
      [](const Target& t) { return t.model.empty() != t.mesh_path.empty(); }},
@@ -446,7 +466,7 @@ template <> std::span<const SpecField<LightRandom>> spec_fields<LightRandom>() {
 template <> std::span<const SpecField<Orbit>> spec_fields<Orbit>() { return kOrbit; }
 
 template <> std::span<const SpecRule<Top>> spec_rules<Top>() { return {}; }
-template <> std::span<const SpecRule<Chaser>> spec_rules<Chaser>() { return {}; }
+template <> std::span<const SpecRule<Chaser>> spec_rules<Chaser>() { return kChaserRules; }
 template <> std::span<const SpecRule<Camera>> spec_rules<Camera>() { return kCameraRules; }
 template <> std::span<const SpecRule<Target>> spec_rules<Target>() { return kTargetRules; }
 template <> std::span<const SpecRule<Initial>> spec_rules<Initial>() { return kInitialRules; }

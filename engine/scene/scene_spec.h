@@ -53,6 +53,12 @@ enum class Boresight {
   RBar,  // z_I = +x_L (radial, away from the Earth), y_I = -y_L, x_I = +z_L
 };
 
+// How the chaser's attitude (and so its camera's) moves ($.chaser.attitude).
+enum class AttitudeMode {
+  Fixed,       // B stays aligned with I (the paper: the chaser only translates)
+  Controlled,  // reaction wheels turn B towards each step's pointing command (docs/orbit.md, "Pointing")
+};
+
 struct ChaserSpec {
   double mass_kg = 113.9;                  // kg (paper §II-A)
   ActuatorMode actuator = ActuatorMode::Force;
@@ -62,6 +68,12 @@ struct ChaserSpec {
   double position_step_m = 0.5;            // m moved per action unit in position mode
   Eigen::Vector3d size_m{1.0, 1.0, 1.0};   // m, collision box edges (x, y, z of B)
   double isp_s = 220.0;                    // s, specific impulse of the propellant (rocket equation)
+  AttitudeMode attitude = AttitudeMode::Fixed;
+  double max_wheel_torque_nm = 1.0;        // N m, per-axis bound of the reaction wheels' torque on B (controlled)
+  double max_body_rate_degps = 6.0;        // deg/s, bound of |w| the attitude controller commands (controlled)
+  double attitude_bandwidth_radps = 0.8;   // rad/s, natural frequency w_n of the attitude loop (controlled)
+  double attitude_damping = 1.0;           // unitless, damping ratio zeta of the attitude loop (controlled)
+  Eigen::Vector3d inertia_kgm2{0.0, 0.0, 0.0};  // kg m^2, principal inertia about x, y, z of B; 0: the solid box's
 };
 
 struct CameraSpec {
@@ -258,5 +270,6 @@ const char* to_string(MotionPreset preset);
 const char* to_string(ActionSpace space);
 const char* to_string(OrbitModel model);
 const char* to_string(Boresight boresight);
+const char* to_string(AttitudeMode mode);
 
 }  // namespace avt

@@ -19,7 +19,7 @@ namespace avt {
 template <typename S>
 using FieldMember = std::variant<double S::*, int S::*, std::uint64_t S::*, bool S::*, std::string S::*,
                                  Eigen::Vector3d S::*, ActuatorMode S::*, ActionSpace S::*, MotionPreset S::*,
-                                 ExposureMode S::*, OrbitModel S::*, Boresight S::*>;
+                                 ExposureMode S::*, OrbitModel S::*, Boresight S::*, AttitudeMode S::*>;
 
 template <typename S>
 struct SpecField {
@@ -47,7 +47,7 @@ struct SpecRule {
 template <typename S>
 const char* field_type(const SpecField<S>& field) {
   constexpr const char* kNames[] = {"number", "integer", "seed", "bool",   "string", "vec3",
-                                     "choice", "choice", "choice", "choice", "choice", "choice"};
+                                     "choice", "choice", "choice", "choice", "choice", "choice", "choice"};
   return kNames[field.member.index()];
 }
 

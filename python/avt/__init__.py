@@ -95,7 +95,8 @@ def _spaces_for(spec):
         "depth": spaces.Box(0.0, far, (h, w), np.float32),
     })
     if spec["action_space"] == "continuous":
-        action = spaces.Box(-1.0, 1.0, (3,), np.float32)
+        # Translation in B, then (chaser.attitude "controlled") the camera's turn in C.
+        action = spaces.Box(-1.0, 1.0, (spec.get("action_size", 3),), np.float32)
     else:
         action = spaces.Discrete(ACTION_COUNT)
     return observation, action
@@ -122,7 +123,8 @@ class _SeededCore:
 
 class Env(_SeededCore, _EnvBase):
     """One environment (avt.make). Actions: an int in 0..10, or, with the scene's
-    chaser.action_space "continuous", three numbers in [-1, 1] scaling the actuator's bound."""
+    chaser.action_space "continuous", three numbers in [-1, 1] scaling the actuator's bound
+    (six when chaser.attitude is "controlled": then the turn of the camera, engine/env/action_set.h)."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
@@ -188,7 +190,7 @@ class VectorEnv(_SeededCore, _VectorEnvBase):
             "depth": spaces.Box(0.0, far, (n, h, w), np.float32),
         })
         if self.spec_info["action_space"] == "continuous":
-            self.action_space = spaces.Box(-1.0, 1.0, (n, 3), np.float32)
+            self.action_space = spaces.Box(-1.0, 1.0, (n, self.spec_info.get("action_size", 3)), np.float32)
         else:
             self.action_space = spaces.MultiDiscrete(np.full(n, ACTION_COUNT))
         self._seeds = None

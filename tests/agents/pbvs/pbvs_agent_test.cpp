@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <numbers>
 
+#include "agents/agent_loop.h"
 #include "agents/pbvs/frustum_average.h"
+#include "engine/env/pointing_law.h"
 #include "tests/agents/agent_loop.h"
 #include "tests/agents/library_scene.h"
 #include "engine/image/cv_image.h"
@@ -159,6 +162,39 @@ TEST(PbvsAgent, HoldsWithoutReinitialisingOnceTheTrackerFails) {
   agent.reset(context);
   agent.act(observation(rgb, 0));
   EXPECT_TRUE(agent.telemetry().tracker_ok);
+}
+
+// A controlled chaser: PBVS's first turn is the pointing law on its box (towards the target,
+// about as far as the target is off the axis), and over a laterally drifting episode it keeps
+// the target nearer the optical axis than the fixed chaser does.
+TEST(PbvsAgent, ControlledChaserPointsAtItsBox) {
+  SceneSpec scene = testing::box_scene({0.8, 0.4, 5.0});
+  scene.targets[0].initial.v_C_T_mps = {0.1, 0, 0};
+  scene.episode.max_steps = 150;
+  scene.chaser.attitude = AttitudeMode::Controlled;
+  {
+    Environment env(scene);
+    PbvsAgent agent(TrackerKind::Kcf);
+    const StepResult& first = begin_episode(env, agent, 0);
+    const double true_error_rad = first.info.pointing_error_deg * std::numbers::pi / 180;
+    const ChaserCommand command = agent.act(first.observation);
+    EXPECT_LT(command.turn_C_rad.x(), 0);  // the target is below the centre: pitch down (-x)
+    EXPECT_GT(command.turn_C_rad.y(), 0);  // and right of it: yaw right (+y)
+    EXPECT_NEAR(command.turn_C_rad.norm(), true_error_rad, 0.25 * true_error_rad);
+    EXPECT_EQ(command.turn_C_rad.z(), 0);
+  }
+  const auto mean_pointing_deg = [&](AttitudeMode mode) {
+    scene.chaser.attitude = mode;
+    Environment env(scene);
+    PbvsAgent agent(TrackerKind::Kcf);
+    const EpisodeStats stats = run_episode(env, agent, 0, 150);
+    EXPECT_EQ(stats.length, 150);
+    EXPECT_LT(env.last().info.error_m, 1.0);
+    return stats.pointing_error_deg;
+  };
+  const double fixed_deg = mean_pointing_deg(AttitudeMode::Fixed), controlled_deg = mean_pointing_deg(AttitudeMode::Controlled);
+  std::cout << "mean pointing error: fixed " << fixed_deg << " deg, controlled " << controlled_deg << " deg\n";
+  EXPECT_LT(controlled_deg, fixed_deg);
 }
 
 // 300 steps at 256x256 without losing the target. Its rate is `avt bench --agents pbvs:kcf`'s

@@ -47,6 +47,17 @@ TEST(EvalReport, SummaryHoldsThePaperMeansOverallAndPerTarget) {
   EXPECT_FALSE(s.contains("allowed_mismatches"));
 }
 
+// report.md of `r`, written to a temporary file and read back.
+std::string report_text(const EvalResult& r) {
+  const auto path = std::filesystem::temp_directory_path() / ("avt_report_text_" + std::to_string(::getpid()) + ".md");
+  write_eval_report(r, path);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::filesystem::remove(path);
+  return text.str();
+}
+
 TEST(EvalReport, AllowedMismatchesAreRecorded) {
   EvalResult r = known_result();
   r.allowed_mismatches = {"scene chaser.actuator is \"force\", model m needs \"position\""};
@@ -68,26 +79,39 @@ TEST(EvalReport, MarkdownStatesTheFiguresAndAnInterruption) {
   std::filesystem::remove(path);
 }
 
-TEST(EvalReport, FuelAppearsOnlyForResultsThatCarryIt) {
-  EvalResult r = known_result();
-  // Results written before the fuel columns: summary and report as they were.
-  EXPECT_FALSE(eval_summary_json(r)["overall"].contains("delta_v_mps"));
+// Every row of `r` as the orbit issue writes them: 3 m/s and 0.15 kg.
+void give_fuel(EvalResult& r) {
   for (EpisodeRow& row : r.rows) {
     row.delta_v_mps = 3.0;
     row.propellant_kg = 0.15;
     row.fuel_known = true;
   }
+}
+
+TEST(EvalReport, FuelAppearsOnlyForResultsThatCarryIt) {
+  EvalResult r = known_result();
+  // Results written before the fuel columns: summary and report as they were.
+  EXPECT_FALSE(eval_summary_json(r)["overall"].contains("delta_v_mps"));
+  give_fuel(r);
   const nlohmann::json s = eval_summary_json(r);
   EXPECT_DOUBLE_EQ(s["overall"]["delta_v_mps"].get<double>(), 3.0);
   EXPECT_DOUBLE_EQ(s["per_target"]["capsule_03"]["propellant_kg"].get<double>(), 0.15);
-  const auto path = std::filesystem::temp_directory_path() / ("avt_fuel_" + std::to_string(::getpid()) + ".md");
-  write_eval_report(r, path);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_NE(text.str().find("| capsule_03 | 2 | 750.00 | 150.00 | 0.50 | 3 | 3.000 | 0.1500 |"), std::string::npos)
-      << text.str();
-  std::filesystem::remove(path);
+  const std::string md = report_text(r);
+  EXPECT_NE(md.find("| capsule_03 | 2 | 750.00 | 150.00 | 0.50 | 3 | 3.000 | 0.1500 |"), std::string::npos) << md;
+}
+
+TEST(EvalReport, PointingErrorAppearsOnlyForResultsThatCarryIt) {
+  EvalResult r = known_result();
+  EXPECT_FALSE(eval_summary_json(r)["overall"].contains("pointing_error_deg"));
+  give_fuel(r);
+  for (EpisodeRow& row : r.rows) {
+    row.pointing_error_deg = 2.25;
+    row.pointing_known = true;
+  }
+  EXPECT_DOUBLE_EQ(eval_summary_json(r)["per_target"]["capsule_03"]["pointing_error_deg"].get<double>(), 2.25);
+  const std::string md = report_text(r);
+  EXPECT_NE(md.find("| capsule_03 | 2 | 750.00 | 150.00 | 0.50 | 3 | 3.000 | 0.1500 | 2.25 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("|---|---|---|---|---|---|---|---|---|\n"), std::string::npos);
 }
 
 TEST(EvalReport, NumbersAndTheRewardAreWrittenOut) {

@@ -103,6 +103,33 @@ TEST(Protocol, ResultsCsvCarriesDeltaVAndPropellantAndReadsOlderFilesWithout) {
   std::filesystem::remove(csv);
 }
 
+TEST(Protocol, ResultsCsvCarriesThePointingErrorAndReadsOlderFilesWithout) {
+  const std::filesystem::path csv = std::filesystem::temp_directory_path() / "avt_metrics_pointing.csv";
+  EpisodeRow row;
+  row.target = "rocket_03";
+  row.fuel_known = true;
+  row.pointing_error_deg = 3.5;
+  row.pointing_known = true;
+  EpisodeRow other = row;
+  other.pointing_error_deg = 1.5;
+  write_results_csv({row, other}, csv);
+  const std::vector<EpisodeRow> back = read_results_csv(csv);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_TRUE(back[0].pointing_known);
+  EXPECT_DOUBLE_EQ(back[0].pointing_error_deg, 3.5);
+  EXPECT_DOUBLE_EQ(aggregate(back).pointing_error_deg, 2.5);  // the mean of the episodes' means
+  EXPECT_TRUE(aggregate(back).pointing_known);
+  // A file of the fuel issue (10 + 33 + 2 cells) reads with the fuel known, the pointing not.
+  std::string counts;
+  for (int k = 0; k < 33; ++k) counts += ",0";
+  std::ofstream(csv) << "header\nrocket_03,1,2001,1000,-12.5,612.25,1400,0,1,3" << counts << ",4.25,0.2\n";
+  const std::vector<EpisodeRow> old = read_results_csv(csv);
+  EXPECT_TRUE(old[0].fuel_known);
+  EXPECT_FALSE(old[0].pointing_known);
+  EXPECT_FALSE(aggregate({old[0], row}).pointing_known);
+  std::filesystem::remove(csv);
+}
+
 TEST(Protocol, PerturbationListsParseAndRoundTrip) {
   const SceneSpec all = with_perturbations("noise,delay,blur3", SceneSpec{});
   EXPECT_TRUE(all.perturbations.actuator_noise);

@@ -16,6 +16,7 @@
 #include "engine/orbit/propellant.h"
 #include "engine/orbit/relative_dynamics.h"
 #include "engine/scene/scene_json.h"
+#include "tests/engine/physics_run.h"
 #include "tests/engine/test_scenes.h"
 
 namespace avt {
@@ -33,23 +34,7 @@ SceneSpec orbit_scene(OrbitModel model, Eigen::Vector3d p_C_T, Eigen::Vector3d v
   return scene;
 }
 
-// Physics-only stepping of one episode: reset_physics, then step_physics with `command`.
-struct PhysicsRun {
-  std::shared_ptr<const CompiledWorld> world;
-  std::unique_ptr<StepScratch> scratch;
-  EpisodeState state;
-
-  explicit PhysicsRun(const SceneSpec& scene)
-      : world(CompiledWorld::compile(scene)), scratch(std::make_unique<StepScratch>(*world)) {
-    reset_physics(*world, state, *scratch, 1);
-  }
-  void run(double duration_s, const ChaserCommand& command = {}) {
-    const int steps = static_cast<int>(std::lround(duration_s / world->constants().control_period_s));
-    for (int i = 0; i < steps; ++i) step_physics(*world, state, *scratch, command);
-  }
-  BodyState target() const { return scratch->physics.target_state(0); }
-  BodyState chaser() const { return scratch->physics.chaser_state(); }
-};
+using testing::PhysicsRun;
 
 // The closed-form HCW state after t of a body that starts at p_I, v_I (I of the scene).
 RelativeState hcw_expected_I(const OrbitSpec& orbit, const Eigen::Vector3d& p_I, const Eigen::Vector3d& v_I, double t) {
