@@ -85,10 +85,7 @@ class CallbackAgent : public Agent {
  public:
   explicit CallbackAgent(py::object policy) : policy_(std::move(policy)) {}
   std::string name() const override { return "python"; }
-  void reset(const AgentContext& context) override {
-    chaser_ = context.chaser;
-    control_period_s_ = context.control_period_s;
-  }
+  void reset(const AgentContext& context) override { chaser_ = context.chaser; }
   ChaserCommand act(const Observation& observation) override {
     py::gil_scoped_acquire acquire;
     py::array_t<std::uint8_t> rgb({observation.rgb.height_px(), observation.rgb.width_px(), 3});
@@ -104,7 +101,7 @@ class CallbackAgent : public Agent {
       const int size = continuous_action_size(chaser_);
       if (!a || a.size() != size)
         throw py::value_error("the policy must return " + std::to_string(size) + " numbers for this continuous scene");
-      return command_from_continuous_action(a.data(), chaser_, control_period_s_);
+      return command_from_continuous_action(a.data(), chaser_);
     }
     const long index = action.cast<long>();
     if (index < 0 || index >= kActionCount) throw py::value_error("the policy returned action " + std::to_string(index));
@@ -114,7 +111,6 @@ class CallbackAgent : public Agent {
  private:
   py::object policy_;
   ChaserSpec chaser_;
-  double control_period_s_ = 0.1;  // s, the scene's period (a continuous turn's scale)
 };
 
 // The protocol installs its own SIGINT handler (Ctrl-C keeps finished rows); this puts

@@ -44,7 +44,7 @@ SceneSpec scene_with_overrides(const std::string& path, const std::string& overr
 
 // A discrete action is an int in 0..10; a continuous one 3 finite numbers, or 6 when the
 // chaser's attitude is controlled (translation, then turn: engine/env/action_set.h).
-ChaserCommand command_of(const py::handle& action, const ChaserSpec& chaser, double control_period_s) {
+ChaserCommand command_of(const py::handle& action, const ChaserSpec& chaser) {
   if (chaser.action_space == ActionSpace::Discrete) {
     if (!py::isinstance<py::int_>(action) && !py::hasattr(action, "__index__"))
       throw py::type_error("a discrete action is an int in 0..10 (got " + std::string(py::str(py::type::of(action))) +
@@ -60,7 +60,7 @@ ChaserCommand command_of(const py::handle& action, const ChaserSpec& chaser, dou
                           std::to_string(size) + ",)))");
   for (int k = 0; k < size; ++k)
     if (!std::isfinite(array.data()[k])) throw py::value_error("a continuous action must be finite");
-  return command_from_continuous_action(array.data(), chaser, control_period_s);
+  return command_from_continuous_action(array.data(), chaser);
 }
 
 void copy_observation(const Observation& obs, std::uint8_t* rgb, float* depth) {
@@ -117,8 +117,7 @@ class PyEnv {
   }
 
   py::tuple step(const py::handle& action) {
-    const SceneSpec& scene = env_->world()->scene();
-    const ChaserCommand command = command_of(action, scene.chaser, scene.episode.control_period_s);
+    const ChaserCommand command = command_of(action, env_->world()->scene().chaser);
     const StepResult* r = nullptr;
     {
       py::gil_scoped_release release;
@@ -181,9 +180,9 @@ class PyVectorEnv {
       throw py::value_error("actions must hold " + std::to_string(vec_->size()) + " actions (got " +
                             std::to_string(py::len(actions)) + ")");
     std::vector<ChaserCommand> commands;
-    const SceneSpec& scene = vec_->world()->scene();
+    const ChaserSpec& chaser = vec_->world()->scene().chaser;
     for (py::ssize_t i = 0; i < static_cast<py::ssize_t>(py::len(actions)); ++i)
-      commands.push_back(command_of(actions[py::int_(i)], scene.chaser, scene.episode.control_period_s));
+      commands.push_back(command_of(actions[py::int_(i)], chaser));
     {
       py::gil_scoped_release release;
       vec_->step(commands);

@@ -34,15 +34,15 @@ ChaserCommand command_from_continuous(const Eigen::Vector3d& a, const ChaserSpec
 
 int continuous_action_size(const ChaserSpec& chaser) { return chaser.attitude == AttitudeMode::Controlled ? 6 : 3; }
 
-Eigen::Vector3d turn_from_continuous(const Eigen::Vector3d& b, const ChaserSpec& chaser, double control_period_s) {
-  const double max_turn_rad = chaser.max_body_rate_degps * std::numbers::pi / 180.0 * control_period_s;
-  return b.cwiseMax(-1.0).cwiseMin(1.0) * max_turn_rad;
+Eigen::Vector3d turn_from_continuous(const Eigen::Vector3d& b, const ChaserSpec& chaser) {
+  const double w_max_radps = chaser.max_body_rate_degps * std::numbers::pi / 180.0;
+  const double band_edge_rad = 2.0 * chaser.attitude_damping * w_max_radps / chaser.attitude_bandwidth_radps;
+  return b.cwiseMax(-1.0).cwiseMin(1.0) * band_edge_rad;
 }
 
-ChaserCommand command_from_continuous_action(const double* a, const ChaserSpec& chaser, double control_period_s) {
+ChaserCommand command_from_continuous_action(const double* a, const ChaserSpec& chaser) {
   ChaserCommand command = command_from_continuous(Eigen::Vector3d(a[0], a[1], a[2]), chaser);
-  if (continuous_action_size(chaser) == 6)
-    command.turn_C_rad = turn_from_continuous(Eigen::Vector3d(a[3], a[4], a[5]), chaser, control_period_s);
+  if (continuous_action_size(chaser) == 6) command.turn_C_rad = turn_from_continuous(Eigen::Vector3d(a[3], a[4], a[5]), chaser);
   return command;
 }
 

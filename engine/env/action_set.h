@@ -28,11 +28,12 @@ ChaserCommand command_from_continuous(const Eigen::Vector3d& a, const ChaserSpec
 int continuous_action_size(const ChaserSpec& chaser);
 
 // rad, the turn of C a continuous action's last three components b in [-1, 1]^3 stand for:
-// b times the most the rate bound turns in one period, max_body_rate x control_period_s, per
-// axis of C (clipped like the translation).
-Eigen::Vector3d turn_from_continuous(const Eigen::Vector3d& b, const ChaserSpec& chaser, double control_period_s);
+// b times the turn at the edge of the attitude loop's linear band, 2 zeta w_max / w_n, per axis
+// of C (clipped like the translation), so that b asks the loop for a body rate of b w_max
+// (engine/physics/attitude_controller.h): holding b = 1 turns at the rate bound.
+Eigen::Vector3d turn_from_continuous(const Eigen::Vector3d& b, const ChaserSpec& chaser);
 
 // The command of a whole continuous action `a` of continuous_action_size(chaser) numbers.
-ChaserCommand command_from_continuous_action(const double* a, const ChaserSpec& chaser, double control_period_s);
+ChaserCommand command_from_continuous_action(const double* a, const ChaserSpec& chaser);
 
 }  // namespace avt

@@ -109,6 +109,20 @@ class EnvTest(unittest.TestCase):
         with self.assertRaises(ValueError):
             env.step([np.nan, 0, 0])
 
+    def test_a_controlled_chaser_takes_three_more_numbers_that_turn_the_camera(self):
+        env = avt.make(SCENE, chaser={"action_space": "continuous", "attitude": "controlled"},
+                       targets=[{"model": "satellite_03", "initial": {"random": False, "p_C_T_m": [0, 0, 5]}}])
+        self.assertEqual(env.action_space.shape, (6,))
+        _, info = env.reset(seed=0)
+        self.assertAlmostEqual(info["pointing_error_deg"], 0.0, places=6)
+        # Yaw right (+y of C) for 2 s: the target on the axis moves left in the image (-x of C).
+        for _ in range(20):
+            _, _, _, _, info = env.step(np.array([0, 0, 0, 0, 1.0, 0]))
+        self.assertLess(info["p_C_T"][0], -0.05)
+        self.assertGreater(info["pointing_error_deg"], 0.5)
+        with self.assertRaises(ValueError):
+            env.step([0.0, 0.0, 0.0])  # three numbers are not enough for a turning chaser
+
     def test_bad_input_raises_with_the_clis_message(self):
         with self.assertRaises(ValueError) as error:
             avt.make(os.path.join(ROOT, "no_such_scene.json"))

@@ -128,7 +128,7 @@ TEST(PointingStep, SameSeedSameTurnsWhateverTheThreadCount) {
     std::vector<double> bits;
     for (int step = 0; step < 12; ++step) {
       const double a[6] = {0.2, -0.1, 0.05, 0.8 * std::sin(step), -0.5, 0.3};
-      vec.step(std::vector<ChaserCommand>(3, command_from_continuous_action(a, scene.chaser, 0.1)));
+      vec.step(std::vector<ChaserCommand>(3, command_from_continuous_action(a, scene.chaser)));
       for (int i = 0; i < vec.size(); ++i) {
         const ExactBodyState& c = vec.state(i).physics.chaser;
         bits.insert(bits.end(), c.R_I_P.data(), c.R_I_P.data() + 9);
@@ -143,15 +143,18 @@ TEST(PointingStep, SameSeedSameTurnsWhateverTheThreadCount) {
   EXPECT_EQ(one, run(1));
 }
 
-TEST(PointingStep, ContinuousTurnScalesWithTheRateBoundAndPeriod) {
+TEST(PointingStep, ContinuousTurnOfOneAsksForTheRateBound) {
   ChaserSpec chaser;
   chaser.action_space = ActionSpace::Continuous;
   EXPECT_EQ(continuous_action_size(chaser), 3);
   chaser.attitude = AttitudeMode::Controlled;
   EXPECT_EQ(continuous_action_size(chaser), 6);
   const double a[6] = {0, 0, 0, 1, -0.5, 3};
-  const ChaserCommand c = command_from_continuous_action(a, chaser, 0.2);
-  const double unit = chaser.max_body_rate_degps * kDeg * 0.2;
+  const ChaserCommand c = command_from_continuous_action(a, chaser);
+  // One unit is the linear band's edge 2 zeta w_max / w_n (15 deg with the defaults): the
+  // loop then asks for the full rate bound.
+  const double unit = 2 * chaser.attitude_damping * chaser.max_body_rate_degps * kDeg / chaser.attitude_bandwidth_radps;
+  EXPECT_NEAR(unit, 15 * kDeg, 1e-12);
   EXPECT_LT((c.turn_C_rad - Eigen::Vector3d(unit, -0.5 * unit, unit)).norm(), 1e-15);  // clipped to [-1, 1]
 }
 
