@@ -18,6 +18,7 @@ add_library(avt_engine
   scene/scene_fields.cpp
   scene/scene_validation.cpp
   scene/scene_docs.cpp
+  physics/attitude_controller.cpp
   physics/mass_properties.cpp
   physics/physics_world.cpp
   render/intrinsics.cpp
@@ -51,6 +52,7 @@ add_library(avt_engine
   orbit/earth_shadow.cpp
   orbit/orbit_sky.cpp
   env/action_set.cpp
+  env/pointing_law.cpp
   env/reward.cpp
   env/perturbation.cpp
   env/initial_state.cpp

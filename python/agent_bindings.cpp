@@ -97,9 +97,11 @@ class CallbackAgent : public Agent {
     obs["depth"] = depth;
     const py::object action = policy_(obs);
     if (chaser_.action_space == ActionSpace::Continuous) {
-      const auto a = py::array_t<double, py::array::forcecast>::ensure(action);
-      if (!a || a.size() != 3) throw py::value_error("the policy must return 3 numbers for a continuous scene");
-      return command_from_continuous({a.at(0), a.at(1), a.at(2)}, chaser_);
+      const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
+      const int size = continuous_action_size(chaser_);
+      if (!a || a.size() != size)
+        throw py::value_error("the policy must return " + std::to_string(size) + " numbers for this continuous scene");
+      return command_from_continuous_action(a.data(), chaser_);
     }
     const long index = action.cast<long>();
     if (index < 0 || index >= kActionCount) throw py::value_error("the policy returned action " + std::to_string(index));

@@ -52,6 +52,7 @@ avt_test_module(engine_tests engine
     engine/scene/scene_fields_test.cpp
     engine/physics/mass_properties_test.cpp
     engine/physics/physics_world_test.cpp
+    engine/physics/attitude_controller_test.cpp
     engine/render/intrinsics_test.cpp
     engine/render/camera_render_test.cpp
     engine/render/depth_conversion_test.cpp
@@ -75,6 +76,8 @@ avt_test_module(engine_tests engine
     engine/orbit/orbit_sky_test.cpp
     engine/env/orbit_lighting_test.cpp
     engine/env/orbit_step_test.cpp
+    engine/env/pointing_step_test.cpp
+    engine/env/pointing_law_test.cpp
     engine/env/perturbation_test.cpp
     engine/env/environment_test.cpp
     engine/env/episode_state_test.cpp

@@ -19,7 +19,8 @@ namespace avt {
 template <typename S>
 using FieldMember = std::variant<double S::*, int S::*, std::uint64_t S::*, bool S::*, std::string S::*,
                                  Eigen::Vector3d S::*, ActuatorMode S::*, ActionSpace S::*, MotionPreset S::*,
-                                 ExposureMode S::*, OrbitModel S::*, Boresight S::*, EclipseModel S::*>;
+                                 ExposureMode S::*, OrbitModel S::*, Boresight S::*, EclipseModel S::*,
+                                 AttitudeMode S::*>;
 
 template <typename S>
 struct SpecField {
