@@ -5,6 +5,7 @@
 // declared once (after MuJoCo's mjxmacro.h). The default is the struct's own initialiser.
 #include <Eigen/Core>
 #include <cstdint>
+#include <iterator>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -47,9 +48,10 @@ struct SpecRule {
 // The JSON type name of a field, as docs/scene-format.md's "type" column says it.
 template <typename S>
 const char* field_type(const SpecField<S>& field) {
-  constexpr const char* kNames[] = {"number", "integer", "seed", "bool",   "string", "vec3",
-                                     "choice", "choice", "choice", "choice", "choice", "choice", "choice"};
-  return kNames[field.member.index()];
+  // Every alternative after the first six is an enum, so a new enum needs no entry here.
+  constexpr const char* kNames[] = {"number", "integer", "seed", "bool", "string", "vec3"};
+  const std::size_t index = field.member.index();
+  return index < std::size(kNames) ? kNames[index] : "choice";
 }
 
 // The row whose member is `member`; a table without it is a programming error.

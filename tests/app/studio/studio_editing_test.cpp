@@ -1,6 +1,7 @@
 // Scene edits in `avt studio --offscreen` driven by UI scripts: undo (Ctrl+Z) and redo
 // (Ctrl+Shift+Z) round-trip a sequence of edits made with the editor's widgets back to the
 // same SceneSpec, and the history list says what each edit changed. Runs build/bin/avt.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -106,6 +107,16 @@ TEST(StudioEditing, CtrlDragPushesTheTargetAndTheTrajectoryRecordsThePush) {
   std::ifstream in(dir / "out" / "trajectory-001.csv");
   std::string line;
   std::getline(in, line);
+  // The push columns by name: trajectory.csv gains columns after them (the chaser's attitude).
+  std::vector<std::string> header;
+  std::stringstream names(line);
+  for (std::string name; std::getline(names, name, ',');) header.push_back(name);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t push_x_column = column("push_x_N"), target_x_column = column("target_x_m");
+  ASSERT_LT(push_x_column, header.size()) << line;
+  ASSERT_LT(target_x_column, header.size()) << line;
   std::vector<std::vector<double>> rows;
   while (std::getline(in, line)) {
     std::vector<double> row;
@@ -114,14 +125,13 @@ TEST(StudioEditing, CtrlDragPushesTheTargetAndTheTrajectoryRecordsThePush) {
     rows.push_back(row);
   }
   ASSERT_EQ(rows.size(), 8u);
-  // Columns: target_x_m is 8, push_x_N..push_z_N the last three.
-  const auto push_x = [](const std::vector<double>& r) { return r[r.size() - 3]; };
+  const auto push_x = [&](const std::vector<double>& r) { return r[push_x_column]; };
   for (int k = 1; k <= 5; ++k) EXPECT_GT(std::abs(push_x(rows[k])), 1.0) << "step " << k;
   for (int k : {0, 6, 7}) EXPECT_EQ(push_x(rows[k]), 0.0) << "step " << k;
   // Impulse = momentum: after the push the target coasts at sum(F dt) / m (100 kg, 0.1 s steps).
   double impulse_x = 0;
   for (int k = 1; k <= 5; ++k) impulse_x += push_x(rows[k]) * 0.1;
-  const double v_x = (rows[7][8] - rows[6][8]) / 0.1;
+  const double v_x = (rows[7][target_x_column] - rows[6][target_x_column]) / 0.1;
   EXPECT_NEAR(v_x, impulse_x / 100.0, 0.01 * std::abs(impulse_x / 100.0));
   EXPECT_EQ(vec(status["sim"]["push_I_N"]).norm(), 0.0);
   if (!HasFailure()) fs::remove_all(dir);
