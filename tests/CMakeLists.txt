@@ -186,6 +186,7 @@ endif()
 avt_test_module(slow_tests slow
   SOURCES app/experiment/slurm_experiment_test.cpp
     app/experiment/orbit_experiment_test.cpp
+    app/experiment/illumination_experiment_test.cpp
   LIBS nlohmann_json::nlohmann_json
   TIMEOUT ${AVT_SLOW_TIMEOUT_S})
 add_dependencies(slow_tests avt)
