@@ -2,11 +2,9 @@
 // condition flying its own scene, with one frame strip per condition in the report.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <string>
-#include <sys/wait.h>
 
 #include "tests/app/avt_command.h"
 #include "tests/app/eval/merged_output.h"
@@ -26,10 +24,8 @@ std::string table_line(const std::string& report, const std::string& start) {
 
 TEST(IlluminationExperiment, QuickFliesEveryTrackerUnderEachSkyWithItsFrameStrip) {
   const fs::path dir = avt::testing::fresh_dir("illumination_experiment");
-  const std::string command = std::string(AVT_BINARY_DIR) + "/bin/avt experiment illumination --quick --out " +
-                              (dir / "out").string() + " >" + (dir / "log.txt").string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_text(dir / "log.txt");
+  ASSERT_EQ(avt::testing::run_avt("experiment illumination --quick --out " + (dir / "out").string(), dir / "log.txt"), 0)
+      << read_text(dir / "log.txt");
   const nlohmann::json summary = read_json(dir / "out/summary.json");
   ASSERT_EQ(summary["rows"].size(), 40u);  // five trackers x eight conditions
   std::set<std::string> scenes;

@@ -2,12 +2,10 @@
 // the same starts, with delta-v and propellant in every row (docs/orbit.md).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <vector>
 #include <string>
-#include <sys/wait.h>
 
 #include "tests/app/avt_command.h"
 #include "tests/app/eval/merged_output.h"
@@ -31,10 +29,8 @@ std::vector<std::string> seeds(const fs::path& results) {
 
 TEST(OrbitExperiment, QuickRunsEveryAgentUnderEachModelWithItsSpend) {
   const fs::path dir = avt::testing::fresh_dir("orbit_experiment");
-  const std::string command = std::string(AVT_BINARY_DIR) + "/bin/avt experiment orbit --quick --out " +
-                              (dir / "out").string() + " >" + (dir / "log.txt").string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_text(dir / "log.txt");
+  ASSERT_EQ(avt::testing::run_avt("experiment orbit --quick --out " + (dir / "out").string(), dir / "log.txt"), 0)
+      << read_text(dir / "log.txt");
   const nlohmann::json summary = read_json(dir / "out/summary.json");
   ASSERT_EQ(summary["rows"].size(), 15u);  // five agents x three models
   for (std::size_t i = 0; i < summary["rows"].size(); ++i) {
