@@ -28,11 +28,12 @@ void draw_plots_panel(const PanelContext& ctx, const PanelRect& rect) {
   PanelWindow window("Plots", rect, ImGuiWindowFlags_NoScrollbar);
   if (!window.visible()) return;
   const EpisodeSeries& s = ctx.snapshot.series;
-  const float height = (ImGui::GetContentRegionAvail().y - 3 * ImGui::GetStyle().ItemSpacing.y) / 4;
+  const float height = (ImGui::GetContentRegionAvail().y - 4 * ImGui::GetStyle().ItemSpacing.y) / 5;
   plot("reward", "", s.reward, height);
   plot("error e", "m", s.error_m, height, 0);
   plot("distance", "m", s.distance_m, height, 0);
   plot("in view", "", s.in_view, height, -0.1f, 1.1f);
+  plot("delta-v", "m/s", s.delta_v_mps, height, 0);
 }
 
 }  // namespace avt

@@ -29,6 +29,7 @@ void EpisodeHistory::record(const StepResult& result, int action) {
   series_.error_m.push_back(static_cast<float>(info.error_m));
   series_.distance_m.push_back(static_cast<float>(info.p_C_T_m.norm()));
   series_.in_view.push_back(info.in_view ? 1.0f : 0.0f);
+  series_.delta_v_mps.push_back(static_cast<float>(info.delta_v_mps));
   series_.chaser_I_m.push_back(info.chaser.p_I_m.cast<float>());
   series_.target_I_m.push_back(info.targets.at(0).p_I_m.cast<float>());
 }
@@ -38,6 +39,7 @@ void EpisodeHistory::copy_recent(EpisodeSeries& out, std::size_t max_samples) co
   copy_tail(series_.error_m, max_samples, out.error_m);
   copy_tail(series_.distance_m, max_samples, out.distance_m);
   copy_tail(series_.in_view, max_samples, out.in_view);
+  copy_tail(series_.delta_v_mps, max_samples, out.delta_v_mps);
   copy_tail(series_.chaser_I_m, max_samples, out.chaser_I_m);
   copy_tail(series_.target_I_m, max_samples, out.target_I_m);
 }

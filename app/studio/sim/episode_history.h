@@ -15,6 +15,7 @@ struct EpisodeSeries {
   std::vector<float> error_m;                // m, e = |p_C_T - r*|
   std::vector<float> distance_m;             // m, |p_C_T|
   std::vector<float> in_view;                // 1 in view, 0 not
+  std::vector<float> delta_v_mps;            // m/s, the chaser's delta-v spent since reset
   std::vector<Eigen::Vector3f> chaser_I_m;   // m, chaser position in I
   std::vector<Eigen::Vector3f> target_I_m;   // m, tracked target position in I
 };

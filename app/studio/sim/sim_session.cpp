@@ -21,6 +21,7 @@
 #include "engine/env/episode_seeds.h"
 #include "engine/env/step.h"
 #include "engine/env/view_constants.h"
+#include "engine/orbit/propellant.h"
 #include "engine/orbit/relative_dynamics.h"
 #include "engine/io/input_error.h"
 
@@ -288,6 +289,10 @@ void SimSession::fill(SimSnapshot& out, double steps_per_s) {
   out.time_s = r.observation.time_s;
   out.reward = r.reward;
   out.episode_return = episode_return_;
+  // The spend, as avt run's summary gives it.
+  const ChaserSpec& chaser = env_->world()->scene().chaser;
+  out.delta_v_mps = r.info.delta_v_mps;
+  out.propellant_kg = propellant_kg(chaser.mass_kg, r.info.delta_v_mps, chaser.isp_s);
   out.ended = ended_;
   out.action = last_action_;
   out.seed = seed_;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -52,6 +53,27 @@ TEST(SimSession, HeldTeleopKeyThrustsEveryStepInForceMode) {
   for (int i = 0; i < 5; ++i) session.step();
   EXPECT_NEAR(session.environment().last().info.chaser.v_I_mps.z(), v_after_10, 1e-6);
   EXPECT_EQ(snapshot_of(session).action, 0);
+}
+
+// The spend the status bar and the delta-v plot show: |F| / m dt while the thruster fires,
+// nothing while the chaser coasts, the rocket equation's propellant, and zero after a reset.
+TEST(SimSession, SnapshotCarriesTheEpisodesDeltaVAndPropellant) {
+  SimSession session(box_scene(), "manual", 1);
+  session.apply(sim::TeleopKey{ManualKey::W, true});
+  for (int i = 0; i < 10; ++i) session.step();
+  session.apply(sim::TeleopKey{ManualKey::W, false});
+  for (int i = 0; i < 5; ++i) session.step();
+  const SimSnapshot s = snapshot_of(session);
+  const double expected_mps = 50.0 / 113.9;  // 50 N on 113.9 kg for 1 s
+  EXPECT_NEAR(s.delta_v_mps, expected_mps, 1e-6);
+  const ChaserSpec& chaser = session.environment().world()->scene().chaser;
+  EXPECT_NEAR(s.propellant_kg, chaser.mass_kg * (1 - std::exp(-expected_mps / (chaser.isp_s * 9.80665))), 1e-9);
+  ASSERT_EQ(s.series.delta_v_mps.size(), 16u);  // the reset row and 15 steps
+  EXPECT_EQ(s.series.delta_v_mps.front(), 0.0f);
+  EXPECT_NEAR(s.series.delta_v_mps[5], expected_mps / 2, 1e-5);
+  EXPECT_EQ(s.series.delta_v_mps[10], s.series.delta_v_mps.back());
+  session.apply(sim::Reset{std::nullopt, 2});
+  EXPECT_EQ(snapshot_of(session).delta_v_mps, 0.0);
 }
 
 TEST(SimSession, SwitchingTheAgentKeepsTheRunningEpisode) {
