@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <numbers>
+#include <cmath>
 
 #include "agents/agent_loop.h"
 #include "agents/pbvs/frustum_average.h"
@@ -176,7 +176,7 @@ TEST(PbvsAgent, ControlledChaserPointsAtItsBox) {
     Environment env(scene);
     PbvsAgent agent(TrackerKind::Kcf);
     const StepResult& first = begin_episode(env, agent, 0);
-    const double true_error_rad = first.info.pointing_error_deg * std::numbers::pi / 180;
+    const double true_error_rad = first.info.pointing_error_deg * M_PI / 180;  // C++17 here (clang builds these tests so)
     const ChaserCommand command = agent.act(first.observation);
     EXPECT_LT(command.turn_C_rad.x(), 0);  // the target is below the centre: pitch down (-x)
     EXPECT_GT(command.turn_C_rad.y(), 0);  // and right of it: yaw right (+y)
