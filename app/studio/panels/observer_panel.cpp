@@ -143,23 +143,36 @@ bool ObserverPanel::on_sun_gizmo(const PanelContext& ctx, const ViewProjector& v
 }
 
 void ObserverPanel::handle_mouse(const PanelContext& ctx, ImVec2 origin, float scale) {
-  const ImGuiIO& io = ImGui::GetIO();
-  const SimSnapshot& s = ctx.snapshot;
-  const ViewProjector view(s.T_I_O, s.observer, origin, scale);
+  const ViewProjector view(ctx.snapshot.T_I_O, ctx.snapshot.observer, origin, scale);
   mark_targets(ctx, view);
-  OrbitCamera orbit = ctx.model.orbit();
-  bool moved = false;
+  // One gesture at a time: the sun gizmo, then a grabbed target, then the camera.
+  if (handle_sun_drag(ctx, view)) return;
+  if (handle_target_drag(ctx, view, origin, scale)) return;
+  handle_camera(ctx, scale);
+  // A left click that did not drag picks the target under the mouse in the id mask.
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsItemDeactivated() && dragged_px_ < kClickTolerancePx && ImGui::IsMouseReleased(ImGuiMouseButton_Left))
+    select_target_under(ctx, io.MousePos, origin, scale);
+}
+
+bool ObserverPanel::handle_sun_drag(const PanelContext& ctx, const ViewProjector& view) {
+  const ImGuiIO& io = ImGui::GetIO();
   // The sun gizmo, as a named spot for scripts.
   if (ctx.model.view().sun_line)
     if (const auto p = view.point(sky_overlay_of(ctx).sun.to_I_m))
       ctx.widgets.mark_rect("observer/sun", WidgetRect{p->x - 6, p->y - 6, 12, 12});
   if (ImGui::IsItemActivated() && io.MouseDown[ImGuiMouseButton_Left] && on_sun_gizmo(ctx, view, io.MousePos))
-    sun_drag_.begin(ctx.model, s.sky, io.MousePos);
-  if (sun_drag_.active()) {
-    if (ImGui::IsItemActive()) sun_drag_.update(ctx, io.MousePos);
-    if (ImGui::IsItemDeactivated()) sun_drag_.end();
-    return;
-  }
+    sun_drag_.begin(ctx.model, ctx.snapshot.sky, io.MousePos);
+  if (!sun_drag_.active()) return false;
+  if (ImGui::IsItemActive()) sun_drag_.update(ctx, io.MousePos);
+  if (ImGui::IsItemDeactivated()) sun_drag_.end();
+  return true;
+}
+
+bool ObserverPanel::handle_target_drag(const PanelContext& ctx, const ViewProjector& view, ImVec2 origin,
+                                       float scale) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const SimSnapshot& s = ctx.snapshot;
   if (ImGui::IsItemActivated()) {
     dragged_px_ = 0;
     // A press on a target grabs it: left moves (Ctrl: pushes), right sets its velocity.
@@ -173,21 +186,23 @@ void ObserverPanel::handle_mouse(const PanelContext& ctx, ImVec2 origin, float s
         target_drag_.begin(kind, index, s.info.targets[static_cast<std::size_t>(index)].p_I_m, view, io.MousePos);
     }
   }
-  if (target_drag_.active()) {
-    if (ImGui::IsItemActive()) {
-      dragged_px_ += std::fabs(io.MouseDelta.x) + std::fabs(io.MouseDelta.y);
-      target_drag_.update(ctx, view, io.MousePos, io.KeyShift);
-    }
-    if (ImGui::IsItemDeactivated()) {
-      target_drag_.end(ctx, dragged_px_ >= kClickTolerancePx);
-      // A press without a drag still selects the target, as below.
-      if (dragged_px_ < kClickTolerancePx) {
-        const int index = target_under(s, io.MousePos, origin, scale);
-        if (index >= 0) ctx.emit(ui::SelectTarget{index});
-      }
-    }
-    return;
+  if (!target_drag_.active()) return false;
+  if (ImGui::IsItemActive()) {
+    dragged_px_ += std::fabs(io.MouseDelta.x) + std::fabs(io.MouseDelta.y);
+    target_drag_.update(ctx, view, io.MousePos, io.KeyShift);
   }
+  if (ImGui::IsItemDeactivated()) {
+    target_drag_.end(ctx, dragged_px_ >= kClickTolerancePx);
+    // A press without a drag still selects the target, as a click on the view does.
+    if (dragged_px_ < kClickTolerancePx) select_target_under(ctx, io.MousePos, origin, scale);
+  }
+  return true;
+}
+
+void ObserverPanel::handle_camera(const PanelContext& ctx, float scale) {
+  const ImGuiIO& io = ImGui::GetIO();
+  OrbitCamera orbit = ctx.model.orbit();
+  bool moved = false;
   if (ImGui::IsItemActive()) {
     dragged_px_ += std::fabs(io.MouseDelta.x) + std::fabs(io.MouseDelta.y);
     if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) {
@@ -195,7 +210,7 @@ void ObserverPanel::handle_mouse(const PanelContext& ctx, ImVec2 origin, float s
       if (io.MouseDown[ImGuiMouseButton_Left]) {
         orbit.orbit(io.MouseDelta.x, io.MouseDelta.y);
       } else {
-        const double metres_per_px = orbit.distance_m / (s.observer.fx * scale);
+        const double metres_per_px = orbit.distance_m / (ctx.snapshot.observer.fx * scale);
         orbit.pan(io.MouseDelta.x, io.MouseDelta.y, metres_per_px);
       }
       moved = true;
@@ -206,12 +221,11 @@ void ObserverPanel::handle_mouse(const PanelContext& ctx, ImVec2 origin, float s
     moved = true;
   }
   if (moved) ctx.emit(ui::SetOrbit{orbit});
+}
 
-  // A left click that did not drag picks the target under the mouse in the id mask.
-  if (ImGui::IsItemDeactivated() && dragged_px_ < kClickTolerancePx && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
-    const int index = target_under(s, io.MousePos, origin, scale);
-    if (index >= 0) ctx.emit(ui::SelectTarget{index});
-  }
+void ObserverPanel::select_target_under(const PanelContext& ctx, ImVec2 mouse, ImVec2 origin, float scale) {
+  const int index = target_under(ctx.snapshot, mouse, origin, scale);
+  if (index >= 0) ctx.emit(ui::SelectTarget{index});
 }
 
 void ObserverPanel::draw_overlays(const PanelContext& ctx, ImVec2 origin, float scale) const {

@@ -20,6 +20,12 @@ class ObserverPanel {
  private:
   // Mouse over the image: orbit, pan, zoom, or pick on a click without drag.
   void handle_mouse(const PanelContext& ctx, ImVec2 image_origin, float scale);
+  // The gestures handle_mouse tries in turn; the first two return true while they hold the mouse.
+  bool handle_sun_drag(const PanelContext& ctx, const ViewProjector& view);
+  bool handle_target_drag(const PanelContext& ctx, const ViewProjector& view, ImVec2 image_origin, float scale);
+  void handle_camera(const PanelContext& ctx, float scale);
+  // Emits SelectTarget for the target under `mouse` in the id mask, if any.
+  static void select_target_under(const PanelContext& ctx, ImVec2 mouse, ImVec2 image_origin, float scale);
   void draw_overlays(const PanelContext& ctx, ImVec2 image_origin, float scale) const;
   // The target under screen position `mouse` in the id mask, -1 for none.
   static int target_under(const SimSnapshot& s, ImVec2 mouse, ImVec2 origin, float scale);

@@ -12,7 +12,7 @@ void draw_status_bar(const PanelContext& ctx, const PanelRect& rect) {
   const SimSnapshot& s = ctx.snapshot;
   ImGui::Text("%s | step %d | t %.1f s | %.0f steps/s | return %.1f | delta-v %.2f m/s  propellant %.3f kg | "
               "episodes %d  AEL %.1f  AER %.1f | UI %.0f fps",
-              s.playing ? "playing" : "paused", s.step, s.time_s, s.steps_per_s, s.episode_return, s.delta_v_mps,
+              s.playing ? "playing" : "paused", s.step, s.time_s, s.steps_per_s, s.episode_return, s.info.delta_v_mps,
               s.propellant_kg, s.episodes, s.ael, s.aer, ctx.ui_fps);
   // The latest message: the model's own (UI actions) or the simulation's.
   const UiModel& m = ctx.model;

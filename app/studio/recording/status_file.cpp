@@ -53,7 +53,7 @@ nlohmann::json studio_status(const StudioFrameInfo& f, const UiModel& m, const S
         {"camera_recording", s.camera_recording},
         {"commands_applied", s.commands_applied},
         {"push_I_N", vec(s.info.push_I_N)},
-        {"delta_v_mps", s.delta_v_mps},
+        {"delta_v_mps", s.info.delta_v_mps},
         {"propellant_kg", s.propellant_kg},
         {"sun_direction_I", vec(s.sky.sun_direction_I)},
         {"message", s.message.text}}},

@@ -289,9 +289,8 @@ void SimSession::fill(SimSnapshot& out, double steps_per_s) {
   out.time_s = r.observation.time_s;
   out.reward = r.reward;
   out.episode_return = episode_return_;
-  // The spend, as avt run's summary gives it.
+  // The spend, as avt run's summary gives it (the delta-v itself is in info).
   const ChaserSpec& chaser = env_->world()->scene().chaser;
-  out.delta_v_mps = r.info.delta_v_mps;
   out.propellant_kg = propellant_kg(chaser.mass_kg, r.info.delta_v_mps, chaser.isp_s);
   out.ended = ended_;
   out.action = last_action_;

@@ -63,8 +63,7 @@ struct SimSnapshot {
   double time_s = 0;          // s of simulated time
   double reward = 0;          // last step's reward
   double episode_return = 0;  // sum of rewards since reset
-  double delta_v_mps = 0;     // m/s, the chaser's delta-v spent since reset (what info.delta_v_mps says)
-  double propellant_kg = 0;   // kg, its propellant by the rocket equation (the scene's mass and Isp)
+  double propellant_kg = 0;   // kg, the propellant of info.delta_v_mps by the rocket equation (the scene's mass and Isp)
   bool ended = false;         // the last step terminated or truncated the episode
   int action = -1;            // last discrete action, -1 for none / continuous
   std::uint64_t seed = 0;     // this episode's seed

@@ -65,7 +65,7 @@ TEST(SimSession, SnapshotCarriesTheEpisodesDeltaVAndPropellant) {
   for (int i = 0; i < 5; ++i) session.step();
   const SimSnapshot s = snapshot_of(session);
   const double expected_mps = 50.0 / 113.9;  // 50 N on 113.9 kg for 1 s
-  EXPECT_NEAR(s.delta_v_mps, expected_mps, 1e-6);
+  EXPECT_NEAR(s.info.delta_v_mps, expected_mps, 1e-6);
   const ChaserSpec& chaser = session.environment().world()->scene().chaser;
   EXPECT_NEAR(s.propellant_kg, chaser.mass_kg * (1 - std::exp(-expected_mps / (chaser.isp_s * 9.80665))), 1e-9);
   ASSERT_EQ(s.series.delta_v_mps.size(), 16u);  // the reset row and 15 steps
@@ -73,7 +73,7 @@ TEST(SimSession, SnapshotCarriesTheEpisodesDeltaVAndPropellant) {
   EXPECT_NEAR(s.series.delta_v_mps[5], expected_mps / 2, 1e-5);
   EXPECT_EQ(s.series.delta_v_mps[10], s.series.delta_v_mps.back());
   session.apply(sim::Reset{std::nullopt, 2});
-  EXPECT_EQ(snapshot_of(session).delta_v_mps, 0.0);
+  EXPECT_EQ(snapshot_of(session).info.delta_v_mps, 0.0);
 }
 
 TEST(SimSession, SwitchingTheAgentKeepsTheRunningEpisode) {
