@@ -51,6 +51,8 @@ avt_app_library(avt_train
   SOURCES
     train/reward_variant.cpp
     train/training_scene.cpp
+    train/training_conditions.cpp
+    train/teacher_mix_agent.cpp
     train/epsilon_greedy_agent.cpp
     train/experience_recorder.cpp
     train/resumable_csv.cpp

@@ -65,6 +65,7 @@ avt_test_module(engine_tests engine
     engine/env/episode_lighting_test.cpp
     engine/env/observer_camera_test.cpp
     engine/env/live_sky_test.cpp
+    engine/env/episode_conditions_test.cpp
     engine/render/supersample_test.cpp
     engine/env/reward_test.cpp
     engine/env/episode_seeds_test.cpp
@@ -142,6 +143,7 @@ avt_test_module(agents_tests agents
     agents/dqn/model_requirements_test.cpp
     agents/dqn/replay_buffer_test.cpp
     agents/dqn/td_target_test.cpp
+    agents/dqn/imitation_test.cpp
     agents/dqn/checkpoint_test.cpp
     agents/dqn/frame_encoder_test.cpp
     agents/dqn/shipped_model_test.cpp

@@ -14,6 +14,8 @@ std::vector<float> DqnLearner::q_values(const std::uint8_t* states, int n) const
 
 UpdateStats DqnLearner::update(const ReplayBatch& batch) { return torch_->update(batch); }
 
+UpdateStats DqnLearner::imitate(const ReplayBatch& batch) { return torch_->imitate(batch); }
+
 void DqnLearner::sync_target() { torch_->sync_target(); }
 
 void DqnLearner::save_model(const std::filesystem::path& path, const nlohmann::json& info,

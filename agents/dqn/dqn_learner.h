@@ -26,6 +26,9 @@ class DqnLearner {
   // One Adam step on the minibatch's TD error (n-step discounts and importance weights when
   // the batch carries them).
   UpdateStats update(const ReplayBatch& batch);
+  // One Adam step of imitation (behaviour cloning): cross-entropy of the outputs, read as
+  // logits, against the batch's actions; mean_q is the share already agreeing (torch_module.h).
+  UpdateStats imitate(const ReplayBatch& batch);
   // theta- <- theta.
   void sync_target();
 

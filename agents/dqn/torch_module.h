@@ -52,6 +52,10 @@ class LearnerBackend {
   virtual ~LearnerBackend() = default;
   virtual std::vector<float> q_values(const std::uint8_t* states, int n) const = 0;
   virtual UpdateStats update(const ReplayBatch& batch) = 0;
+  // One Adam step of imitation: the cross-entropy of the online network's 11 outputs, read as
+  // logits, against the batch's actions (a teacher's labels). UpdateStats::mean_q holds the
+  // share of the batch whose argmax already equals the label.
+  virtual UpdateStats imitate(const ReplayBatch& batch) = 0;
   virtual void sync_target() = 0;  // theta- <- theta
   // section: "online", "target" or "optimizer".
   virtual std::string serialize(const std::string& section) const = 0;

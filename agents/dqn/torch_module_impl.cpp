@@ -88,12 +88,8 @@ class LearnerTorch : public LearnerBackend {
 
   UpdateStats update(const ReplayBatch& batch) override {
     online_->train();
-    torch::Tensor states = states_to_tensor(batch.states.data(), batch.size, spec_);
-    torch::Tensor next_states = states_to_tensor(batch.next_states.data(), batch.size, spec_);
-    if (config_.augment_shift_px > 0) {
-      states = random_shift(states, config_.augment_shift_px);
-      next_states = random_shift(next_states, config_.augment_shift_px);
-    }
+    torch::Tensor states = augmented(states_to_tensor(batch.states.data(), batch.size, spec_));
+    torch::Tensor next_states = augmented(states_to_tensor(batch.next_states.data(), batch.size, spec_));
     const torch::Tensor actions = vector_tensor(batch.actions, torch::kInt64);
     // The bootstrap discount per sample: gamma^k of its k-step return, or gamma.
     const torch::Tensor discounts = batch.discounts.empty()
@@ -117,14 +113,23 @@ class LearnerTorch : public LearnerBackend {
     const torch::Tensor loss = batch.weights.empty()
                                    ? per_sample.mean()
                                    : (per_sample * vector_tensor(batch.weights, torch::kFloat32)).mean();
-    adam_->zero_grad();
-    loss.backward();
-    if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(online_->parameters(), config_.max_grad_norm);
-    adam_->step();
+    adam_step(loss);
     const torch::Tensor td_error = (y - q.detach()).contiguous();
     UpdateStats stats{loss.item<double>(), q.mean().item<double>(), {}};
     stats.td_errors.assign(td_error.data_ptr<float>(), td_error.data_ptr<float>() + td_error.numel());
     return stats;
+  }
+
+  UpdateStats imitate(const ReplayBatch& batch) override {
+    // Behaviour cloning: the teacher's action is the class; no target network, no bootstrap.
+    online_->train();
+    const torch::Tensor states = augmented(states_to_tensor(batch.states.data(), batch.size, spec_));
+    const torch::Tensor labels = vector_tensor(batch.actions, torch::kInt64);
+    const torch::Tensor logits = online_->forward(states);
+    const torch::Tensor loss = torch::nn::functional::cross_entropy(logits, labels);
+    adam_step(loss);
+    const double agreement = logits.detach().argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>();
+    return UpdateStats{loss.item<double>(), agreement, {}};
   }
 
   void sync_target() override { copy_network(online_, target_); }
@@ -158,6 +163,18 @@ class LearnerTorch : public LearnerBackend {
   }
 
  private:
+  // The configured random shift (DrQ), or the states as they are.
+  torch::Tensor augmented(const torch::Tensor& states) const {
+    return config_.augment_shift_px > 0 ? random_shift(states, config_.augment_shift_px) : states;
+  }
+  // One Adam step on `loss`, its gradient norm clipped as configured.
+  void adam_step(const torch::Tensor& loss) {
+    adam_->zero_grad();
+    loss.backward();
+    if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(online_->parameters(), config_.max_grad_norm);
+    adam_->step();
+  }
+
   NetworkSpec spec_;
   LearnerConfig config_;
   QNetworkPtr online_;

@@ -19,9 +19,9 @@ ChaserCommand EpsilonGreedyAgent::act(const Observation&) {
   telemetry_.q_values.assign(q.begin(), q.end());
   max_q_sum_ += *std::max_element(q.begin(), q.end());
   ++decisions_;
+  greedy_ = greedy_action(q.data(), kActionCount);
   const bool explore = std::uniform_real_distribution<double>(0, 1)(rng_) < epsilon_;
-  const int action = explore ? std::uniform_int_distribution<int>(0, kActionCount - 1)(rng_)
-                             : greedy_action(q.data(), kActionCount);
+  const int action = explore ? std::uniform_int_distribution<int>(0, kActionCount - 1)(rng_) : greedy_;
   return command_from_action(action, chaser_);
 }
 

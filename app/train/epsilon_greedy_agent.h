@@ -21,6 +21,8 @@ class EpsilonGreedyAgent : public Agent {
   void set_epsilon(double epsilon) { epsilon_ = epsilon; }
   // Mean over this episode's decisions of max_a Q(s, a) (paper Fig. 14b).
   double mean_max_q() const { return decisions_ > 0 ? max_q_sum_ / decisions_ : 0; }
+  // The network's greedy action at the last decision (flown or not).
+  int greedy() const { return greedy_; }
 
  private:
   const DqnLearner& learner_;
@@ -30,6 +32,7 @@ class EpsilonGreedyAgent : public Agent {
   double epsilon_ = 1;      // unitless, chance of a uniform random action
   double max_q_sum_ = 0;    // sum over decisions of max_a Q
   long decisions_ = 0;      // decisions this episode
+  int greedy_ = -1;         // argmax_a Q at the last decision
 };
 
 }  // namespace avt

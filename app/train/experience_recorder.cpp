@@ -25,12 +25,12 @@ void ExperienceRecorder::observe(const StepResult& result, const ChaserCommand* 
   }
   assert(command->action >= 0);
   history_.push(frame_);
-  replay_.add_step(command->action, static_cast<float>(result.reward), result.terminated, frame_);
+  replay_.add_step(label_ ? label_() : command->action, static_cast<float>(result.reward), result.terminated, frame_);
   ++env_steps_;
   // Learning: one minibatch update every update_every steps.
   if (!learning_ || env_steps_ % update_every_ != 0) return;
   replay_.sample(batch_size_, rng_, batch_, per_beta_);
-  const UpdateStats stats = learner_.update(batch_);
+  const UpdateStats stats = label_ ? learner_.imitate(batch_) : learner_.update(batch_);
   replay_.update_priorities(batch_.ids, stats.td_errors);
   ++updates_;
   loss_sum_ += stats.loss;

@@ -1,7 +1,10 @@
 #pragma once
 // The StepObserver of a training episode: encodes each new frame once, feeds it to the
 // acting history and to the replay buffer with the step that led to it, and runs one Adam
-// step every `update_every` environment steps once learning is on.
+// step every `update_every` environment steps once learning is on. Under imitation the
+// replay stores a teacher's label in place of the flown action, and the Adam step is the
+// learner's imitation loss instead of the TD loss.
+#include <functional>
 #include <random>
 
 #include "agents/dqn/dqn_learner.h"
@@ -21,6 +24,8 @@ class ExperienceRecorder {
   void observe(const StepResult& result, const ChaserCommand* command);
 
   void set_learning(bool learning) { learning_ = learning; }
+  // Imitation: `label` gives the teacher's action for the step just taken.
+  void set_imitation(std::function<int()> label) { label_ = std::move(label); }
   // Prioritized replay's importance exponent for the coming updates.
   void set_per_beta(double beta) { per_beta_ = beta; }
   // Mean loss of the updates since the last call (NaN when none ran); per episode.
@@ -41,6 +46,7 @@ class ExperienceRecorder {
   int update_every_;
   int batch_size_;
   bool learning_ = false;
+  std::function<int()> label_;  // the teacher's label of each step (imitation), or empty
   double per_beta_ = 0.4;
   long env_steps_ = 0;      // steps recorded over the run
   long updates_ = 0;        // Adam steps over the run

@@ -21,11 +21,14 @@ std::string train_command_line(const TrainOptions& o) {
     << o.resolution << " --history " << o.history << " --threads " << o.threads << " --loss " << o.loss << (o.double_dqn ? " --double" : "")
     << (o.dueling ? " --dueling" : "") << " --n-step " << o.n_step << (o.prioritized ? " --per" : "")
     << " --per-alpha " << o.per_alpha << " --per-beta " << o.per_beta << " --augment-shift " << o.augment_shift_px
+    << " --randomise " << o.randomise
     << " --checkpoint-every "
     << o.checkpoint_every << " --eval-every " << o.eval_every << " --validate " << o.validate << " --eval-repeats " << o.eval_repeats
     << " --eval-max-steps " << o.eval_max_steps << (o.test_selected ? " --test-selected" : "")
     << (o.wall_budget_min > 0 ? " --wall-budget-min " + std::to_string(o.wall_budget_min) : "") << " --seed " << o.seed
     << " --out " << o.out;
+  if (!o.teacher.empty())
+    c << " --teacher " << o.teacher << " --teacher-start " << o.teacher_start << " --teacher-end " << o.teacher_end;
   return c.str();
 }
 
@@ -93,6 +96,21 @@ void add_learner_options(CLI::App* t, TrainOptions& o) {
       ->check(CLI::Range(0, 16))->capture_default_str();
 }
 
+// Each episode's conditions, and imitation of a privileged teacher.
+void add_teacher_options(CLI::App* t, TrainOptions& o) {
+  t->add_option("--randomise", o.randomise,
+                "Each training episode's conditions: none, perturbations (noise, delay, blur 0-4), sky (sun, "
+                "Earth, eclipse, sensor models) or all; validation keeps the scene's own")
+      ->check(CLI::IsMember({"none", "perturbations", "sky", "all"}))->capture_default_str();
+  t->add_option("--teacher", o.teacher,
+                "Learn by imitation (DAgger) of this agent, which sees the true state, e.g. oracle:discrete; the "
+                "network's outputs are then the logits of the teacher's action, not returns");
+  t->add_option("--teacher-start", o.teacher_start, "Chance the teacher flies at episode 0")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  t->add_option("--teacher-end", o.teacher_end, "Chance the teacher flies after --eps-decay episodes")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+}
+
 // Bookkeeping: checkpoints, validation, budget, seed.
 void add_bookkeeping_options(CLI::App* t, TrainOptions& o) {
   t->add_option("--checkpoint-every", o.checkpoint_every, "Episodes between checkpoints")
@@ -125,6 +143,7 @@ void add_train_command(CLI::App& app, TrainOptions& o) {
   add_paper_options(t, o);
   add_cpu_options(t, o);
   add_learner_options(t, o);
+  add_teacher_options(t, o);
   add_bookkeeping_options(t, o);
 }
 

@@ -47,6 +47,13 @@ struct TrainOptions {
   double per_beta = 0.4;              // unitless, importance exponent at episode 0, annealed to 1
   int augment_shift_px = 0;           // px, random-shift augmentation of replayed states (0: off)
 
+  // What a training episode looks like and who labels it (app/train/training_conditions.h,
+  // app/train/teacher_mix_agent.h).
+  std::string randomise = "none";     // none | perturbations | sky | all: each episode's conditions
+  std::string teacher;                // agent spec to imitate (DAgger), e.g. oracle:discrete; empty: DQN by TD
+  double teacher_start = 1.0;         // unitless, chance the teacher flies at episode 0
+  double teacher_end = 0.0;           // unitless, that chance after the decay (--eps-decay's episodes)
+
   // Bookkeeping.
   int checkpoint_every = 10;          // episodes between checkpoints (and curve redraws)
   int eval_every = 25;                // episodes between validation runs (0: never)

@@ -15,6 +15,8 @@
 #include "app/common/episode_runner.h"
 #include "app/train/epsilon_greedy_agent.h"
 #include "app/train/experience_recorder.h"
+#include "app/train/teacher_mix_agent.h"
+#include "app/train/training_conditions.h"
 #include "app/train/validation_eval.h"
 #include "app/train/training_log.h"
 #include "app/train/training_scene.h"
@@ -42,11 +44,18 @@ std::uint64_t warmup_seed(std::uint64_t base, long w, int first_episode) {
 }
 std::uint64_t episode_seed(std::uint64_t base, int episode) { return training_seed(base, kTrainingSeedOffset, episode); }
 
-// Linear from epsilon_start at episode 0 to epsilon_end after the decay, then flat.
-double epsilon_at(const TrainOptions& o, int episode) {
+// Share of the decay done at `episode`: linear to 1 over --eps-decay episodes, then flat.
+double decay_progress(const TrainOptions& o, int episode) {
   const int decay = o.epsilon_decay_episodes > 0 ? o.epsilon_decay_episodes : std::max(1, o.episodes / 2);
-  const double progress = std::min(1.0, static_cast<double>(episode) / decay);
-  return o.epsilon_start + (o.epsilon_end - o.epsilon_start) * progress;
+  return std::min(1.0, static_cast<double>(episode) / decay);
+}
+// Exploration: from epsilon_start at episode 0 to epsilon_end after the decay.
+double epsilon_at(const TrainOptions& o, int episode) {
+  return o.epsilon_start + (o.epsilon_end - o.epsilon_start) * decay_progress(o, episode);
+}
+// Imitation: the teacher's share of the flying (DAgger's beta), over the same decay.
+double teacher_share_at(const TrainOptions& o, int episode) {
+  return o.teacher_start + (o.teacher_end - o.teacher_start) * decay_progress(o, episode);
 }
 
 NetworkSpec network_spec(const TrainOptions& o, const SceneSpec& scene) {
@@ -105,6 +114,7 @@ struct TrainingSetup {
   NetworkSpec spec;
   nlohmann::json trained_for;     // the scene requirements every model file records
   LearnerConfig config;
+  ConditionDraw conditions = ConditionDraw::None;  // each training episode's perturbations and sky
 };
 
 TrainingSetup checked_setup(const TrainOptions& o) {
@@ -114,6 +124,9 @@ TrainingSetup checked_setup(const TrainOptions& o) {
   // Every model file says which scene it fits (the training scenes share chaser and camera).
   setup.trained_for = to_json(requirements_of(setup.scenes.front()));
   setup.config = learner_config(o);
+  setup.conditions = parse_condition_draw(o.randomise);
+  if (!o.teacher.empty() && o.prioritized)
+    throw InputError("command line", "--per", "has no TD error to prioritise by under --teacher (imitation)");
   if (o.eval_every > 0) validation_targets(o.validate);  // a held-out target here is an error
   if (o.replay_capacity < o.batch + 2 * setup.spec.history)
     throw InputError("command line", "--replay", "must hold at least batch + 2 x history frames");
@@ -163,7 +176,10 @@ class TrainingRun {
   void validate();
   void save_checkpoint();
   nlohmann::json summary(const TrainResult& result, const nlohmann::json& held_out) const;
-  Environment& env_for(long index);
+  // The environment of episode `index` (its target, in cycle), under the conditions `seed` draws.
+  Environment& env_for(long index, std::uint64_t seed);
+  // The model files' info: episodes, command and, for a student, its teacher.
+  nlohmann::json model_info() const;
   double wall_s() const { return restored_.wall_s + std::chrono::duration<double>(Clock::now() - t0_).count(); }
   // A wall-clock budget ends the run early, as a finished one: its last model is validated.
   bool over_budget() const { return o_.wall_budget_min > 0 && wall_s() >= 60.0 * o_.wall_budget_min; }
@@ -177,7 +193,8 @@ class TrainingRun {
   const std::string command_;
   ReplayBuffer replay_;
   FrameHistory history_;
-  EpsilonGreedyAgent agent_;
+  std::unique_ptr<EpsilonGreedyAgent> agent_;  // a TeacherMixAgent under --teacher
+  TeacherMixAgent* student_ = nullptr;         // agent_ as the student, under --teacher
   ExperienceRecorder recorder_;
   std::vector<std::unique_ptr<Environment>> envs_;
   TrainingLog log_;
@@ -201,7 +218,8 @@ TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
       replay_(setup.spec, static_cast<std::size_t>(o.replay_capacity),
               ReplayOptions{o.n_step, o.gamma, o.prioritized, o.per_alpha}),
       history_(setup.spec),
-      agent_(learner_, history_, rng_),
+      agent_(o.teacher.empty() ? std::make_unique<EpsilonGreedyAgent>(learner_, history_, rng_)
+                               : std::make_unique<TeacherMixAgent>(o.teacher, learner_, history_, rng_)),
       recorder_(learner_, history_, replay_, rng_, o.update_every, o.batch),
       envs_(setup.scenes.size()),
       log_(out_, restored_.episode),
@@ -209,6 +227,10 @@ TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
       episode_(restored_.episode),
       best_(restored_.best) {
   recorder_.restore_counts(restored_.env_steps, restored_.updates);
+  if (!o.teacher.empty()) {
+    student_ = static_cast<TeacherMixAgent*>(agent_.get());
+    recorder_.set_imitation([student = student_] { return student->teacher_action(); });
+  }
   if (!o.quiet)
     std::fprintf(stderr, "train %s %s: %zu targets, replay %d frames = %.0f MB, input %dx%dx%d, %d threads%s\n",
                  o.net.c_str(), o.input.c_str(), setup.scenes.size(), o.replay_capacity, replay_.memory_bytes() / 1e6,
@@ -217,19 +239,32 @@ TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
                  o.resume ? (", resuming at episode " + std::to_string(restored_.episode)).c_str() : "");
 }
 
-Environment& TrainingRun::env_for(long index) {
+Environment& TrainingRun::env_for(long index, std::uint64_t seed) {
   auto& env = envs_[static_cast<std::size_t>(index) % envs_.size()];
-  if (!env) env = std::make_unique<Environment>(setup_.scenes[static_cast<std::size_t>(index) % setup_.scenes.size()]);
+  const SceneSpec& scene = setup_.scenes[static_cast<std::size_t>(index) % setup_.scenes.size()];
+  if (!env) env = std::make_unique<Environment>(scene);
+  // One compiled world per target; only the conditions change between its episodes.
+  if (setup_.conditions != ConditionDraw::None) env->change_conditions(episode_conditions(scene, setup_.conditions, seed));
   return *env;
+}
+
+nlohmann::json TrainingRun::model_info() const {
+  nlohmann::json info = {{"episodes", episode_}, {"command", command_}, {"randomise", o_.randomise}};
+  if (student_) info["trained_by"] = "imitation (DAgger) of " + o_.teacher + "; the outputs are logits, not returns";
+  return info;
 }
 
 void TrainingRun::warm_up() {
   // Uniform actions; on resume the restored policy at its restored epsilon, since the replay
   // itself is not saved.
-  agent_.set_epsilon(o_.resume ? epsilon_at(o_, restored_.episode) : 1.0);
+  // A student's warm-up is the teacher's flying at its share (all of it when fresh).
+  agent_->set_epsilon(o_.resume ? epsilon_at(o_, restored_.episode) : 1.0);
+  if (student_) student_->set_teacher_share(teacher_share_at(o_, restored_.episode));
   const auto observe = [&](const StepResult& r, const ChaserCommand* c) { recorder_.observe(r, c); };
-  for (long w = 0; static_cast<int>(replay_.size()) < o_.initial_experiences && !interrupted(); ++w)
-    run_headless_episode(env_for(w), agent_, warmup_seed(o_.seed, w, restored_.episode), o_.max_steps, observe);
+  for (long w = 0; static_cast<int>(replay_.size()) < o_.initial_experiences && !interrupted(); ++w) {
+    const std::uint64_t seed = warmup_seed(o_.seed, w, restored_.episode);
+    run_headless_episode(env_for(w, seed), *agent_, seed, o_.max_steps, observe);
+  }
   recorder_.set_learning(true);
 }
 
@@ -243,16 +278,17 @@ void TrainingRun::train() {
 
 bool TrainingRun::train_episode(ProgressLine& progress) {
   const double epsilon = epsilon_at(o_, episode_);
-  agent_.set_epsilon(epsilon);
+  agent_->set_epsilon(epsilon);
+  if (student_) student_->set_teacher_share(teacher_share_at(o_, episode_));
   recorder_.set_per_beta(per_beta_at(o_, episode_));
   const auto observe = [&](const StepResult& r, const ChaserCommand* c) { recorder_.observe(r, c); };
-  const EpisodeStats stats =
-      run_headless_episode(env_for(episode_), agent_, episode_seed(o_.seed, episode_), o_.max_steps, observe);
+  const std::uint64_t seed = episode_seed(o_.seed, episode_);
+  const EpisodeStats stats = run_headless_episode(env_for(episode_, seed), *agent_, seed, o_.max_steps, observe);
   if (stats.interrupted) return false;
   agent_s_ += stats.agent_seconds;
   env_s_ += stats.env_seconds;
   log_.write_episode({episode_, target_label(setup_.scenes[episode_ % setup_.scenes.size()]), stats.length,
-                      stats.episode_return, agent_.mean_max_q(), recorder_.take_mean_loss(), epsilon,
+                      stats.episode_return, agent_->mean_max_q(), recorder_.take_mean_loss(), epsilon,
                       recorder_.env_steps(), recorder_.updates(), wall_s()});
   ++episode_;
   if (episode_ % o_.target_update_episodes == 0) learner_.sync_target();
@@ -262,9 +298,13 @@ bool TrainingRun::train_episode(ProgressLine& progress) {
   }
   if (episode_ % o_.checkpoint_every == 0 || episode_ == o_.episodes || over_budget()) save_checkpoint();
   if (!o_.quiet) {
-    char extra[160];
-    std::snprintf(extra, sizeof extra, "len %d ret %.0f eps %.2f Q %.1f steps %ld | validation AEL/AER %s",
-                  stats.length, stats.episode_return, epsilon, agent_.mean_max_q(), recorder_.env_steps(),
+    char extra[200];
+    char imitation[64] = "";
+    if (student_)
+      std::snprintf(imitation, sizeof imitation, " teacher %.2f agree %.2f", teacher_share_at(o_, episode_ - 1),
+                    student_->agreement());
+    std::snprintf(extra, sizeof extra, "len %d ret %.0f eps %.2f%s Q %.1f steps %ld | validation AEL/AER %s",
+                  stats.length, stats.episode_return, epsilon, imitation, agent_->mean_max_q(), recorder_.env_steps(),
                   last_eval_.c_str());
     progress.update(episode_ - restored_.episode, extra);
   }
@@ -274,7 +314,7 @@ bool TrainingRun::train_episode(ProgressLine& progress) {
 
 void TrainingRun::validate() {
   const std::filesystem::path snapshot = out_ / "models" / (episode_folder(episode_) + ".avtdqn");
-  learner_.save_model(snapshot, {{"episodes", episode_}, {"command", command_}}, setup_.trained_for);
+  learner_.save_model(snapshot, model_info(), setup_.trained_for);
   const Aggregate validation = evaluate_validation(o_, snapshot, out_ / "eval" / episode_folder(episode_));
   if (interrupted()) return;
   log_.write_eval(episode_, validation, wall_s());
@@ -300,7 +340,7 @@ void TrainingRun::save_checkpoint() {
                             {"updates", recorder_.updates()}, {"wall_s", wall_s()},
                             {"rng", (std::ostringstream() << rng_).str()}, {"command", command_},
                             {"best_validation", best_}});
-  learner_.save_model(out_ / kFinalModelFile, {{"episodes", episode_}, {"command", command_}}, setup_.trained_for);
+  learner_.save_model(out_ / kFinalModelFile, model_info(), setup_.trained_for);
   write_training_curves(log_.curves(title_), out_ / "curves.png");
 }
 

@@ -120,23 +120,37 @@ CompiledWorld::CompiledWorld(const SceneSpec& scene, bool upload)
 }
 
 namespace {
-// The scene without the parts with_sky() may change, as JSON: equal means the same world.
-std::string world_part(SceneSpec scene) {
+// The scene without the parts with_sky() (and, with `perturbations`, with_conditions()) may
+// change, as JSON: equal means the same world.
+std::string world_part(SceneSpec scene, bool perturbations) {
   scene.lighting.reset();
   scene.sensors = SensorsSpec{};
   scene.randomisation = RandomisationSpec{};
+  if (perturbations) scene.perturbations = PerturbationSpec{};
   return scene_to_json(scene).dump();
+}
+
+bool same_world(const SceneSpec& a, const SceneSpec& b, bool perturbations) {
+  // Relative mesh paths mean the same files only from the same folder.
+  return a.source_file.parent_path() == b.source_file.parent_path() &&
+         world_part(a, perturbations) == world_part(b, perturbations);
 }
 }  // namespace
 
-bool differs_only_in_sky(const SceneSpec& a, const SceneSpec& b) {
-  // Relative mesh paths mean the same files only from the same folder.
-  return a.source_file.parent_path() == b.source_file.parent_path() && world_part(a) == world_part(b);
-}
+bool differs_only_in_sky(const SceneSpec& a, const SceneSpec& b) { return same_world(a, b, false); }
+
+bool differs_only_in_conditions(const SceneSpec& a, const SceneSpec& b) { return same_world(a, b, true); }
 
 std::shared_ptr<const CompiledWorld> CompiledWorld::with_sky(const SceneSpec& scene) const {
   if (!differs_only_in_sky(scene, scene_))
     throw std::invalid_argument("with_sky: the scene differs in more than lighting, sensors and randomisation");
+  return std::shared_ptr<const CompiledWorld>(new CompiledWorld(*this, scene));
+}
+
+std::shared_ptr<const CompiledWorld> CompiledWorld::with_conditions(const SceneSpec& scene) const {
+  if (!differs_only_in_conditions(scene, scene_))
+    throw std::invalid_argument(
+        "with_conditions: the scene differs in more than lighting, sensors, randomisation and perturbations");
   return std::shared_ptr<const CompiledWorld>(new CompiledWorld(*this, scene));
 }
 

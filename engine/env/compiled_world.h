@@ -42,6 +42,9 @@ struct StepConstants {
 // True when `a` and `b` describe the same compiled world apart from the sky (`lighting`,
 // `sensors`, `randomisation`): what CompiledWorld::with_sky accepts.
 bool differs_only_in_sky(const SceneSpec& a, const SceneSpec& b);
+// The same, with `perturbations` allowed to differ too: what CompiledWorld::with_conditions
+// accepts (an episode's conditions, as training draws them between episodes).
+bool differs_only_in_conditions(const SceneSpec& a, const SceneSpec& b);
 
 class CompiledWorld {
  public:
@@ -56,6 +59,9 @@ class CompiledWorld {
   // std::invalid_argument). Shares the meshes, mass properties and GL context; nothing is
   // loaded again.
   std::shared_ptr<const CompiledWorld> with_sky(const SceneSpec& scene) const;
+  // with_sky() that also takes other `perturbations` (actuator noise, delay, blur). Meant
+  // between episodes: the blur history is sized at reset, so use it before one.
+  std::shared_ptr<const CompiledWorld> with_conditions(const SceneSpec& scene) const;
   ~CompiledWorld();
   CompiledWorld(const CompiledWorld&) = delete;
   CompiledWorld& operator=(const CompiledWorld&) = delete;
@@ -82,7 +88,7 @@ class CompiledWorld {
 
  private:
   CompiledWorld(const SceneSpec& scene, bool upload);
-  CompiledWorld(const CompiledWorld& base, const SceneSpec& scene);  // with_sky()
+  CompiledWorld(const CompiledWorld& base, const SceneSpec& scene);  // with_sky(), with_conditions()
   // The chaser's box, the sun's shadow caster, once a lit scene with shadows needs it.
   void upload_chaser_box();
 

@@ -33,4 +33,6 @@ const StepResult& Environment::change_sky(const SceneSpec& scene) {
   return avt::change_sky(*world_, state_, scratch_);
 }
 
+void Environment::change_conditions(const SceneSpec& scene) { world_ = world_->with_conditions(scene); }
+
 }  // namespace avt

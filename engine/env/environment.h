@@ -44,6 +44,10 @@ class Environment {
   // then has a world of its own. Throws std::invalid_argument when `scene` changes more than
   // the sky (lighting, sensors, randomisation).
   const StepResult& change_sky(const SceneSpec& scene);
+  // The next episode's conditions (sky and perturbations, CompiledWorld::with_conditions):
+  // they take effect at the next reset(), which then gives the bits of a fresh Environment
+  // of `scene`. Throws std::invalid_argument when `scene` changes anything else.
+  void change_conditions(const SceneSpec& scene);
 
   // The compiled world (scene, intrinsics, constants); shared with other environments.
   const std::shared_ptr<const CompiledWorld>& world() const { return world_; }

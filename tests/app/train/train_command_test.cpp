@@ -83,6 +83,35 @@ TEST(TrainCommand, EveryLearnerExtensionTogetherStillLearns) {
   EXPECT_GT(learnt, random + 100) << "dqn " << learnt << " vs random " << random;
 }
 
+TEST(TrainCommand, AStudentOfTheDiscreteOracleLearnsItsChoicesFromImages) {
+  // DAgger: the teacher flies the first episodes, the student the last; every label is the
+  // teacher's, under randomised perturbations and sky.
+  const fs::path dir = fresh_dir("student");
+  ASSERT_EQ(run(small_training(dir / "run", 10) + " --teacher oracle:discrete --randomise all --eps-start 0.05 "
+                "--eps-end 0.05",
+                dir / "train.txt"),
+            0)
+      << read(dir / "train.txt");
+  EXPECT_NE(read(dir / "run" / "command.txt").find("--teacher oracle:discrete"), std::string::npos);
+  const nlohmann::json header = read_checkpoint_file(dir / "run" / "model.avtdqn").header;
+  EXPECT_NE(header["info"]["trained_by"].get<std::string>().find("oracle:discrete"), std::string::npos);
+  const double learnt = mean_return("dqn:" + (dir / "run" / "model.avtdqn").string(), dir / "dqn", 4);
+  const double random = mean_return("random", dir / "random", 4);
+  EXPECT_GT(learnt, random + 100) << "student " << learnt << " vs random " << random;
+}
+
+TEST(TrainCommand, ATeacherWithoutDiscreteActionsOrWithPrioritizedReplayExitsTwo) {
+  const fs::path dir = fresh_dir("bad_teacher");
+  // The PID oracle in velocity mode flies continuous commands: nothing to label the 11 actions
+  // with (in position mode its servo picks among them, and it may teach).
+  EXPECT_EQ(run(small_training(dir / "pid", 2) + " --actuator velocity --teacher oracle", dir / "pid.txt"), 2)
+      << read(dir / "pid.txt");
+  EXPECT_NE(read(dir / "pid.txt").find("--teacher"), std::string::npos) << read(dir / "pid.txt");
+  EXPECT_EQ(run(small_training(dir / "per", 2) + " --teacher oracle:discrete --per", dir / "per.txt"), 2);
+  EXPECT_NE(read(dir / "per.txt").find("--per"), std::string::npos) << read(dir / "per.txt");
+  EXPECT_EQ(run(small_training(dir / "unknown", 2) + " --teacher nobody", dir / "unknown.txt"), 2);
+}
+
 TEST(TrainCommand, ValidationUsesTrainingTargetsWithTheirOwnSeedsAndSelectsAModel) {
   const fs::path dir = fresh_dir("validation");
   // A held-out target is refused before any work.

@@ -2,6 +2,7 @@
 // the target splits, and the CSV that a resumed training continues.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -9,6 +10,9 @@
 #include "app/common/library_scene.h"
 #include "app/train/resumable_csv.h"
 #include "app/train/reward_variant.h"
+#include "app/train/training_conditions.h"
+#include "engine/env/compiled_world.h"
+#include "engine/scene/scene_json.h"
 #include "app/train/training_scene.h"
 #include "engine/env/reward.h"
 #include "engine/io/input_error.h"
@@ -62,6 +66,40 @@ TEST(TrainingScene, SceneWithModelKeepsTheBaseAndSwapsTheTarget) {
   ASSERT_EQ(s.targets.size(), 1u);
   EXPECT_EQ(s.targets[0].model, "capsule_03");
   EXPECT_EQ(s.chaser.actuator, ActuatorMode::Velocity);
+}
+
+TEST(TrainingConditions, EachEpisodeDrawsTable3sPerturbationsAndASkyFromItsSeedAlone) {
+  const SceneSpec base = scene_with_model(load_scene(std::string(AVT_SOURCE_DIR) + "/scenes/experiments/base.json"),
+                                          "satellite_01");
+  EXPECT_EQ(scene_to_json(episode_conditions(base, ConditionDraw::None, 7)), scene_to_json(base));
+  std::set<int> blur_levels;
+  int noisy = 0, delayed = 0, lit = 0, sensed = 0, eclipses = 0;
+  const int episodes = 400;
+  for (int seed = 0; seed < episodes; ++seed) {
+    const SceneSpec e = episode_conditions(base, ConditionDraw::All, seed);
+    // The same seed, the same conditions; and nothing but the conditions changes.
+    ASSERT_EQ(scene_to_json(e), scene_to_json(episode_conditions(base, ConditionDraw::All, seed)));
+    ASSERT_TRUE(differs_only_in_conditions(base, e));
+    blur_levels.insert(e.perturbations.blur_level);
+    noisy += e.perturbations.actuator_noise;
+    delayed += e.perturbations.time_delay;
+    lit += e.lighting.has_value();
+    sensed += e.sensors.camera.enabled;
+    eclipses += e.lighting && e.lighting->eclipse.end_s > e.lighting->eclipse.start_s;
+    // Perturbations alone leave the sky as it is, and the sky alone the perturbations.
+    const SceneSpec p = episode_conditions(base, ConditionDraw::Perturbations, seed);
+    ASSERT_FALSE(p.lighting.has_value());
+    ASSERT_EQ(episode_conditions(base, ConditionDraw::Sky, seed).perturbations.blur_level, 0);
+  }
+  EXPECT_EQ(blur_levels, (std::set<int>{0, 1, 2, 3, 4}));
+  // Binomial shares, four standard deviations wide.
+  const auto near = [&](int count, double p) { return std::abs(count - p * episodes) < 4 * std::sqrt(episodes * p * (1 - p)); };
+  EXPECT_TRUE(near(noisy, 0.5)) << noisy;
+  EXPECT_TRUE(near(delayed, 0.5)) << delayed;
+  EXPECT_TRUE(near(lit, 0.6)) << lit;
+  EXPECT_TRUE(near(sensed, 0.5)) << sensed;
+  EXPECT_TRUE(near(eclipses, 0.6 * 0.2)) << eclipses;
+  EXPECT_THROW(parse_condition_draw("storms"), InputError);
 }
 
 TEST(ResumableCsv, KeepsTheEpisodesBelowTheResumePointAndDropsATornLine) {
