@@ -10,10 +10,16 @@
 namespace avt {
 namespace {
 
-TEST(Imitation, CrossEntropyStepsMakeTheArgmaxTheTeachersLabel) {
+// A 32 px ConvNet without dropout, so that a few steps can fit a batch.
+NetworkSpec small_network() {
   NetworkSpec spec;
   spec.resolution_px = 32;
   spec.dropout = 0;
+  return spec;
+}
+
+TEST(Imitation, CrossEntropyStepsMakeTheArgmaxTheTeachersLabel) {
+  const NetworkSpec spec = small_network();
   LearnerConfig config;
   config.learning_rate = 1e-3;
   DqnLearner learner(spec, config, 5);
