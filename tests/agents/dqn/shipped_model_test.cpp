@@ -1,5 +1,7 @@
-// The model users get: assets/models/convnet_rgbd.avtdqn loads, declares what it was trained
-// for, and tracks a training target it has seen for 300 steps from the paper's start states.
+// The models users get: assets/models/convnet_rgbd.avtdqn loads, declares what it was trained
+// for, and tracks a training target it has seen for 300 steps from the paper's start states;
+// the DAgger student (student_rgbd.avtdqn) does so under blur 4 and a side-lit sky, where a
+// DRLAVT network trained on the paper's sky alone (convnet_rgbd_previous.avtdqn) loses it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +18,7 @@ namespace avt {
 namespace {
 
 const std::string kShippedModel = std::string(AVT_SOURCE_DIR) + "/assets/models/convnet_rgbd.avtdqn";
+const std::string kStudentModel = std::string(AVT_SOURCE_DIR) + "/assets/models/student_rgbd.avtdqn";
 
 // The experiments' base scene (position actuation, as trained) on one training target.
 SceneSpec training_target_scene() {
@@ -38,9 +41,9 @@ TEST(ShippedModel, DeclaresPositionActuationAndTheCameraItWasTrainedWith) {
   EXPECT_FALSE(spec_mismatches(r, force_scene).empty());
 }
 
-TEST(ShippedModel, KeepsATrainingTargetInViewWithFiniteActionValues) {
-  const SceneSpec scene = training_target_scene();
-  const std::unique_ptr<Agent> agent = make_agent("dqn:" + kShippedModel);
+// 300 steps of `model` from seeds 1 and 2: never lost, in view, finite values, near r* at the end.
+void expect_holds_the_target(const std::string& model, const SceneSpec& scene) {
+  const std::unique_ptr<Agent> agent = make_agent("dqn:" + model);
   Environment env(scene);
   for (std::uint64_t seed : {1u, 2u}) {
     int in_view = 0, with_q = 0;
@@ -56,6 +59,19 @@ TEST(ShippedModel, KeepsATrainingTargetInViewWithFiniteActionValues) {
     // The mean error at the end is small: it holds the target near r*.
     EXPECT_LT(env.last().info.error_m, 2.0) << "seed " << seed;
   }
+}
+
+TEST(ShippedModel, KeepsATrainingTargetInViewWithFiniteActionValues) {
+  expect_holds_the_target(kShippedModel, training_target_scene());
+}
+
+TEST(ShippedStudent, HoldsATrainingTargetUnderBlurFourAndASideLitSky) {
+  // Conditions the paper's model was never trained for (issue 30's robustness goals).
+  SceneSpec scene = training_target_scene();
+  scene.perturbations.blur_level = 4;
+  scene.lighting.emplace();
+  scene.lighting->sun_azimuth_deg = 90;
+  expect_holds_the_target(kStudentModel, scene);
 }
 
 }  // namespace
