@@ -27,7 +27,7 @@ target_link_libraries(avt_agents PUBLIC avt_engine_cv PRIVATE opencv_tracking op
 
 # DRLAVT (agents/dqn): the network spec, replay, file formats and the dqn:PATH agent, with
 # no LibTorch. Everything that runs a network is in the LibTorch module below.
-add_library(avt_dqn_spec dqn/network_spec.cpp)
+add_library(avt_dqn_spec dqn/network_spec.cpp rtd3/actor_spec.cpp)
 target_include_directories(avt_dqn_spec PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(avt_dqn_spec PRIVATE ${AVT_WARNINGS})
 target_link_libraries(avt_dqn_spec PUBLIC avt_engine)
@@ -44,6 +44,8 @@ target_sources(avt_agents PRIVATE
   dqn/q_ensemble.cpp
   dqn/dqn_learner.cpp
   dqn/dqn_agent.cpp
+  rtd3/rtd3_learner.cpp
+  rtd3/rtd3_agent.cpp
 )
 target_link_libraries(avt_agents PUBLIC avt_dqn_spec)
 
@@ -57,6 +59,8 @@ add_library(avt_torch SHARED
   dqn/resnet.cpp
   dqn/td_target.cpp
   dqn/torch_module_impl.cpp
+  rtd3/recurrent_actor.cpp
+  rtd3/rtd3_torch.cpp
 )
 target_compile_options(avt_torch PRIVATE ${AVT_WARNINGS})
 avt_unity_build(avt_torch)

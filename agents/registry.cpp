@@ -8,6 +8,7 @@
 #include "agents/oracle/oracle_agent.h"
 #include "agents/pbvs/pbvs_agent.h"
 #include "agents/random/random_agent.h"
+#include "agents/rtd3/rtd3_agent.h"
 #include "engine/io/input_error.h"
 
 namespace avt {
@@ -15,7 +16,8 @@ namespace avt {
 std::string agent_specs_help() {
   return "idle, random, script:FILE, manual, pbvs:kcf, pbvs:csrt, pbvs:mosse, pbvs:mil, "
          "oracle (upper bound: reads ground truth), oracle:discrete (upper bound of the 11 actions: "
-         "the one-step best on the true state), dqn:PATH (a file written by avt train; dqn:A+B+... or dqn:ENSEMBLE.json acts on the files' mean Q values)";
+         "the one-step best on the true state), dqn:PATH (a file written by avt train; dqn:A+B+... or dqn:ENSEMBLE.json acts on the files' mean Q values), "
+         "rtd3:PATH (a recurrent continuous actor written by avt train --learner rtd3; velocity actuation)";
 }
 
 std::unique_ptr<Agent> make_agent(const std::string& spec) {
@@ -36,6 +38,9 @@ std::unique_ptr<Agent> make_agent(const std::string& spec) {
   const std::string dqn_prefix = "dqn:";
   if (spec.rfind(dqn_prefix, 0) == 0 && spec.size() > dqn_prefix.size())
     return std::make_unique<DqnAgent>(QEnsemble::member_files_of(spec.substr(dqn_prefix.size())));
+  const std::string rtd3_prefix = "rtd3:";
+  if (spec.rfind(rtd3_prefix, 0) == 0 && spec.size() > rtd3_prefix.size())
+    return std::make_unique<Rtd3Agent>(spec.substr(rtd3_prefix.size()));
 
   throw InputError("command line", "--agent", "unknown agent \"" + spec + "\" (valid: " + agent_specs_help() + ")");
 }

@@ -58,8 +58,13 @@ avt_app_library(avt_train
     train/resumable_csv.cpp
     train/training_log.cpp
     train/validation_eval.cpp
+    train/validation_selection.cpp
     train/training_plots.cpp
+    train/training_schedule.cpp
     train/trainer.cpp
+    train/privileged_state.cpp
+    train/noisy_actor_agent.cpp
+    train/rtd3_trainer.cpp
     train/train_command.cpp
     train/network_bench.cpp
     train/training_jobs.cpp

@@ -148,6 +148,7 @@ avt_test_module(agents_tests agents
     agents/dqn/frame_encoder_test.cpp
     agents/dqn/shipped_model_test.cpp
     agents/dqn/q_ensemble_test.cpp
+    agents/rtd3/rtd3_learner_test.cpp
   LIBS avt_agents avt_torch)
 # As avt_torch (agents/CMakeLists.txt): its tests include LibTorch, which clang 14 compiles as C++17 only.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -103,7 +103,8 @@ CheckpointFile read_checkpoint_file(const std::filesystem::path& path) {
     file.sections[name] = cursor.get_bytes(cursor.get<std::uint64_t>());
   }
   if (cursor.position() != body) throw InputError(where, "", "corrupt DQN checkpoint (trailing bytes)");
-  if (!file.header.is_object() || !file.header.contains("network"))
+  // A DQN file describes its "network", a recurrent TD3 file its "actor" (agents/rtd3).
+  if (!file.header.is_object() || (!file.header.contains("network") && !file.header.contains("actor")))
     throw InputError(where, "header", "checkpoint header has no network description");
   return file;
 }

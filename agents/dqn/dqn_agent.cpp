@@ -23,12 +23,7 @@ void DqnAgent::reset(const AgentContext& context) {
 ChaserCommand DqnAgent::act(const Observation& observation) {
   // The frame joins the history (filling it at the episode's first step), then Q(s, .).
   encoder_.encode(observation, frame_);
-  if (fresh_episode_) {
-    history_.reset(frame_);
-    fresh_episode_ = false;
-  } else {
-    history_.push(frame_);
-  }
+  history_.take(frame_, fresh_episode_);
   const std::vector<float> q = q_.q_values(history_.state().data());
   telemetry_.q_values.assign(q.begin(), q.end());
   return command_from_action(greedy_action(q.data(), kActionCount), chaser_);

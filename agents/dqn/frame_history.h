@@ -15,6 +15,11 @@ class FrameHistory {
   // Starts an episode: every slot holds `first`.
   void reset(const Frame& first);
   void push(const Frame& frame);
+  // An agent's frame: the episode's first (reset) or the next (push). Clears `starts_episode`.
+  void take(const Frame& frame, bool& starts_episode) {
+    starts_episode ? reset(frame) : push(frame);
+    starts_episode = false;
+  }
   // spec.state_bytes() bytes: k frames of planar uint8, oldest first.
   const std::vector<std::uint8_t>& state() const { return state_; }
 

@@ -26,6 +26,8 @@ QModel::~QModel() = default;
 
 std::unique_ptr<QModel> QModel::load(const std::filesystem::path& path) {
   const CheckpointFile file = read_checkpoint_file(path);
+  if (!file.header.contains("network"))
+    throw InputError(path.string(), "network", "is missing: a recurrent TD3 file (avt train --learner rtd3) loads with rtd3:PATH");
   auto impl = std::make_unique<Impl>();
   impl->spec = network_spec_from_json(file.header.at("network"), path.string());
   impl->trained_for = requirements_from_header(file.header, path.string());

@@ -39,7 +39,7 @@ torch::Tensor states_to_tensor(const std::uint8_t* states, int n, const NetworkS
   return bytes.to(torch::kFloat32).div_(255.0);
 }
 
-std::string serialize_network(const QNetworkPtr& network) {
+std::string serialize_network(const ModulePtr& network) {
   torch::serialize::OutputArchive archive;
   network->save(archive);
   std::ostringstream out;
@@ -47,7 +47,7 @@ std::string serialize_network(const QNetworkPtr& network) {
   return out.str();
 }
 
-void load_network(const QNetworkPtr& network, const std::string& bytes, const std::string& file,
+void load_network(const ModulePtr& network, const std::string& bytes, const std::string& file,
                   const std::string& section) {
   // Shapes the described network needs, taken before the archive can replace them.
   std::vector<std::pair<std::string, std::vector<std::int64_t>>> expected;
@@ -75,12 +75,32 @@ void load_network(const QNetworkPtr& network, const std::string& bytes, const st
   }
 }
 
-void copy_network(const QNetworkPtr& from, const QNetworkPtr& to) {
+void copy_network(const ModulePtr& from, const ModulePtr& to) {
   torch::NoGradGuard no_grad;
   auto target_parameters = to->named_parameters();
   for (const auto& item : from->named_parameters()) target_parameters[item.key()].copy_(item.value());
   auto target_buffers = to->named_buffers();
   for (const auto& item : from->named_buffers()) target_buffers[item.key()].copy_(item.value());
+}
+
+std::string serialize_optimizer(const torch::optim::Optimizer& optimizer) {
+  torch::serialize::OutputArchive archive;
+  optimizer.save(archive);
+  std::ostringstream out;
+  archive.save_to(out);
+  return out.str();
+}
+
+void load_optimizer(torch::optim::Optimizer& optimizer, const std::string& bytes, const std::string& file,
+                    const std::string& section) {
+  try {
+    torch::serialize::InputArchive archive;
+    std::istringstream in(bytes);
+    archive.load_from(in);
+    optimizer.load(archive);
+  } catch (const c10::Error& e) {
+    throw InputError(file, section, "cannot read the optimizer state: " + first_line(e.what()));
+  }
 }
 
 }  // namespace avt

@@ -26,11 +26,19 @@ torch::Tensor states_to_tensor(const std::uint8_t* states, int n, const NetworkS
 // The network's weights as bytes (torch's archive format), and back. Loading checks every
 // parameter and buffer against the network `spec` describes, so a checkpoint of another
 // shape is an InputError naming `file` and the first mismatching tensor, never a crash.
-std::string serialize_network(const QNetworkPtr& network);
-void load_network(const QNetworkPtr& network, const std::string& bytes, const std::string& file,
+// Any module: the Q-networks and the recurrent TD3's actor and critics (agents/rtd3).
+using ModulePtr = std::shared_ptr<torch::nn::Module>;
+std::string serialize_network(const ModulePtr& network);
+void load_network(const ModulePtr& network, const std::string& bytes, const std::string& file,
                   const std::string& section);
 
 // Copies every parameter and buffer (the target-network update).
-void copy_network(const QNetworkPtr& from, const QNetworkPtr& to);
+void copy_network(const ModulePtr& from, const ModulePtr& to);
+
+// An optimizer's state (Adam's moments) as bytes, and back; a bad archive is an InputError
+// naming `file` and `section`.
+std::string serialize_optimizer(const torch::optim::Optimizer& optimizer);
+void load_optimizer(torch::optim::Optimizer& optimizer, const std::string& bytes, const std::string& file,
+                    const std::string& section);
 
 }  // namespace avt

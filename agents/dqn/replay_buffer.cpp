@@ -13,16 +13,19 @@ ReplayBuffer::ReplayBuffer(const NetworkSpec& spec, std::size_t capacity, const 
       frame_bytes_(spec.frame_bytes()),
       frames_(capacity * frame_bytes_),
       slots_(capacity),
+      frame_floats_(capacity * static_cast<std::size_t>(options.frame_floats)),
+      action_floats_(capacity * static_cast<std::size_t>(options.action_floats)),
       options_(options) {
   assert(capacity_ >= 2 && options_.n_step >= 1);
   if (options_.prioritized) priorities_.emplace(capacity_);
 }
 
 std::size_t ReplayBuffer::memory_bytes() const {
-  return frames_.size() * sizeof(std::uint8_t) + slots_.size() * sizeof(Slot);
+  return frames_.size() * sizeof(std::uint8_t) + slots_.size() * sizeof(Slot) +
+         (frame_floats_.size() + action_floats_.size()) * sizeof(float);
 }
 
-void ReplayBuffer::push_frame(const Frame& frame, std::int32_t episode_step) {
+void ReplayBuffer::push_frame(const Frame& frame, std::int32_t episode_step, const float* floats) {
   assert(frame.size() == frame_bytes_);
   const std::size_t index = written_ % capacity_;
   // The overwritten frame's step (if any) leaves the buffer with it.
@@ -30,12 +33,23 @@ void ReplayBuffer::push_frame(const Frame& frame, std::int32_t episode_step) {
   if (priorities_) priorities_->set(index, 0);
   std::memcpy(&frames_[index * frame_bytes_], frame.data(), frame_bytes_);
   slots_[index] = Slot{episode_step, -1, 0, 0.0f};
+  const std::size_t count = static_cast<std::size_t>(options_.frame_floats);
+  if (count > 0) {
+    assert(floats);
+    std::copy(floats, floats + count, frame_floats_.begin() + static_cast<std::ptrdiff_t>(index * count));
+  }
   ++written_;
 }
 
-void ReplayBuffer::begin_episode(const Frame& first) { push_frame(first, 0); }
+void ReplayBuffer::begin_episode(const Frame& first, const float* floats) { push_frame(first, 0, floats); }
 
-void ReplayBuffer::add_step(int action, float reward, bool terminated, const Frame& next) {
+void ReplayBuffer::copy_floats(const std::vector<float>& ring, int count, std::uint64_t id, float* out) const {
+  const auto begin = ring.begin() + static_cast<std::ptrdiff_t>((id % capacity_) * static_cast<std::size_t>(count));
+  std::copy(begin, begin + count, out);
+}
+
+void ReplayBuffer::add_step(int action, float reward, bool terminated, const Frame& next, const float* action_floats,
+                            const float* next_floats) {
   assert(written_ > 0 && action >= 0 && action < spec_.actions);
   Slot& last = slots_[(written_ - 1) % capacity_];
   assert(last.action < 0);  // one step per frame
@@ -45,7 +59,13 @@ void ReplayBuffer::add_step(int action, float reward, bool terminated, const Fra
   ++transitions_;
   // A new transition is drawn at least once soon: it gets the largest priority so far.
   if (priorities_) priorities_->set((written_ - 1) % capacity_, max_priority_);
-  push_frame(next, last.episode_step + 1);
+  const std::size_t count = static_cast<std::size_t>(options_.action_floats);
+  if (count > 0) {
+    assert(action_floats);
+    std::copy(action_floats, action_floats + count,
+              action_floats_.begin() + static_cast<std::ptrdiff_t>(((written_ - 1) % capacity_) * count));
+  }
+  push_frame(next, last.episode_step + 1, next_floats);
 }
 
 bool ReplayBuffer::sampleable(std::uint64_t id) const {
@@ -100,6 +120,10 @@ void ReplayBuffer::sample(int batch, std::mt19937_64& rng, ReplayBatch& out, dou
   out.discounts.resize(batch);
   out.ids.resize(batch);
   out.weights.assign(priorities_ ? batch : 0, 1.0f);
+  const int frame_floats = options_.frame_floats, action_floats = options_.action_floats;
+  out.frame_floats.resize(static_cast<std::size_t>(batch * frame_floats));
+  out.next_frame_floats.resize(static_cast<std::size_t>(batch * frame_floats));
+  out.action_floats.resize(static_cast<std::size_t>(batch * action_floats));
   double max_weight = 0;
   for (int b = 0; b < batch; ++b) {
     const std::uint64_t id = draw(rng, b, batch);
@@ -125,6 +149,9 @@ void ReplayBuffer::sample(int batch, std::mt19937_64& rng, ReplayBatch& out, dou
     out.terminal[b] = terminated ? 1.0f : 0.0f;
     out.discounts[b] = static_cast<float>(discount);
     out.ids[b] = id;
+    copy_floats(frame_floats_, frame_floats, id, out.frame_floats.data() + b * frame_floats);
+    copy_floats(frame_floats_, frame_floats, end, out.next_frame_floats.data() + b * frame_floats);
+    copy_floats(action_floats_, action_floats, id, out.action_floats.data() + b * action_floats);
     if (priorities_) {
       const double probability = priorities_->get(id % capacity_) / priorities_->total();
       out.weights[b] = static_cast<float>(std::pow(static_cast<double>(transitions_) * probability, -beta));

@@ -26,6 +26,11 @@ struct ReplayBatch {
   std::vector<float> discounts;            // size, gamma^k of the bootstrap after k steps (empty: the learner's gamma)
   std::vector<float> weights;              // size, importance-sampling weights (empty: all 1)
   std::vector<std::uint64_t> ids;          // size, which transitions (for update_priorities)
+  // With ReplayOptions' floats (else empty): the floats stored with the state's newest frame
+  // and the next state's, and those stored with the step.
+  std::vector<float> frame_floats;         // size x options.frame_floats
+  std::vector<float> next_frame_floats;    // size x options.frame_floats
+  std::vector<float> action_floats;        // size x options.action_floats
 };
 
 // How transitions are formed and drawn.
@@ -35,6 +40,8 @@ struct ReplayOptions {
   bool prioritized = false;    // draw in proportion to |TD error|^alpha (Schaul et al. 2016)
   double alpha = 0.6;          // unitless, priority exponent
   double priority_eps = 1e-3;  // added to |TD error| so no transition starves
+  int frame_floats = 0;        // floats kept with each frame (a training critic's privileged state)
+  int action_floats = 0;       // floats kept with each step (a continuous action)
 };
 
 class ReplayBuffer {
@@ -42,11 +49,15 @@ class ReplayBuffer {
   // `capacity` frames; an episode of L steps takes L + 1 (its final frame too).
   ReplayBuffer(const NetworkSpec& spec, std::size_t capacity, const ReplayOptions& options = {});
 
-  // The first observation of an episode.
-  void begin_episode(const Frame& first);
+  // The first observation of an episode, with its options.frame_floats floats (or nullptr
+  // when there are none).
+  void begin_episode(const Frame& first, const float* floats = nullptr);
   // The step taken from the last frame: its action and reward, whether it terminated the
   // episode (a truncation is not terminal: its next state is bootstrapped), and the next frame.
-  void add_step(int action, float reward, bool terminated, const Frame& next);
+  // A continuous action is recorded as action 0 with its options.action_floats floats;
+  // `next_floats` go with the next frame.
+  void add_step(int action, float reward, bool terminated, const Frame& next, const float* action_floats = nullptr,
+                const float* next_floats = nullptr);
 
   // Transitions that can be sampled now.
   std::size_t size() const { return transitions_; }
@@ -67,7 +78,9 @@ class ReplayBuffer {
     std::uint8_t terminated = 0;    // 1 when that action ended the episode by termination
     float reward = 0;               // reward of that action
   };
-  void push_frame(const Frame& frame, std::int32_t episode_step);
+  void push_frame(const Frame& frame, std::int32_t episode_step, const float* floats);
+  // Copies `count` floats per slot of slot `id` from `ring` into `out`.
+  void copy_floats(const std::vector<float>& ring, int count, std::uint64_t id, float* out) const;
   bool sampleable(std::uint64_t id) const;
   // Copies the k-frame stack ending at frame `id` into `out`.
   void copy_stack(std::uint64_t id, std::uint8_t* out) const;
@@ -82,6 +95,8 @@ class ReplayBuffer {
   std::size_t frame_bytes_;
   std::vector<std::uint8_t> frames_;  // capacity x frame_bytes, ring
   std::vector<Slot> slots_;           // capacity, ring (same index as frames_)
+  std::vector<float> frame_floats_;   // capacity x options.frame_floats, ring
+  std::vector<float> action_floats_;  // capacity x options.action_floats, ring (the step taken from the slot)
   std::uint64_t written_ = 0;         // frames pushed since construction (ids 0..written_-1)
   std::size_t transitions_ = 0;       // slots holding a recorded step
   ReplayOptions options_;

@@ -15,6 +15,7 @@
 
 #include "agents/dqn/network_spec.h"
 #include "agents/dqn/replay_buffer.h"
+#include "agents/rtd3/actor_spec.h"
 
 namespace avt {
 
@@ -62,6 +63,53 @@ class LearnerBackend {
   virtual void load(const std::string& section, const std::string& bytes, const std::string& file) = 0;
 };
 
+// The recurrent TD3 (agents/rtd3/README.md): Fujimoto et al. 2018's twin critics, delayed
+// actor updates and target smoothing, with a recurrent actor that sees only images and
+// critics that see the training run's privileged state.
+struct Rtd3Config {
+  double gamma = 0.99;              // unitless, reward discount
+  double actor_learning_rate = 1e-4;   // Adam step size of the actor
+  double critic_learning_rate = 3e-4;  // Adam step size of the critics
+  double tau = 0.005;               // unitless, Polyak rate of the target critics per update
+  double target_noise = 0.2;        // std of the smoothing noise on the bootstrap action (action units)
+  double target_noise_clip = 0.5;   // that noise's clip (action units)
+  int policy_delay = 2;             // critic updates per actor update
+  int critic_state_size = 8;        // floats of the privileged state (app/train/privileged_state.h)
+  double max_grad_norm = 10.0;      // gradient norm clip of both networks (0: off)
+};
+
+struct Rtd3Stats {
+  double critic_loss = 0;       // mean squared TD error of the two critics, summed
+  double actor_loss = 0;        // -Q1(s, pi(s)) of the last actor update
+  double mean_q = 0;            // mean Q1(s, a) of the replayed actions
+  bool actor_updated = false;   // whether this update moved the actor
+};
+
+// The recurrent actor alone, for acting.
+class ActorBackend {
+ public:
+  virtual ~ActorBackend() = default;
+  virtual long parameter_count() const = 0;
+  // n x action_size actions in [-1, 1], row-major, for n states of window frames each.
+  virtual std::vector<float> actions(const std::uint8_t* states, int n) const = 0;
+  virtual std::string serialize() const = 0;
+  virtual void load(const std::string& bytes, const std::string& file, const std::string& section) = 0;
+};
+
+// The actor, the twin critics, their targets and both optimizers.
+class Rtd3Backend {
+ public:
+  virtual ~Rtd3Backend() = default;
+  virtual std::vector<float> actions(const std::uint8_t* states, int n) const = 0;
+  // One critic step on the batch (1-step transitions with frame_floats = the privileged state
+  // and action_floats = the flown action), an actor step every policy_delay calls, and the
+  // Polyak update of the target critics.
+  virtual Rtd3Stats update(const ReplayBatch& batch) = 0;
+  // section: "actor", "critic", "critic_target", "actor_optimizer" or "critic_optimizer".
+  virtual std::string serialize(const std::string& section) const = 0;
+  virtual void load(const std::string& section, const std::string& bytes, const std::string& file) = 0;
+};
+
 class TorchModule {
  public:
   virtual ~TorchModule() = default;
@@ -70,6 +118,9 @@ class TorchModule {
   virtual std::unique_ptr<NetworkBackend> make_network(const NetworkSpec& spec, std::optional<std::uint64_t> seed) = 0;
   virtual std::unique_ptr<LearnerBackend> make_learner(const NetworkSpec& spec, const LearnerConfig& config,
                                                        std::uint64_t seed) = 0;
+  virtual std::unique_ptr<ActorBackend> make_actor(const ActorSpec& spec, std::optional<std::uint64_t> seed) = 0;
+  virtual std::unique_ptr<Rtd3Backend> make_rtd3_learner(const ActorSpec& spec, const Rtd3Config& config,
+                                                         std::uint64_t seed) = 0;
   // Intra-op threads: threads <= 0 means $AVT_TORCH_THREADS, else 1 (agents/dqn/torch_runtime.h).
   virtual void configure_threads(int threads) = 0;
   virtual int threads() const = 0;

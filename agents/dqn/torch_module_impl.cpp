@@ -7,6 +7,7 @@
 #include "agents/dqn/td_target.h"
 #include "agents/dqn/torch_module.h"
 #include "agents/dqn/torch_runtime.h"
+#include "agents/rtd3/rtd3_torch.h"
 #include "engine/io/input_error.h"
 
 namespace avt {
@@ -137,11 +138,7 @@ class LearnerTorch : public LearnerBackend {
   std::string serialize(const std::string& section) const override {
     if (section == "online") return serialize_network(online_);
     if (section == "target") return serialize_network(target_);
-    torch::serialize::OutputArchive archive;
-    adam_->save(archive);
-    std::ostringstream optimizer;
-    archive.save_to(optimizer);
-    return optimizer.str();
+    return serialize_optimizer(*adam_);
   }
 
   void load(const std::string& section, const std::string& bytes, const std::string& file) override {
@@ -151,15 +148,7 @@ class LearnerTorch : public LearnerBackend {
       target_->eval();
       return;
     }
-    try {
-      torch::serialize::InputArchive archive;
-      std::istringstream in(bytes);
-      archive.load_from(in);
-      adam_->load(archive);
-    } catch (const c10::Error& e) {
-      const std::string message = e.what();
-      throw InputError(file, "optimizer", "cannot read the optimizer state: " + message.substr(0, message.find('\n')));
-    }
+    load_optimizer(*adam_, bytes, file, "optimizer");
   }
 
  private:
@@ -190,6 +179,13 @@ class TorchModuleImpl : public TorchModule {
   std::unique_ptr<LearnerBackend> make_learner(const NetworkSpec& spec, const LearnerConfig& config,
                                                std::uint64_t seed) override {
     return std::make_unique<LearnerTorch>(spec, config, seed);
+  }
+  std::unique_ptr<ActorBackend> make_actor(const ActorSpec& spec, std::optional<std::uint64_t> seed) override {
+    return make_actor_torch(spec, seed);
+  }
+  std::unique_ptr<Rtd3Backend> make_rtd3_learner(const ActorSpec& spec, const Rtd3Config& config,
+                                                 std::uint64_t seed) override {
+    return make_rtd3_torch(spec, config, seed);
   }
   void configure_threads(int threads) override { configure_torch_runtime(threads); }
   int threads() const override { return torch_threads(); }

@@ -5,6 +5,7 @@
 
 #include "agents/dqn/network_spec.h"
 #include "app/common/interrupt.h"
+#include "app/train/rtd3_trainer.h"
 #include "app/train/trainer.h"
 #include "engine/scene/enum_names.h"
 
@@ -12,7 +13,7 @@ namespace avt {
 
 std::string train_command_line(const TrainOptions& o) {
   std::ostringstream c;
-  c << "avt train --net " << o.net << " --input " << o.input << " --targets " << o.targets << " --reward "
+  c << "avt train" << (o.learner == "dqn" ? "" : " --learner " + o.learner) << " --net " << o.net << " --input " << o.input << " --targets " << o.targets << " --reward "
     << o.reward << " --actuator " << o.actuator << " --scene " << o.scene << " --episodes " << o.episodes
     << " --replay " << o.replay_capacity << " --initial " << o.initial_experiences << " --max-steps " << o.max_steps
     << " --target-update " << o.target_update_episodes << " --gamma " << o.gamma << " --lr " << o.learning_rate
@@ -36,6 +37,11 @@ namespace {
 
 // What to train, on what.
 void add_subject_options(CLI::App* t, TrainOptions& o) {
+  t->add_option("--learner", o.learner,
+                "dqn (the paper's DQN; with --teacher, DAgger) or rtd3 (recurrent TD3: a GRU actor over --history "
+                "frames flying continuous commands, critics on the true state; --eps-* set its noise std; writes "
+                ".avtrtd3 files for rtd3:PATH)")
+      ->check(CLI::IsMember({"dqn", "rtd3"}))->capture_default_str();
   t->add_option("--net", o.net, "Q-network")->check(CLI::IsMember(names_of(net_kind_names())))
       ->capture_default_str();
   t->add_option("--input", o.input, "Network input")->check(CLI::IsMember(names_of(input_names())))->capture_default_str();
@@ -148,8 +154,8 @@ void add_train_command(CLI::App& app, TrainOptions& o) {
 }
 
 int train_command(const TrainOptions& o) {
-  const TrainResult r = train_dqn(o);
-  std::printf("train %s %s: %d episodes, %ld env steps, %ld updates, %.0f s, replay %.0f MB -> %s%s\n", o.net.c_str(),
+  const TrainResult r = o.learner == "rtd3" ? train_rtd3(o) : train_dqn(o);
+  std::printf("train %s %s: %d episodes, %ld env steps, %ld updates, %.0f s, replay %.0f MB -> %s%s\n", o.learner == "rtd3" ? "rtd3" : o.net.c_str(),
               o.input.c_str(), r.episodes_done, r.env_steps, r.updates, r.wall_s, r.replay_bytes / 1e6,
               r.model.string().c_str(), r.interrupted ? " (interrupted: --resume continues)" : "");
   return r.interrupted ? kExitInterrupted : 0;

@@ -8,6 +8,7 @@ namespace avt {
 
 struct TrainOptions {
   // What to train, on what.
+  std::string learner = "dqn";                        // dqn (paper §IV; --teacher: DAgger) | rtd3 (recurrent TD3, continuous)
   std::string net = "convnet";                        // convnet | resnet18 | resnet34 | resnet50
   std::string input = "rgbd";                         // color | rgbd
   std::string targets = "train";                      // train | eval | all | single:NAME | NAME,NAME | scene

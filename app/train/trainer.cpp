@@ -18,7 +18,9 @@
 #include "app/train/teacher_mix_agent.h"
 #include "app/train/training_conditions.h"
 #include "app/train/validation_eval.h"
+#include "app/train/validation_selection.h"
 #include "app/train/training_log.h"
+#include "app/train/training_schedule.h"
 #include "app/train/training_scene.h"
 #include "engine/env/environment.h"
 #include "engine/env/episode_seeds.h"
@@ -32,27 +34,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr const char* kCheckpointFile = "checkpoint.avtdqn";
 
-// Training and warm-up episodes use their own protocol streams, apart from avt eval's.
-std::uint64_t training_seed(std::uint64_t base, std::uint64_t offset, long index) {
-  return protocol_seed(base, offset, static_cast<std::uint64_t>(index));
-}
-
-// Seed of warm-up episode `w` of a run resumed at `first_episode` (0 when fresh), and of
-// training episode `episode`.
-std::uint64_t warmup_seed(std::uint64_t base, long w, int first_episode) {
-  return training_seed(base, kWarmupSeedOffset, w + first_episode * 1000L);
-}
-std::uint64_t episode_seed(std::uint64_t base, int episode) { return training_seed(base, kTrainingSeedOffset, episode); }
-
-// Share of the decay done at `episode`: linear to 1 over --eps-decay episodes, then flat.
-double decay_progress(const TrainOptions& o, int episode) {
-  const int decay = o.epsilon_decay_episodes > 0 ? o.epsilon_decay_episodes : std::max(1, o.episodes / 2);
-  return std::min(1.0, static_cast<double>(episode) / decay);
-}
-// Exploration: from epsilon_start at episode 0 to epsilon_end after the decay.
-double epsilon_at(const TrainOptions& o, int episode) {
-  return o.epsilon_start + (o.epsilon_end - o.epsilon_start) * decay_progress(o, episode);
-}
 // Imitation: the teacher's share of the flying (DAgger's beta), over the same decay.
 double teacher_share_at(const TrainOptions& o, int episode) {
   return o.teacher_start + (o.teacher_end - o.teacher_start) * decay_progress(o, episode);
@@ -81,17 +62,6 @@ LearnerConfig learner_config(const TrainOptions& o) {
   config.double_dqn = o.double_dqn;
   config.augment_shift_px = o.augment_shift_px;
   return config;
-}
-
-std::string episode_folder(int episode) {
-  char name[16];
-  std::snprintf(name, sizeof name, "ep%04d", episode);
-  return name;
-}
-
-// The library model a scene tracks, or the scene's name for a mesh file.
-std::string target_label(const SceneSpec& scene) {
-  return scene.targets[0].model.empty() ? scene.name : scene.targets[0].model;
 }
 
 // What a training checkpoint restores besides the networks and Adam.
@@ -144,16 +114,6 @@ Counters restored_counters(const TrainOptions& o, DqnLearner& learner, std::mt19
                     state.at("wall_s").get<double>(), state.value("best_validation", nlohmann::json())};
   std::istringstream(state.at("rng").get<std::string>()) >> rng;
   return restored;
-}
-
-// The run folder made ready (models/, command.txt) and SIGINT caught; the command it holds.
-std::string prepared_run_folder(const TrainOptions& o) {
-  const std::filesystem::path out(o.out);
-  create_output_folder(out / "models");
-  const std::string command = train_command_line(o);
-  write_file_atomically(out / "command.txt", command + (o.resume ? " --resume" : "") + "\n");
-  install_interrupt_handler();
-  return command;
 }
 
 // One training run: the learner, replay and agent, stepped as warm-up, training episodes
@@ -317,21 +277,7 @@ void TrainingRun::validate() {
   learner_.save_model(snapshot, model_info(), setup_.trained_for);
   const Aggregate validation = evaluate_validation(o_, snapshot, out_ / "eval" / episode_folder(episode_));
   if (interrupted()) return;
-  log_.write_eval(episode_, validation, wall_s());
-  if (best_.is_null() || better_validation(validation, Aggregate{0, best_.at("ael"), best_.at("aer")})) {
-    best_ = {{"episode", episode_}, {"ael", validation.ael}, {"aer", validation.aer}, {"wall_s", wall_s()}};
-    copy_file_atomically(snapshot, out_ / kSelectedModelFile);
-    write_file_atomically(out_ / "selection.json",
-                          nlohmann::json{{"selected", best_},
-                                         {"rule", "highest validation AEL, then AER, on training targets with "
-                                                  "seeds disjoint from every evaluation protocol"},
-                                         {"validate", o_.validate},
-                                         {"validation_seed_base", kValidationSeedBase + o_.seed}}
-                                  .dump(2) + "\n");
-  }
-  char text[64];
-  std::snprintf(text, sizeof text, "%.0f/%.0f", validation.ael, validation.aer);
-  last_eval_ = text;
+  last_eval_ = record_validation(o_, log_, episode_, wall_s(), validation, snapshot, out_ / kSelectedModelFile, best_);
 }
 
 void TrainingRun::save_checkpoint() {

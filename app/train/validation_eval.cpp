@@ -30,9 +30,10 @@ std::string validation_targets(const std::string& spec) {
   return spec;
 }
 
-Aggregate evaluate_validation(const TrainOptions& o, const std::filesystem::path& model, const std::filesystem::path& out) {
+Aggregate evaluate_validation(const TrainOptions& o, const std::filesystem::path& model, const std::filesystem::path& out,
+                              const std::string& agent_prefix) {
   EvalOptions eval;
-  eval.agent = "dqn:" + model.string();
+  eval.agent = agent_prefix + model.string();
   eval.actuator = o.actuator;
   eval.targets = validation_targets(o.validate);
   eval.repeats = o.eval_repeats;
@@ -46,9 +47,9 @@ Aggregate evaluate_validation(const TrainOptions& o, const std::filesystem::path
 }
 
 Aggregate evaluate_held_out_once(const TrainOptions& o, const std::filesystem::path& model,
-                                 const std::filesystem::path& out) {
+                                 const std::filesystem::path& out, const std::string& agent_prefix) {
   EvalOptions eval;
-  eval.agent = "dqn:" + model.string();
+  eval.agent = agent_prefix + model.string();
   eval.actuator = o.actuator;
   eval.split = "eval";
   eval.repeats = kHeldOutRepeats;

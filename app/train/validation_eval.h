@@ -22,12 +22,13 @@ inline constexpr std::uint64_t kValidationSeedBase = 900001;
 // of training-split models. InputError naming --validate for a held-out or unknown model.
 std::string validation_targets(const std::string& spec);
 
+// `agent_prefix` says which agent flies the model file: "dqn:" or "rtd3:".
 Aggregate evaluate_validation(const TrainOptions& options, const std::filesystem::path& model,
-                              const std::filesystem::path& out);
+                              const std::filesystem::path& out, const std::string& agent_prefix = "dqn:");
 
 // The one held-out run: 6 held-out targets x 20 repeats, base seed 0, full-length episodes.
 Aggregate evaluate_held_out_once(const TrainOptions& options, const std::filesystem::path& model,
-                                 const std::filesystem::path& out);
+                                 const std::filesystem::path& out, const std::string& agent_prefix = "dqn:");
 
 // Whether validation result `a` beats `b`: higher AEL, then higher AER.
 bool better_validation(const Aggregate& a, const Aggregate& b);

@@ -186,5 +186,38 @@ TEST(ReplayBuffer, PrioritizedDrawsFollowThePrioritiesWithImportanceWeights) {
   EXPECT_GT(mixed_batches, 100);
 }
 
+TEST(ReplayBuffer, CarriesEachFramesAndEachStepsFloatsWithTheirTransition) {
+  // The recurrent TD3's replay: a privileged state with every frame, a continuous action with
+  // every step, sampled with the transition they belong to.
+  const NetworkSpec spec = tiny_spec();
+  ReplayOptions options;
+  options.frame_floats = 2;
+  options.action_floats = 3;
+  ReplayBuffer replay(spec, 100, options);
+  const float first[2] = {0.0f, 0.5f};
+  replay.begin_episode(tagged(spec, 0), first);
+  for (int s = 1; s <= 20; ++s) {
+    const float action[3] = {0.1f * s, -0.1f * s, 1.0f};
+    const float state[2] = {static_cast<float>(s), s + 0.5f};
+    replay.add_step(0, 0.0f, s == 20, tagged(spec, s), action, state);
+  }
+  std::mt19937_64 rng(1);
+  ReplayBatch batch;
+  replay.sample(64, rng, batch);
+  ASSERT_EQ(batch.frame_floats.size(), 128u);
+  ASSERT_EQ(batch.action_floats.size(), 192u);
+  for (int b = 0; b < batch.size; ++b) {
+    // The state's newest frame is tagged with its step: its floats, the next frame's and the
+    // step's action all follow from it.
+    const int step = batch.states[b * spec.state_bytes() + (spec.history - 1) * spec.frame_bytes()];
+    EXPECT_FLOAT_EQ(batch.frame_floats[2 * b], static_cast<float>(step));
+    EXPECT_FLOAT_EQ(batch.frame_floats[2 * b + 1], step + 0.5f);
+    EXPECT_FLOAT_EQ(batch.next_frame_floats[2 * b], static_cast<float>(step + 1));
+    EXPECT_FLOAT_EQ(batch.action_floats[3 * b], 0.1f * (step + 1));
+    EXPECT_FLOAT_EQ(batch.action_floats[3 * b + 1], -0.1f * (step + 1));
+    EXPECT_FLOAT_EQ(batch.action_floats[3 * b + 2], 1.0f);
+  }
+}
+
 }  // namespace
 }  // namespace avt

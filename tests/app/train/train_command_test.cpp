@@ -112,6 +112,57 @@ TEST(TrainCommand, ATeacherWithoutDiscreteActionsOrWithPrioritizedReplayExitsTwo
   EXPECT_EQ(run(small_training(dir / "unknown", 2) + " --teacher nobody", dir / "unknown.txt"), 2);
 }
 
+TEST(TrainCommand, TheRecurrentTd3WritesAFlyableModelAndResumes) {
+  // --learner rtd3 in velocity actuation: validation selects a .avtrtd3 file, rtd3:PATH flies
+  // it, and --resume carries the log on from the checkpoint's episode.
+  const fs::path dir = fresh_dir("rtd3");
+  std::string command = small_training(dir / "run", 4) +
+                        " --learner rtd3 --actuator velocity --history 2 --batch 8 --validate asteroid_01 "
+                        "--eval-max-steps 20";
+  command.replace(command.find("--eval-every 0"), 14, "--eval-every 2");
+  ASSERT_EQ(run(command, dir / "train.txt"), 0) << read(dir / "train.txt");
+  for (const char* file : {"model.avtrtd3", "model_selected.avtrtd3", "checkpoint.avtrtd3", "log.csv", "eval.csv",
+                           "selection.json", "summary.json"})
+    EXPECT_TRUE(fs::exists(dir / "run" / file)) << file;
+  EXPECT_EQ(data_rows(dir / "run" / "eval.csv"), 2);
+  EXPECT_NE(read(dir / "run" / "command.txt").find("--learner rtd3"), std::string::npos);
+  const nlohmann::json header = read_checkpoint_file(dir / "run" / "model.avtrtd3").header;
+  EXPECT_EQ(header["kind"], "rtd3-model");
+  EXPECT_EQ(header["trained_for"]["actuator"], "velocity");
+  // The model flies in the scene it was trained for, and is refused in another actuator's.
+  nlohmann::json velocity_scene = nlohmann::json::parse(read(kStillScene));
+  velocity_scene["chaser"] = {{"actuator", "velocity"}};
+  velocity_scene["targets"][0]["mesh_path"] = std::string(AVT_SOURCE_DIR) + "/tests/testdata/box.obj";
+  std::ofstream(dir / "velocity.json") << velocity_scene.dump();
+  EXPECT_EQ(run("run " + (dir / "velocity.json").string() + " --agent rtd3:" + (dir / "run" / "model.avtrtd3").string() +
+                    " --no-video --out " + (dir / "fly").string(),
+                dir / "fly.txt"),
+            0)
+      << read(dir / "fly.txt");
+  EXPECT_EQ(run("run " + kStillScene + " --agent rtd3:" + (dir / "run" / "model.avtrtd3").string() +
+                    " --no-video --out " + (dir / "refused").string(),
+                dir / "refused.txt"),
+            2)
+      << read(dir / "refused.txt");
+  command.replace(command.find("--episodes 4"), 12, "--episodes 6");
+  ASSERT_EQ(run(command + " --resume", dir / "resume.txt"), 0) << read(dir / "resume.txt");
+  EXPECT_EQ(data_rows(dir / "run" / "log.csv"), 6);
+  EXPECT_EQ(nlohmann::json::parse(read(dir / "run" / "summary.json"))["episodes_done"], 6);
+}
+
+TEST(TrainCommand, TheRecurrentTd3RefusesWhatItCannotLearnFromWithExitTwo) {
+  const fs::path dir = fresh_dir("rtd3_refused");
+  const std::string base = small_training(dir / "run", 2) + " --learner rtd3 --actuator velocity";
+  const std::pair<std::string, std::string> cases[] = {
+      {" --teacher oracle:discrete", "--teacher"}, {" --per", "--per"}, {" --n-step 3", "--n-step"},
+      {" --input color", "--input"}, {" --double", "--double"}};
+  for (const auto& [flags, field] : cases) {
+    const fs::path log = dir / "refused.txt";
+    EXPECT_EQ(run(base + flags, log), 2) << flags << ": " << read(log);
+    EXPECT_NE(read(log).find(field), std::string::npos) << read(log);
+  }
+}
+
 TEST(TrainCommand, ValidationUsesTrainingTargetsWithTheirOwnSeedsAndSelectsAModel) {
   const fs::path dir = fresh_dir("validation");
   // A held-out target is refused before any work.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/common/library_scene.h"
+#include "app/train/privileged_state.h"
 #include "app/train/resumable_csv.h"
 #include "app/train/reward_variant.h"
 #include "app/train/training_conditions.h"
@@ -120,6 +121,23 @@ TEST(ResumableCsv, KeepsTheEpisodesBelowTheResumePointAndDropsATornLine) {
   text << in.rdbuf();
   EXPECT_EQ(text.str(), "episode,return\n0,1.5\n1,2.5\n2,9\n");
   std::filesystem::remove_all(dir);
+}
+
+TEST(PrivilegedState, HoldsTheErrorAndBothVelocitiesInCameraAxesAndTheLostClock) {
+  // The chaser yawed by +90 deg about z: a velocity along x of I is along -y of C (= B).
+  StepInfo info;
+  info.p_C_T_m = Eigen::Vector3d(1, 2, 5);
+  info.chaser.q_I_body = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  info.chaser.v_I_mps = Eigen::Vector3d(0, 2, 0);
+  BodyState target;
+  target.v_I_mps = Eigen::Vector3d(1, 0, 0);
+  info.targets.push_back(target);
+  info.in_view = true;
+  info.lost_steps = 5;
+  EpisodeSpec episode;  // r* = (0, 0, 5), W = 20
+  const PrivilegedState s = privileged_state(info, episode);
+  const float expected[kPrivilegedStateSize] = {1, 2, 0, 0, -1, 0, 2, 0, 0, 1, 0.25f};
+  for (int i = 0; i < kPrivilegedStateSize; ++i) EXPECT_NEAR(s[i], expected[i], 1e-6) << i;
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+#include "agents/rtd3/actor_spec.h"
+
+#include <nlohmann/json.hpp>
+
+#include "engine/io/input_error.h"
+
+namespace avt {
+
+NetworkSpec ActorSpec::frame_spec() const {
+  NetworkSpec spec;
+  spec.input = QInput::Rgbd;
+  spec.history = window;
+  spec.resolution_px = resolution_px;
+  spec.depth_far_m = depth_far_m;
+  return spec;
+}
+
+nlohmann::json to_json(const ActorSpec& s) {
+  return {{"window", s.window}, {"resolution_px", s.resolution_px}, {"depth_far_m", s.depth_far_m},
+          {"action_size", s.action_size}};
+}
+
+ActorSpec actor_spec_from_json(const nlohmann::json& j, const std::string& file) {
+  ActorSpec s;
+  try {
+    s.window = j.at("window").get<int>();
+    s.resolution_px = j.at("resolution_px").get<int>();
+    s.depth_far_m = j.at("depth_far_m").get<double>();
+    s.action_size = j.at("action_size").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, "actor", std::string("is malformed: ") + e.what());
+  }
+  // The encoder halves the side four times (agents/rtd3/recurrent_actor.h).
+  if (s.window < 1 || s.window > 16) throw InputError(file, "actor.window", "must be in [1, 16]");
+  if (s.resolution_px < 32 || s.resolution_px > 256 || s.resolution_px % 16 != 0)
+    throw InputError(file, "actor.resolution_px", "must be a multiple of 16 in [32, 256]");
+  if (!(s.depth_far_m > 0)) throw InputError(file, "actor.depth_far_m", "must be positive");
+  if (s.action_size != 3) throw InputError(file, "actor.action_size", "must be 3 (a translational velocity command)");
+  return s;
+}
+
+}  // namespace avt
