@@ -90,8 +90,9 @@ class ActorBackend {
  public:
   virtual ~ActorBackend() = default;
   virtual long parameter_count() const = 0;
-  // n x action_size actions in [-1, 1], row-major, for n states of window frames each.
-  virtual std::vector<float> actions(const std::uint8_t* states, int n) const = 0;
+  // n x action_size actions in [-1, 1], row-major, for n states of window frames each, and
+  // (spec.previous_action) the n x action_size actions flown last (nullptr: zeros).
+  virtual std::vector<float> actions(const std::uint8_t* states, int n, const float* previous) const = 0;
   virtual std::string serialize() const = 0;
   virtual void load(const std::string& bytes, const std::string& file, const std::string& section) = 0;
 };
@@ -100,9 +101,10 @@ class ActorBackend {
 class Rtd3Backend {
  public:
   virtual ~Rtd3Backend() = default;
-  virtual std::vector<float> actions(const std::uint8_t* states, int n) const = 0;
-  // One critic step on the batch (1-step transitions with frame_floats = the privileged state
-  // and action_floats = the flown action), an actor step every policy_delay calls, and the
+  virtual std::vector<float> actions(const std::uint8_t* states, int n, const float* previous) const = 0;
+  // One critic step on the batch (1-step transitions with frame_floats = the privileged state,
+  // then with spec.previous_action the action that led to the frame, and action_floats = the
+  // flown action), an actor step every policy_delay calls, and the
   // Polyak update of the target critics.
   virtual Rtd3Stats update(const ReplayBatch& batch) = 0;
   // section: "actor", "critic", "critic_target", "actor_optimizer" or "critic_optimizer".

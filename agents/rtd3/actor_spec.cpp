@@ -17,7 +17,7 @@ NetworkSpec ActorSpec::frame_spec() const {
 
 nlohmann::json to_json(const ActorSpec& s) {
   return {{"window", s.window}, {"resolution_px", s.resolution_px}, {"depth_far_m", s.depth_far_m},
-          {"action_size", s.action_size}};
+          {"action_size", s.action_size}, {"previous_action", s.previous_action}};
 }
 
 ActorSpec actor_spec_from_json(const nlohmann::json& j, const std::string& file) {
@@ -27,6 +27,7 @@ ActorSpec actor_spec_from_json(const nlohmann::json& j, const std::string& file)
     s.resolution_px = j.at("resolution_px").get<int>();
     s.depth_far_m = j.at("depth_far_m").get<double>();
     s.action_size = j.at("action_size").get<int>();
+    s.previous_action = j.value("previous_action", false);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, "actor", std::string("is malformed: ") + e.what());
   }

@@ -13,6 +13,9 @@ struct ActorSpec {
   int resolution_px = 64;     // px, side of each RGB-D frame (resized, as for the Q-networks)
   double depth_far_m = 20.0;  // m, depth divisor: the camera's far clip (paper Eq. 16)
   int action_size = 3;        // outputs in [-1, 1]: the velocity command over its bound, in B
+  // The head also reads the action flown last (zero at an episode's start): the chaser knows its
+  // own command, which images alone do not show (they show only the relative motion).
+  bool previous_action = false;
 
   // The frames as the DQN's encoder, history and replay store them: RGB-D, `window` deep.
   NetworkSpec frame_spec() const;

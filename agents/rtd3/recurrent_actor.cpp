@@ -31,7 +31,9 @@ RecurrentActorImpl::RecurrentActorImpl(const ActorSpec& spec) {
   const int side = spec.resolution_px / kActorDownsampling;
   features = register_module("features", torch::nn::Linear(kActorConv3Channels * side * side, kFeatures));
   gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(kFeatures, kGruUnits).batch_first(true)));
-  hidden = register_module("hidden", torch::nn::Linear(kGruUnits, kHiddenUnits));
+  reads_previous_action = spec.previous_action;
+  const int head_inputs = kGruUnits + (spec.previous_action ? spec.action_size : 0);
+  hidden = register_module("hidden", torch::nn::Linear(head_inputs, kHiddenUnits));
   head = register_module("head", torch::nn::Linear(kHiddenUnits, spec.action_size));
   torch::NoGradGuard no_grad;
   head->weight.uniform_(-kHeadInitRange, kHeadInitRange);
@@ -49,10 +51,12 @@ torch::Tensor RecurrentActorImpl::encode(const torch::Tensor& frames) {
   return x.reshape({batch, count, kFeatures});
 }
 
-torch::Tensor RecurrentActorImpl::act(const torch::Tensor& window_features) {
-  // The GRU from a zero state over the window; the head reads its output after the last frame.
+torch::Tensor RecurrentActorImpl::act(const torch::Tensor& window_features, const torch::Tensor& previous) {
+  // The GRU from a zero state over the window; the head reads its output after the last frame
+  // (and the action flown last).
   const torch::Tensor outputs = std::get<0>(gru(window_features));
-  const torch::Tensor last = outputs.select(1, outputs.size(1) - 1);
+  torch::Tensor last = outputs.select(1, outputs.size(1) - 1);
+  if (reads_previous_action) last = torch::cat({last, previous}, 1);
   return torch::tanh(head(torch::relu(hidden(last))));
 }
 

@@ -13,9 +13,12 @@ struct RecurrentActorImpl : torch::nn::Module {
   explicit RecurrentActorImpl(const ActorSpec& spec);
   // B x (K * 4) x H x W floats in [0, 1], K >= 1 frames oldest first -> B x K x features.
   torch::Tensor encode(const torch::Tensor& frames);
-  // B x K x features -> B x action_size in [-1, 1], after the K-th frame.
-  torch::Tensor act(const torch::Tensor& features);
-  torch::Tensor forward(const torch::Tensor& frames) { return act(encode(frames)); }
+  // B x K x features (and B x action_size actions flown last, when the spec reads them; else
+  // an undefined tensor) -> B x action_size in [-1, 1], after the K-th frame.
+  torch::Tensor act(const torch::Tensor& features, const torch::Tensor& previous);
+  torch::Tensor forward(const torch::Tensor& frames, const torch::Tensor& previous) {
+    return act(encode(frames), previous);
+  }
 
   torch::nn::Conv2d conv1{nullptr};  // 4x4 stride 2, then max-pool 2
   torch::nn::Conv2d conv2{nullptr};  // 3x3, then max-pool 2
@@ -24,6 +27,7 @@ struct RecurrentActorImpl : torch::nn::Module {
   torch::nn::GRU gru{nullptr};
   torch::nn::Linear hidden{nullptr};
   torch::nn::Linear head{nullptr};
+  bool reads_previous_action = false;
 };
 using RecurrentActorPtr = std::shared_ptr<RecurrentActorImpl>;
 

@@ -1,5 +1,7 @@
 #include "agents/rtd3/rtd3_agent.h"
 
+#include <algorithm>
+
 #include "agents/dqn/checkpoint_file.h"
 #include "agents/dqn/model_requirements.h"
 #include "agents/rtd3/rtd3_learner.h"
@@ -38,13 +40,15 @@ Rtd3Agent::Rtd3Agent(const std::filesystem::path& path, const CheckpointFile& fi
 void Rtd3Agent::reset(const AgentContext& context) {
   chaser_ = context.chaser;
   fresh_episode_ = true;
+  std::fill(std::begin(last_action_), std::end(last_action_), 0.0f);
 }
 
 ChaserCommand Rtd3Agent::act(const Observation& observation) {
   // The frame joins the window (filling it at the episode's first step), then the actor.
   encoder_.encode(observation, frame_);
   history_.take(frame_, fresh_episode_);
-  const std::vector<float> a = actor_->actions(history_.state().data(), 1);
+  const std::vector<float> a = actor_->actions(history_.state().data(), 1, last_action_);
+  std::copy(a.begin(), a.begin() + 3, last_action_);
   return command_from_continuous(Eigen::Vector3d(a[0], a[1], a[2]), chaser_);
 }
 

@@ -36,6 +36,7 @@ class Rtd3Agent : public Agent {
   Frame frame_;
   ChaserSpec chaser_;
   bool fresh_episode_ = true;  // the next frame starts the window
+  float last_action_[3] = {0, 0, 0};  // the action flown last, in [-1, 1] (zero at the start)
 };
 
 }  // namespace avt

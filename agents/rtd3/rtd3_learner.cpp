@@ -14,7 +14,9 @@ Rtd3Learner::Rtd3Learner(const ActorSpec& spec, const Rtd3Config& config, std::u
 
 Rtd3Learner::~Rtd3Learner() = default;
 
-std::vector<float> Rtd3Learner::actions(const std::uint8_t* states, int n) const { return torch_->actions(states, n); }
+std::vector<float> Rtd3Learner::actions(const std::uint8_t* states, int n, const float* previous) const {
+  return torch_->actions(states, n, previous);
+}
 
 Rtd3Stats Rtd3Learner::update(const ReplayBatch& batch) { return torch_->update(batch); }
 

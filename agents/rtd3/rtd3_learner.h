@@ -25,8 +25,8 @@ class Rtd3Learner {
 
   const ActorSpec& spec() const { return spec_; }
   const Rtd3Config& config() const { return config_; }
-  // The actor's actions for n windows: n x action_size in [-1, 1].
-  std::vector<float> actions(const std::uint8_t* states, int n = 1) const;
+  // The actor's actions for n windows: n x action_size in [-1, 1]; `previous` as ActorBackend's.
+  std::vector<float> actions(const std::uint8_t* states, int n = 1, const float* previous = nullptr) const;
   Rtd3Stats update(const ReplayBatch& batch);
 
   // A model file (the actor, for rtd3:PATH) with `info` and `trained_for` in its header.

@@ -31,9 +31,11 @@ std::vector<float> to_vector(const torch::Tensor& t) {
 }
 
 std::vector<float> forward_actions(const RecurrentActorPtr& actor, const std::uint8_t* states, int n,
-                                   const ActorSpec& spec) {
+                                   const float* previous, const ActorSpec& spec) {
   torch::InferenceMode inference;
-  return to_vector(actor->forward(window_tensor(states, n, spec)));
+  const torch::Tensor last = previous ? torch::from_blob(const_cast<float*>(previous), {n, spec.action_size}, torch::kFloat32)
+                                      : torch::zeros({n, spec.action_size});
+  return to_vector(actor->forward(window_tensor(states, n, spec), last));
 }
 
 class ActorTorch : public ActorBackend {
@@ -49,8 +51,8 @@ class ActorTorch : public ActorBackend {
     for (const torch::Tensor& p : actor_->parameters()) count += p.numel();
     return count;
   }
-  std::vector<float> actions(const std::uint8_t* states, int n) const override {
-    return forward_actions(actor_, states, n, spec_);
+  std::vector<float> actions(const std::uint8_t* states, int n, const float* previous) const override {
+    return forward_actions(actor_, states, n, previous, spec_);
   }
   std::string serialize() const override { return serialize_network(actor_); }
   void load(const std::string& bytes, const std::string& file, const std::string& section) override {
@@ -77,8 +79,8 @@ class Rtd3Torch : public Rtd3Backend {
                                                         torch::optim::AdamOptions(config.critic_learning_rate));
   }
 
-  std::vector<float> actions(const std::uint8_t* states, int n) const override {
-    return forward_actions(actor_, states, n, spec_);
+  std::vector<float> actions(const std::uint8_t* states, int n, const float* previous) const override {
+    return forward_actions(actor_, states, n, previous, spec_);
   }
 
   Rtd3Stats update(const ReplayBatch& batch) override {
@@ -95,9 +97,18 @@ class Rtd3Torch : public Rtd3Backend {
       torch::AutoGradMode grad(actor_step);
       features = actor_->encode(frames);
     }
-    const torch::Tensor s = matrix_tensor(batch.frame_floats, n, s_size);
-    const torch::Tensor s_next = matrix_tensor(batch.next_frame_floats, n, s_size);
+    // Each frame's floats: the privileged state, then (previous_action) the action that led to it.
+    const std::int64_t frame_floats = s_size + (spec_.previous_action ? a_size : 0);
+    const torch::Tensor floats = matrix_tensor(batch.frame_floats, n, frame_floats);
+    const torch::Tensor next_floats = matrix_tensor(batch.next_frame_floats, n, frame_floats);
+    const torch::Tensor s = floats.narrow(1, 0, s_size);
+    const torch::Tensor s_next = next_floats.narrow(1, 0, s_size);
     const torch::Tensor a = matrix_tensor(batch.action_floats, n, a_size);
+    torch::Tensor previous, next_previous;  // undefined unless the actor reads them
+    if (spec_.previous_action) {
+      previous = floats.narrow(1, s_size, a_size);
+      next_previous = a;
+    }
     const torch::Tensor rewards = torch::from_blob(const_cast<float*>(batch.rewards.data()), {n}, torch::kFloat32).clone();
     const torch::Tensor terminal = torch::from_blob(const_cast<float*>(batch.terminal.data()), {n}, torch::kFloat32).clone();
 
@@ -105,7 +116,7 @@ class Rtd3Torch : public Rtd3Backend {
     torch::Tensor y;
     {
       torch::NoGradGuard no_grad;
-      const torch::Tensor a_next = actor_->act(features.detach().narrow(1, 1, spec_.window));
+      const torch::Tensor a_next = actor_->act(features.detach().narrow(1, 1, spec_.window), next_previous);
       const torch::Tensor noise = (torch::randn_like(a_next) * config_.target_noise)
                                       .clamp(-config_.target_noise_clip, config_.target_noise_clip);
       const auto [q1_next, q2_next] = critic_target_->forward(s_next, (a_next + noise).clamp(-1.0, 1.0));
@@ -118,7 +129,8 @@ class Rtd3Torch : public Rtd3Backend {
     Rtd3Stats stats{critic_loss.item<double>(), last_actor_loss_, q1.detach().mean().item<double>(), actor_step};
     if (actor_step) {
       // The deterministic policy gradient through Q1 (the critics' gradients are discarded).
-      const torch::Tensor actor_loss = -critic_->q1(s, actor_->act(features.narrow(1, 0, spec_.window))).mean();
+      const torch::Tensor actor_loss =
+          -critic_->q1(s, actor_->act(features.narrow(1, 0, spec_.window), previous)).mean();
       step(*actor_adam_, actor_loss, actor_->parameters());
       last_actor_loss_ = stats.actor_loss = actor_loss.item<double>();
     }

@@ -10,10 +10,11 @@ void NoisyActorAgent::reset(const AgentContext& context) {
   chaser_ = context.chaser;
   norm_sum_ = 0;
   decisions_ = 0;
+  last_action_.setZero();
 }
 
 ChaserCommand NoisyActorAgent::act(const Observation&) {
-  const std::vector<float> a = learner_.actions(history_.state().data(), 1);
+  const std::vector<float> a = learner_.actions(history_.state().data(), 1, last_action_.data());
   // std::normal_distribution needs a positive std: a zero one flies the actor as it is.
   std::normal_distribution<double> noise(0.0, std::max(noise_std_, 1e-12));
   Eigen::Vector3d flown;

@@ -1,5 +1,6 @@
 #include "app/train/rtd3_trainer.h"
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -58,6 +59,7 @@ Rtd3Setup checked_rtd3_setup(const TrainOptions& o) {
   setup.spec.window = o.history;
   setup.spec.resolution_px = o.resolution > 0 ? o.resolution : ActorSpec{}.resolution_px;
   setup.spec.depth_far_m = setup.scenes.front().camera.far_m;
+  setup.spec.previous_action = o.previous_action;
   actor_spec_from_json(to_json(setup.spec), "command line");  // the same range checks as a file's
   if (setup.scenes.front().chaser.attitude != AttitudeMode::Fixed)
     refuse("--scene", "the chaser's attitude must be fixed: the actor outputs a translation only");
@@ -75,6 +77,10 @@ Rtd3Setup checked_rtd3_setup(const TrainOptions& o) {
     throw InputError((std::filesystem::path(o.out) / kRtd3CheckpointFile).string(), "--resume", "no checkpoint to resume from");
   return setup;
 }
+
+// Floats kept with each frame: the privileged state, then the action that led to the frame
+// when the actor reads it (rtd3_torch.cpp reads them in this order).
+int frame_float_count(const ActorSpec& spec) { return kPrivilegedStateSize + (spec.previous_action ? spec.action_size : 0); }
 
 struct Rtd3Counters {
   int episode = 0;
@@ -140,7 +146,7 @@ Rtd3Run::Rtd3Run(const TrainOptions& o, const Rtd3Setup& setup)
       restored_(restored_counters()),
       command_(prepared_run_folder(o)),
       replay_(setup.spec.frame_spec(), static_cast<std::size_t>(o.replay_capacity),
-              ReplayOptions{1, o.gamma, false, 0.6, 1e-3, kPrivilegedStateSize, setup.spec.action_size}),
+              ReplayOptions{1, o.gamma, false, 0.6, 1e-3, frame_float_count(setup.spec), setup.spec.action_size}),
       encoder_(setup.spec.frame_spec()),
       history_(setup.spec.frame_spec()),
       agent_(learner_, history_, rng_),
@@ -177,15 +183,20 @@ Environment& Rtd3Run::env_for(long index, std::uint64_t seed) {
 
 void Rtd3Run::observe(const StepResult& result, const ChaserCommand* command) {
   encoder_.encode(result.observation, frame_);
+  // The frame's floats: its privileged state, then the action that led to it (none at the start).
   const PrivilegedState state = privileged_state(result.info, *episode_rules_);
+  std::array<float, kPrivilegedStateSize + 3> floats{};
+  std::copy(state.begin(), state.end(), floats.begin());
+  if (command)
+    std::copy(agent_.last_action().data(), agent_.last_action().data() + 3, floats.begin() + kPrivilegedStateSize);
   if (!command) {
     history_.reset(frame_);
-    replay_.begin_episode(frame_, state.data());
+    replay_.begin_episode(frame_, floats.data());
     return;
   }
   history_.push(frame_);
   replay_.add_step(0, static_cast<float>(result.reward), result.terminated, frame_, agent_.last_action().data(),
-                   state.data());
+                   floats.data());
   ++env_steps_;
   if (!learning_ || env_steps_ % o_.update_every != 0) return;
   replay_.sample(o_.batch, rng_, batch_);

@@ -22,7 +22,7 @@ std::string train_command_line(const TrainOptions& o) {
     << o.resolution << " --history " << o.history << " --threads " << o.threads << " --loss " << o.loss << (o.double_dqn ? " --double" : "")
     << (o.dueling ? " --dueling" : "") << " --n-step " << o.n_step << (o.prioritized ? " --per" : "")
     << " --per-alpha " << o.per_alpha << " --per-beta " << o.per_beta << " --augment-shift " << o.augment_shift_px
-    << " --randomise " << o.randomise
+    << " --randomise " << o.randomise << (o.previous_action ? " --previous-action" : "")
     << " --checkpoint-every "
     << o.checkpoint_every << " --eval-every " << o.eval_every << " --validate " << o.validate << " --eval-repeats " << o.eval_repeats
     << " --eval-max-steps " << o.eval_max_steps << (o.test_selected ? " --test-selected" : "")
@@ -108,6 +108,9 @@ void add_teacher_options(CLI::App* t, TrainOptions& o) {
                 "Each training episode's conditions: none, perturbations (noise, delay, blur 0-4), sky (sun, "
                 "Earth, eclipse, sensor models) or all; validation keeps the scene's own")
       ->check(CLI::IsMember({"none", "perturbations", "sky", "all"}))->capture_default_str();
+  t->add_flag("--previous-action", o.previous_action,
+              "--learner rtd3: the actor also reads the action it flew last (its own command, which the images do not "
+              "show)");
   t->add_option("--teacher", o.teacher,
                 "Learn by imitation (DAgger) of this agent, which sees the true state, e.g. oracle:discrete; the "
                 "network's outputs are then the logits of the teacher's action, not returns");

@@ -54,6 +54,7 @@ struct TrainOptions {
   std::string teacher;                // agent spec to imitate (DAgger), e.g. oracle:discrete; empty: DQN by TD
   double teacher_start = 1.0;         // unitless, chance the teacher flies at episode 0
   double teacher_end = 0.0;           // unitless, that chance after the decay (--eps-decay's episodes)
+  bool previous_action = false;       // --learner rtd3: the actor also reads the action it flew last
 
   // Bookkeeping.
   int checkpoint_every = 10;          // episodes between checkpoints (and curve redraws)

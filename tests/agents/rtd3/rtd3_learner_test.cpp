@@ -40,7 +40,9 @@ ReplayBatch bandit_batch(const ActorSpec& spec, const Eigen::Vector3f& best, std
   for (int b = 0; b < size; ++b) {
     const Eigen::Vector3f a(unit(rng), unit(rng), unit(rng));
     for (int i = 0; i < 3; ++i) batch.action_floats.push_back(a[i]);
-    for (int i = 0; i < 4; ++i) {
+    // The privileged state (4 floats), then the previous action when the actor reads it.
+    const int floats = 4 + (spec.previous_action ? 3 : 0);
+    for (int i = 0; i < floats; ++i) {
       batch.frame_floats.push_back(unit(rng));
       batch.next_frame_floats.push_back(unit(rng));
     }
@@ -50,6 +52,9 @@ ReplayBatch bandit_batch(const ActorSpec& spec, const Eigen::Vector3f& best, std
   return batch;
 }
 
+// With and without the previous action as an input.
+class Rtd3Bandit : public ::testing::TestWithParam<bool> {};
+
 Rtd3Config bandit_config() {
   Rtd3Config config;
   config.critic_state_size = 4;
@@ -58,8 +63,9 @@ Rtd3Config bandit_config() {
   return config;
 }
 
-TEST(Rtd3Learner, TheActorLearnsTheActionItsCriticsPrefer) {
-  const ActorSpec spec = small_actor();
+TEST_P(Rtd3Bandit, TheActorLearnsTheActionItsCriticsPrefer) {
+  ActorSpec spec = small_actor();
+  spec.previous_action = GetParam();
   Rtd3Learner learner(spec, bandit_config(), 7);
   const Eigen::Vector3f best(0.5f, -0.3f, 0.2f);
   std::mt19937_64 rng(11);
@@ -69,13 +75,17 @@ TEST(Rtd3Learner, TheActorLearnsTheActionItsCriticsPrefer) {
   EXPECT_LT(stats.critic_loss, 0.05);
   // The actor, on windows it has never seen, flies a* within 0.1 on each axis.
   const ReplayBatch fresh = bandit_batch(spec, best, rng, 4);
-  const std::vector<float> actions = learner.actions(fresh.states.data(), 4);
+  const std::vector<float> previous(12, 0.3f);
+  const std::vector<float> actions = learner.actions(fresh.states.data(), 4, previous.data());
   for (int b = 0; b < 4; ++b)
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(actions[3 * b + i], best[i], 0.1) << "window " << b << " axis " << i;
 }
 
+INSTANTIATE_TEST_SUITE_P(PreviousAction, Rtd3Bandit, ::testing::Bool());
+
 TEST(Rtd3Learner, AModelFileFliesTheLearnersActionsAndResumesFromACheckpoint) {
-  const ActorSpec spec = small_actor();
+  ActorSpec spec = small_actor();
+  spec.previous_action = true;
   Rtd3Learner learner(spec, bandit_config(), 3);
   std::mt19937_64 rng(5);
   for (int step = 0; step < 20; ++step) learner.update(bandit_batch(spec, Eigen::Vector3f(0.9f, 0, 0), rng, 8));
@@ -109,8 +119,12 @@ TEST(Rtd3Learner, AModelFileFliesTheLearnersActionsAndResumesFromACheckpoint) {
     window.insert(window.end(), frame.begin(), frame.end());
     window.insert(window.end(), frame.begin(), frame.end());
   }
-  const std::vector<float> a = learner.actions(window.data(), 1);
+  const std::vector<float> a = learner.actions(window.data(), 1);  // nullptr: zeros, as at an episode's start
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(command.u_B[i], a[i] * context.chaser.max_speed_mps, 1e-5) << i;
+  // Its next decision reads the same window (the frame again) and the action it just flew.
+  const ChaserCommand second = agent->act(observation);
+  const std::vector<float> a2 = learner.actions(window.data(), 1, a.data());
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(second.u_B[i], a2[i] * context.chaser.max_speed_mps, 1e-5) << i;
 
   // A checkpoint restores into a fresh learner of the same actor, and acts the same.
   Rtd3Learner resumed(spec, bandit_config(), 99);
