@@ -70,7 +70,7 @@ TEST_P(Rtd3Bandit, TheActorLearnsTheActionItsCriticsPrefer) {
   const Eigen::Vector3f best(0.5f, -0.3f, 0.2f);
   std::mt19937_64 rng(11);
   Rtd3Stats stats;
-  for (int step = 0; step < 600; ++step) stats = learner.update(bandit_batch(spec, best, rng, 32));
+  for (int step = 0; step < 400; ++step) stats = learner.update(bandit_batch(spec, best, rng, 32));
   // The critics fit -|a - a*|^2 (its variance over uniform actions is about 1).
   EXPECT_LT(stats.critic_loss, 0.05);
   // The actor, on windows it has never seen, flies a* within 0.1 on each axis.

@@ -27,7 +27,7 @@ TEST(IlluminationExperiment, QuickFliesEveryTrackerUnderEachSkyWithItsFrameStrip
   ASSERT_EQ(avt::testing::run_avt("experiment illumination --quick --out " + (dir / "out").string(), dir / "log.txt"), 0)
       << read_text(dir / "log.txt");
   const nlohmann::json summary = read_json(dir / "out/summary.json");
-  ASSERT_EQ(summary["rows"].size(), 56u);  // seven trackers x eight conditions
+  ASSERT_EQ(summary["rows"].size(), 64u);  // eight trackers x eight conditions
   std::set<std::string> scenes;
   for (std::size_t i = 0; i < summary["rows"].size(); ++i) {
     const nlohmann::json& row = summary["rows"][i];

@@ -71,7 +71,7 @@ TEST_F(LocalSlurm, Table2QuickOnThreeShardsMergesToTheUnshardedRun) {
     EXPECT_EQ(untimed_rows(sharded / row / "results.csv"), untimed_rows(plain / row / "results.csv")) << row;
     EXPECT_EQ(untimed(read_json(sharded / row / "summary.json")), untimed(read_json(plain / row / "summary.json"))) << row;
   }
-  EXPECT_EQ(rows, 14);  // the rows of scenes/experiments/table2.json
+  EXPECT_EQ(rows, 15);  // the rows of scenes/experiments/table2.json
 }
 
 }  // namespace
