@@ -20,6 +20,13 @@ torch::Tensor window_tensor(const std::uint8_t* states, int n, const ActorSpec& 
   return states_to_tensor(states, n, spec.frame_spec());
 }
 
+// n x 4 x H x W floats in [0, 1]: the newest frame of each stored window, converted alone.
+torch::Tensor newest_frame(const std::uint8_t* states, int n, const ActorSpec& spec) {
+  const torch::Tensor bytes = torch::from_blob(const_cast<std::uint8_t*>(states),
+                                               {n, spec.window * 4, spec.resolution_px, spec.resolution_px}, torch::kUInt8);
+  return bytes.narrow(1, (spec.window - 1) * 4, 4).to(torch::kFloat32).div_(255.0);
+}
+
 // A (rows x columns) float tensor owning a copy of `values`.
 torch::Tensor matrix_tensor(const std::vector<float>& values, std::int64_t rows, std::int64_t columns) {
   return torch::from_blob(const_cast<float*>(values.data()), {rows, columns}, torch::kFloat32).clone();
@@ -89,8 +96,7 @@ class Rtd3Torch : public Rtd3Backend {
     // The window and the next one overlap in all but one frame (1-step transitions): encode
     // the window plus the next state's newest frame once, B x (window + 1) x features.
     const torch::Tensor states = window_tensor(batch.states.data(), batch.size, spec_);
-    const torch::Tensor next = window_tensor(batch.next_states.data(), batch.size, spec_);
-    const torch::Tensor frames = torch::cat({states, next.narrow(1, (spec_.window - 1) * 4, 4)}, 1);
+    const torch::Tensor frames = torch::cat({states, newest_frame(batch.next_states.data(), batch.size, spec_)}, 1);
     torch::Tensor features;
     {
       // Only an actor step needs the encoder's gradient.

@@ -187,13 +187,12 @@ void Rtd3Run::observe(const StepResult& result, const ChaserCommand* command) {
   const PrivilegedState state = privileged_state(result.info, *episode_rules_);
   std::array<float, kPrivilegedStateSize + 3> floats{};
   std::copy(state.begin(), state.end(), floats.begin());
-  if (command)
-    std::copy(agent_.last_action().data(), agent_.last_action().data() + 3, floats.begin() + kPrivilegedStateSize);
   if (!command) {
     history_.reset(frame_);
     replay_.begin_episode(frame_, floats.data());
     return;
   }
+  std::copy(agent_.last_action().data(), agent_.last_action().data() + 3, floats.begin() + kPrivilegedStateSize);
   history_.push(frame_);
   replay_.add_step(0, static_cast<float>(result.reward), result.terminated, frame_, agent_.last_action().data(),
                    floats.data());
