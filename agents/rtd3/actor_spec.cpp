@@ -15,6 +15,10 @@ NetworkSpec ActorSpec::frame_spec() const {
   return spec;
 }
 
+bool is_actor_resolution(int resolution_px) {
+  return resolution_px >= 32 && resolution_px <= 256 && resolution_px % 16 == 0;
+}
+
 nlohmann::json to_json(const ActorSpec& s) {
   return {{"window", s.window}, {"resolution_px", s.resolution_px}, {"depth_far_m", s.depth_far_m},
           {"action_size", s.action_size}, {"previous_action", s.previous_action}};
@@ -31,10 +35,8 @@ ActorSpec actor_spec_from_json(const nlohmann::json& j, const std::string& file)
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, "actor", std::string("is malformed: ") + e.what());
   }
-  // The encoder halves the side four times (agents/rtd3/recurrent_actor.h).
   if (s.window < 1 || s.window > 16) throw InputError(file, "actor.window", "must be in [1, 16]");
-  if (s.resolution_px < 32 || s.resolution_px > 256 || s.resolution_px % 16 != 0)
-    throw InputError(file, "actor.resolution_px", "must be a multiple of 16 in [32, 256]");
+  if (!is_actor_resolution(s.resolution_px)) throw InputError(file, "actor.resolution_px", kActorResolutionRule);
   if (!(s.depth_far_m > 0)) throw InputError(file, "actor.depth_far_m", "must be positive");
   if (s.action_size != 3) throw InputError(file, "actor.action_size", "must be 3 (a translational velocity command)");
   return s;

@@ -21,6 +21,11 @@ struct ActorSpec {
   NetworkSpec frame_spec() const;
 };
 
+// The encoder halves the side four times (agents/rtd3/recurrent_actor.h): a multiple of 16 in
+// [32, 256]. Shared by the file check and the trainer's --resolution check.
+bool is_actor_resolution(int resolution_px);
+inline constexpr const char* kActorResolutionRule = "must be a multiple of 16 in [32, 256]";
+
 nlohmann::json to_json(const ActorSpec& spec);
 // Throws InputError naming `file` and the field when one is missing or out of range.
 ActorSpec actor_spec_from_json(const nlohmann::json& json, const std::string& file);

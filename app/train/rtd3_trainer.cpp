@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "agents/dqn/frame_encoder.h"
 #include "agents/dqn/frame_history.h"
@@ -60,7 +59,8 @@ Rtd3Setup checked_rtd3_setup(const TrainOptions& o) {
   setup.spec.resolution_px = o.resolution > 0 ? o.resolution : ActorSpec{}.resolution_px;
   setup.spec.depth_far_m = setup.scenes.front().camera.far_m;
   setup.spec.previous_action = o.previous_action;
-  actor_spec_from_json(to_json(setup.spec), "command line");  // the same range checks as a file's
+  // The command line's own names: --history is range-checked by CLI11, the side here.
+  if (!is_actor_resolution(setup.spec.resolution_px)) refuse("--resolution", kActorResolutionRule);
   if (setup.scenes.front().chaser.attitude != AttitudeMode::Fixed)
     refuse("--scene", "the chaser's attitude must be fixed: the actor outputs a translation only");
   setup.config.gamma = o.gamma;
@@ -82,14 +82,6 @@ Rtd3Setup checked_rtd3_setup(const TrainOptions& o) {
 // when the actor reads it (rtd3_torch.cpp reads them in this order).
 int frame_float_count(const ActorSpec& spec) { return kPrivilegedStateSize + (spec.previous_action ? spec.action_size : 0); }
 
-struct Rtd3Counters {
-  int episode = 0;
-  long env_steps = 0;
-  long updates = 0;
-  double wall_s = 0;
-  nlohmann::json best = nullptr;
-};
-
 class Rtd3Run {
  public:
   Rtd3Run(const TrainOptions& o, const Rtd3Setup& setup);
@@ -108,14 +100,14 @@ class Rtd3Run {
   nlohmann::json model_info() const { return {{"episodes", episode_}, {"command", command_}, {"randomise", o_.randomise}}; }
   double wall_s() const { return restored_.wall_s + std::chrono::duration<double>(Rtd3Clock::now() - t0_).count(); }
   bool over_budget() const { return o_.wall_budget_min > 0 && wall_s() >= 60.0 * o_.wall_budget_min; }
-  Rtd3Counters restored_counters();
+  TrainingCounters resumed_counters();
 
   const TrainOptions& o_;
   const Rtd3Setup& setup_;
   const std::filesystem::path out_;
   Rtd3Learner learner_;
   std::mt19937_64 rng_;
-  const Rtd3Counters restored_;
+  const TrainingCounters restored_;
   const std::string command_;
   ReplayBuffer replay_;
   FrameEncoder encoder_;
@@ -143,7 +135,7 @@ Rtd3Run::Rtd3Run(const TrainOptions& o, const Rtd3Setup& setup)
       out_(o.out),
       learner_(setup.spec, setup.config, o.seed),
       rng_(o.seed ^ 0x5DEECE66DULL),
-      restored_(restored_counters()),
+      restored_(resumed_counters()),
       command_(prepared_run_folder(o)),
       replay_(setup.spec.frame_spec(), static_cast<std::size_t>(o.replay_capacity),
               ReplayOptions{1, o.gamma, false, 0.6, 1e-3, frame_float_count(setup.spec), setup.spec.action_size}),
@@ -163,12 +155,9 @@ Rtd3Run::Rtd3Run(const TrainOptions& o, const Rtd3Setup& setup)
                  o.resume ? (", resuming at episode " + std::to_string(restored_.episode)).c_str() : "");
 }
 
-Rtd3Counters Rtd3Run::restored_counters() {
+TrainingCounters Rtd3Run::resumed_counters() {
   if (!o_.resume) return {};
-  const nlohmann::json state = learner_.load_checkpoint(std::filesystem::path(o_.out) / kRtd3CheckpointFile);
-  std::istringstream(state.at("rng").get<std::string>()) >> rng_;
-  return {state.at("episode").get<int>(), state.at("env_steps").get<long>(), state.at("updates").get<long>(),
-          state.at("wall_s").get<double>(), state.value("best_validation", nlohmann::json())};
+  return restored_counters(learner_.load_checkpoint(std::filesystem::path(o_.out) / kRtd3CheckpointFile), rng_);
 }
 
 Environment& Rtd3Run::env_for(long index, std::uint64_t seed) {
@@ -267,9 +256,7 @@ void Rtd3Run::validate() {
 
 void Rtd3Run::save_checkpoint() {
   learner_.save_checkpoint(out_ / kRtd3CheckpointFile,
-                           {{"episode", episode_}, {"env_steps", env_steps_}, {"updates", updates_}, {"wall_s", wall_s()},
-                            {"rng", (std::ostringstream() << rng_).str()}, {"command", command_},
-                            {"best_validation", best_}});
+                           checkpoint_state({episode_, env_steps_, updates_, wall_s(), best_}, rng_, command_));
   learner_.save_model(out_ / kFinalModel, model_info(), setup_.trained_for);
   write_training_curves(log_.curves("rtd3 (GRU actor, RGB-D), targets " + o_.targets), out_ / "curves.png");
 }
@@ -285,12 +272,9 @@ TrainResult Rtd3Run::finish() {
   result.wall_s = wall_s();
   result.replay_bytes = replay_.memory_bytes();
   result.model = out_ / kFinalModel;
-  nlohmann::json held_out = nullptr;
-  const std::filesystem::path selected = out_ / kSelectedModel;
-  if (o_.test_selected && !result.interrupted && std::filesystem::exists(selected)) {
-    const Aggregate test = evaluate_held_out_once(o_, selected, out_ / "heldout", kAgentPrefix);
-    held_out = {{"model", selected.string()}, {"ael", test.ael}, {"aer", test.aer}, {"episodes", test.episodes}};
-  }
+  // The held-out protocol, once, on the model chosen by validation alone.
+  const nlohmann::json held_out =
+      held_out_test_summary(o_, result.interrupted, out_ / kSelectedModel, out_ / "heldout", kAgentPrefix);
   const nlohmann::json summary = {{"command", command_},
                                   {"learner", "rtd3"},
                                   {"actor", to_json(setup_.spec)},

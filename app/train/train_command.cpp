@@ -111,13 +111,14 @@ void add_teacher_options(CLI::App* t, TrainOptions& o) {
   t->add_flag("--previous-action", o.previous_action,
               "--learner rtd3: the actor also reads the action it flew last (its own command, which the images do not "
               "show)");
-  t->add_option("--teacher", o.teacher,
+  CLI::Option* teacher = t->add_option("--teacher", o.teacher,
                 "Learn by imitation (DAgger) of this agent, which sees the true state, e.g. oracle:discrete; the "
                 "network's outputs are then the logits of the teacher's action, not returns");
+  // The teacher's share means nothing without a teacher: refused (exit 2) rather than ignored.
   t->add_option("--teacher-start", o.teacher_start, "Chance the teacher flies at episode 0")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->needs(teacher);
   t->add_option("--teacher-end", o.teacher_end, "Chance the teacher flies after --eps-decay episodes")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->needs(teacher);
 }
 
 // Bookkeeping: checkpoints, validation, budget, seed.

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "agents/dqn/dqn_learner.h"
 #include "agents/dqn/frame_history.h"
@@ -64,15 +63,6 @@ LearnerConfig learner_config(const TrainOptions& o) {
   return config;
 }
 
-// What a training checkpoint restores besides the networks and Adam.
-struct Counters {
-  int episode = 0;       // training episodes finished
-  long env_steps = 0;    // warm-up included
-  long updates = 0;      // Adam steps
-  double wall_s = 0;     // s spent by the earlier parts of the run
-  nlohmann::json best = nullptr;  // the best validation so far: {episode, ael, aer, wall_s}
-};
-
 // Prioritized replay's importance exponent: linear from --per-beta at episode 0 to 1 at the end.
 double per_beta_at(const TrainOptions& o, int episode) {
   return o.per_beta + (1.0 - o.per_beta) * std::min(1.0, static_cast<double>(episode) / std::max(1, o.episodes));
@@ -107,13 +97,9 @@ TrainingSetup checked_setup(const TrainOptions& o) {
 }
 
 // The counters and exploration stream a checkpoint restores into `learner` and `rng`.
-Counters restored_counters(const TrainOptions& o, DqnLearner& learner, std::mt19937_64& rng) {
+TrainingCounters resumed_counters(const TrainOptions& o, DqnLearner& learner, std::mt19937_64& rng) {
   if (!o.resume) return {};
-  const nlohmann::json state = learner.load_checkpoint(std::filesystem::path(o.out) / kCheckpointFile);
-  Counters restored{state.at("episode").get<int>(), state.at("env_steps").get<long>(), state.at("updates").get<long>(),
-                    state.at("wall_s").get<double>(), state.value("best_validation", nlohmann::json())};
-  std::istringstream(state.at("rng").get<std::string>()) >> rng;
-  return restored;
+  return restored_counters(learner.load_checkpoint(std::filesystem::path(o.out) / kCheckpointFile), rng);
 }
 
 // One training run: the learner, replay and agent, stepped as warm-up, training episodes
@@ -149,7 +135,7 @@ class TrainingRun {
   const std::filesystem::path out_;
   DqnLearner learner_;
   std::mt19937_64 rng_;
-  const Counters restored_;
+  const TrainingCounters restored_;
   const std::string command_;
   ReplayBuffer replay_;
   FrameHistory history_;
@@ -173,7 +159,7 @@ TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
       out_(o.out),
       learner_(setup.spec, setup.config, o.seed),
       rng_(o.seed ^ 0x5DEECE66DULL),
-      restored_(restored_counters(o, learner_, rng_)),
+      restored_(resumed_counters(o, learner_, rng_)),
       command_(prepared_run_folder(o)),
       replay_(setup.spec, static_cast<std::size_t>(o.replay_capacity),
               ReplayOptions{o.n_step, o.gamma, o.prioritized, o.per_alpha}),
@@ -281,11 +267,9 @@ void TrainingRun::validate() {
 }
 
 void TrainingRun::save_checkpoint() {
-  learner_.save_checkpoint(out_ / kCheckpointFile,
-                           {{"episode", episode_}, {"env_steps", recorder_.env_steps()},
-                            {"updates", recorder_.updates()}, {"wall_s", wall_s()},
-                            {"rng", (std::ostringstream() << rng_).str()}, {"command", command_},
-                            {"best_validation", best_}});
+  learner_.save_checkpoint(
+      out_ / kCheckpointFile,
+      checkpoint_state({episode_, recorder_.env_steps(), recorder_.updates(), wall_s(), best_}, rng_, command_));
   learner_.save_model(out_ / kFinalModelFile, model_info(), setup_.trained_for);
   write_training_curves(log_.curves(title_), out_ / "curves.png");
 }
@@ -303,13 +287,8 @@ TrainResult TrainingRun::finish() {
   result.replay_bytes = replay_.memory_bytes();
   result.model = out_ / kFinalModelFile;
   // The held-out protocol, once, on the model chosen by validation alone.
-  nlohmann::json held_out = nullptr;
-  const std::filesystem::path selected = out_ / kSelectedModelFile;
-  if (o_.test_selected && !result.interrupted && std::filesystem::exists(selected)) {
-    const Aggregate test = evaluate_held_out_once(o_, selected, out_ / "heldout");
-    held_out = {{"model", selected.string()}, {"ael", test.ael}, {"aer", test.aer},
-                {"episodes", test.episodes}, {"report", (out_ / "heldout" / "report.md").string()}};
-  }
+  const nlohmann::json held_out =
+      held_out_test_summary(o_, result.interrupted, out_ / kSelectedModelFile, out_ / "heldout");
   write_file_atomically(out_ / "summary.json", summary(result, held_out).dump(2) + "\n");
   return result;
 }

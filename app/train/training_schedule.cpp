@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "app/common/interrupt.h"
 #include "engine/env/episode_seeds.h"
@@ -21,6 +22,17 @@ std::uint64_t warmup_seed(std::uint64_t base, long w, int first_episode) {
 }
 
 std::uint64_t episode_seed(std::uint64_t base, int episode) { return training_seed(base, kTrainingSeedOffset, episode); }
+
+nlohmann::json checkpoint_state(const TrainingCounters& c, const std::mt19937_64& rng, const std::string& command) {
+  return {{"episode", c.episode}, {"env_steps", c.env_steps}, {"updates", c.updates}, {"wall_s", c.wall_s},
+          {"rng", (std::ostringstream() << rng).str()}, {"command", command}, {"best_validation", c.best}};
+}
+
+TrainingCounters restored_counters(const nlohmann::json& state, std::mt19937_64& rng) {
+  std::istringstream(state.at("rng").get<std::string>()) >> rng;
+  return {state.at("episode").get<int>(), state.at("env_steps").get<long>(), state.at("updates").get<long>(),
+          state.at("wall_s").get<double>(), state.value("best_validation", nlohmann::json())};
+}
 
 double decay_progress(const TrainOptions& o, int episode) {
   const int decay = o.epsilon_decay_episodes > 0 ? o.epsilon_decay_episodes : std::max(1, o.episodes / 2);

@@ -3,7 +3,10 @@
 // of its warm-up and training episodes, its decay schedules, folder names and the prepared
 // run folder.
 #include <cstdint>
+#include <random>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "app/train/train_options.h"
 #include "engine/scene/scene_spec.h"
@@ -24,6 +27,20 @@ double epsilon_at(const TrainOptions& options, int episode);
 std::string episode_folder(int episode);
 // The library model a scene tracks, or the scene's name for a mesh file.
 std::string target_label(const SceneSpec& scene);
+
+// What a checkpoint restores besides the networks and the optimiser.
+struct TrainingCounters {
+  int episode = 0;                // training episodes finished
+  long env_steps = 0;             // warm-up included
+  long updates = 0;               // optimiser steps
+  double wall_s = 0;              // s spent by the run's earlier parts
+  nlohmann::json best = nullptr;  // the best validation so far: {episode, ael, aer, wall_s}
+};
+// The run state every learner's checkpoint stores: the counters, the exploration stream and
+// the command; restored_counters is its inverse, and puts the stream back into `rng`.
+nlohmann::json checkpoint_state(const TrainingCounters& counters, const std::mt19937_64& rng,
+                                const std::string& command);
+TrainingCounters restored_counters(const nlohmann::json& state, std::mt19937_64& rng);
 
 // The run folder made ready (models/, command.txt) and SIGINT caught; the command it holds.
 std::string prepared_run_folder(const TrainOptions& options);

@@ -60,6 +60,14 @@ Aggregate evaluate_held_out_once(const TrainOptions& o, const std::filesystem::p
   return aggregate(run_evaluation(eval).rows);
 }
 
+nlohmann::json held_out_test_summary(const TrainOptions& o, bool interrupted, const std::filesystem::path& selected,
+                                     const std::filesystem::path& out, const std::string& agent_prefix) {
+  if (!o.test_selected || interrupted || !std::filesystem::exists(selected)) return nullptr;
+  const Aggregate test = evaluate_held_out_once(o, selected, out, agent_prefix);
+  return {{"model", selected.string()}, {"ael", test.ael}, {"aer", test.aer}, {"episodes", test.episodes},
+          {"report", (out / "report.md").string()}};
+}
+
 bool better_validation(const Aggregate& a, const Aggregate& b) {
   return a.ael > b.ael || (a.ael == b.ael && a.aer > b.aer);
 }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "app/eval/metrics.h"
 #include "app/train/train_options.h"
 
@@ -29,6 +31,12 @@ Aggregate evaluate_validation(const TrainOptions& options, const std::filesystem
 // The one held-out run: 6 held-out targets x 20 repeats, base seed 0, full-length episodes.
 Aggregate evaluate_held_out_once(const TrainOptions& options, const std::filesystem::path& model,
                                  const std::filesystem::path& out, const std::string& agent_prefix = "dqn:");
+
+// --test-selected at a run's end: the held-out run above on `selected`, only when the run was not
+// interrupted and validation chose a model; its figures for summary.json (null when not run).
+nlohmann::json held_out_test_summary(const TrainOptions& options, bool interrupted,
+                                     const std::filesystem::path& selected, const std::filesystem::path& out,
+                                     const std::string& agent_prefix = "dqn:");
 
 // Whether validation result `a` beats `b`: higher AEL, then higher AER.
 bool better_validation(const Aggregate& a, const Aggregate& b);

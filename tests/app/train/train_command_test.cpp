@@ -110,6 +110,9 @@ TEST(TrainCommand, ATeacherWithoutDiscreteActionsOrWithPrioritizedReplayExitsTwo
   EXPECT_EQ(run(small_training(dir / "per", 2) + " --teacher oracle:discrete --per", dir / "per.txt"), 2);
   EXPECT_NE(read(dir / "per.txt").find("--per"), std::string::npos) << read(dir / "per.txt");
   EXPECT_EQ(run(small_training(dir / "unknown", 2) + " --teacher nobody", dir / "unknown.txt"), 2);
+  // A teacher's share without a teacher is refused, not silently ignored.
+  EXPECT_EQ(run(small_training(dir / "share", 2) + " --teacher-end 0.2", dir / "share.txt"), 2);
+  EXPECT_NE(read(dir / "share.txt").find("--teacher"), std::string::npos) << read(dir / "share.txt");
 }
 
 TEST(TrainCommand, TheRecurrentTd3WritesAFlyableModelAndResumes) {
@@ -161,6 +164,11 @@ TEST(TrainCommand, TheRecurrentTd3RefusesWhatItCannotLearnFromWithExitTwo) {
     EXPECT_EQ(run(base + flags, log), 2) << flags << ": " << read(log);
     EXPECT_NE(read(log).find(field), std::string::npos) << read(log);
   }
+  // A side the encoder cannot halve four times is named by its flag, not the file's field.
+  std::string odd_side = base;
+  odd_side.replace(odd_side.find("--resolution 32"), 15, "--resolution 40");
+  EXPECT_EQ(run(odd_side, dir / "side.txt"), 2) << read(dir / "side.txt");
+  EXPECT_NE(read(dir / "side.txt").find("--resolution"), std::string::npos) << read(dir / "side.txt");
 }
 
 TEST(TrainCommand, ValidationUsesTrainingTargetsWithTheirOwnSeedsAndSelectsAModel) {
