@@ -2,8 +2,8 @@
 # The shipped student's recipe (agents/README.md, round 4): a DAgger student of oracle:discrete,
 # one ConvNet on RGB-D at 84 px, under randomised perturbations and skies, on one core for 75
 # minutes (its validation-best model is OUT/model_selected.avtdqn). Run it under nohup; run it
-# again to resume after a kill. RESOLUTION=64 gives round 2's student (64 px; it was trained as
-# 40 minutes, then the same run resumed to 75).
+# again to resume after a kill. RESOLUTION=64 gives round 2's input (64 px); round 2's run itself
+# was 40 minutes, then resumed to 75, and a resume refills the replay, so it is not bit for bit.
 # Usage: scripts/train_student.sh [OUT]
 set -euo pipefail
 out=${1:-runs/student}

@@ -46,6 +46,9 @@ Aggregate evaluate_validation(const TrainOptions& o, const std::filesystem::path
   return aggregate(run_evaluation(eval).rows);
 }
 
+namespace {
+
+// The one held-out run: 6 held-out targets x 20 repeats, base seed 0, full-length episodes.
 Aggregate evaluate_held_out_once(const TrainOptions& o, const std::filesystem::path& model,
                                  const std::filesystem::path& out, const std::string& agent_prefix) {
   EvalOptions eval;
@@ -59,6 +62,8 @@ Aggregate evaluate_held_out_once(const TrainOptions& o, const std::filesystem::p
   eval.quiet = o.quiet;
   return aggregate(run_evaluation(eval).rows);
 }
+
+}  // namespace
 
 nlohmann::json held_out_test_summary(const TrainOptions& o, bool interrupted, const std::filesystem::path& selected,
                                      const std::filesystem::path& out, const std::string& agent_prefix) {

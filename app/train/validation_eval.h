@@ -28,12 +28,9 @@ std::string validation_targets(const std::string& spec);
 Aggregate evaluate_validation(const TrainOptions& options, const std::filesystem::path& model,
                               const std::filesystem::path& out, const std::string& agent_prefix = "dqn:");
 
-// The one held-out run: 6 held-out targets x 20 repeats, base seed 0, full-length episodes.
-Aggregate evaluate_held_out_once(const TrainOptions& options, const std::filesystem::path& model,
-                                 const std::filesystem::path& out, const std::string& agent_prefix = "dqn:");
-
-// --test-selected at a run's end: the held-out run above on `selected`, only when the run was not
-// interrupted and validation chose a model; its figures for summary.json (null when not run).
+// --test-selected at a run's end: the one held-out run (6 held-out targets x 20 repeats, base
+// seed 0, full-length episodes) on `selected`, into `out`, only when the run was not interrupted
+// and validation chose a model; its figures for summary.json (null when not run).
 nlohmann::json held_out_test_summary(const TrainOptions& options, bool interrupted,
                                      const std::filesystem::path& selected, const std::filesystem::path& out,
                                      const std::string& agent_prefix = "dqn:");
