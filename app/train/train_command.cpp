@@ -29,7 +29,8 @@ std::string train_command_line(const TrainOptions& o) {
     << (o.wall_budget_min > 0 ? " --wall-budget-min " + std::to_string(o.wall_budget_min) : "") << " --seed " << o.seed
     << " --out " << o.out;
   if (!o.teacher.empty())
-    c << " --teacher " << o.teacher << " --teacher-start " << o.teacher_start << " --teacher-end " << o.teacher_end;
+    c << " --teacher " << o.teacher << " --teacher-start " << o.teacher_start << " --teacher-end " << o.teacher_end
+      << " --teacher-loss " << o.teacher_loss;
   return c.str();
 }
 
@@ -112,13 +113,18 @@ void add_teacher_options(CLI::App* t, TrainOptions& o) {
               "--learner rtd3: the actor also reads the action it flew last (its own command, which the images do not "
               "show)");
   CLI::Option* teacher = t->add_option("--teacher", o.teacher,
-                "Learn by imitation (DAgger) of this agent, which sees the true state, e.g. oracle:discrete; the "
-                "network's outputs are then the logits of the teacher's action, not returns");
+                "Learn from this agent, which sees the true state, e.g. oracle:discrete: by imitation (DAgger; the "
+                "network's outputs are then the logits of the teacher's action, not returns) or, with "
+                "--teacher-loss td, by TD from its share of the flying");
   // The teacher's share means nothing without a teacher: refused (exit 2) rather than ignored.
   t->add_option("--teacher-start", o.teacher_start, "Chance the teacher flies at episode 0")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->needs(teacher);
   t->add_option("--teacher-end", o.teacher_end, "Chance the teacher flies after --eps-decay episodes")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->needs(teacher);
+  t->add_option("--teacher-loss", o.teacher_loss,
+                "imitation: the network learns the teacher's label (DAgger); td: it learns by TD from the flown "
+                "action and its reward, as the paper's DQN, and the teacher only chooses part of the flying")
+      ->check(CLI::IsMember({"imitation", "td"}))->capture_default_str()->needs(teacher);
 }
 
 // Bookkeeping: checkpoints, validation, budget, seed.

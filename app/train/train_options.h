@@ -54,6 +54,8 @@ struct TrainOptions {
   std::string teacher;                // agent spec to imitate (DAgger), e.g. oracle:discrete; empty: DQN by TD
   double teacher_start = 1.0;         // unitless, chance the teacher flies at episode 0
   double teacher_end = 0.0;           // unitless, that chance after the decay (--eps-decay's episodes)
+  std::string teacher_loss = "imitation";  // imitation (DAgger: the teacher's label) | td (DQN by TD on the flown
+                                           // action and its reward: the teacher only guides exploration)
   bool previous_action = false;       // --learner rtd3: the actor also reads the action it flew last
 
   // Bookkeeping.

@@ -85,7 +85,7 @@ TrainingSetup checked_setup(const TrainOptions& o) {
   setup.trained_for = to_json(requirements_of(setup.scenes.front()));
   setup.config = learner_config(o);
   setup.conditions = parse_condition_draw(o.randomise);
-  if (!o.teacher.empty() && o.prioritized)
+  if (!o.teacher.empty() && o.teacher_loss == "imitation" && o.prioritized)
     throw InputError("command line", "--per", "has no TD error to prioritise by under --teacher (imitation)");
   if (o.eval_every > 0) validation_targets(o.validate);  // a held-out target here is an error
   if (o.replay_capacity < o.batch + 2 * setup.spec.history)
@@ -175,7 +175,10 @@ TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
   recorder_.restore_counts(restored_.env_steps, restored_.updates);
   if (!o.teacher.empty()) {
     student_ = static_cast<TeacherMixAgent*>(agent_.get());
-    recorder_.set_imitation([student = student_] { return student->teacher_action(); });
+    // Under --teacher-loss td the replay keeps the flown action and the TD loss: the teacher
+    // only guides exploration, and the outputs stay returns.
+    if (o.teacher_loss == "imitation")
+      recorder_.set_imitation([student = student_] { return student->teacher_action(); });
   }
   if (!o.quiet)
     std::fprintf(stderr, "train %s %s: %zu targets, replay %d frames = %.0f MB, input %dx%dx%d, %d threads%s\n",
@@ -196,7 +199,10 @@ Environment& TrainingRun::env_for(long index, std::uint64_t seed) {
 
 nlohmann::json TrainingRun::model_info() const {
   nlohmann::json info = {{"episodes", episode_}, {"command", command_}, {"randomise", o_.randomise}};
-  if (student_) info["trained_by"] = "imitation (DAgger) of " + o_.teacher + "; the outputs are logits, not returns";
+  if (student_ && o_.teacher_loss == "imitation")
+    info["trained_by"] = "imitation (DAgger) of " + o_.teacher + "; the outputs are logits, not returns";
+  else if (student_)
+    info["trained_by"] = "DQN by TD (reinforcement); " + o_.teacher + " flew a share of the training decisions";
   return info;
 }
 

@@ -100,6 +100,23 @@ TEST(TrainCommand, AStudentOfTheDiscreteOracleLearnsItsChoicesFromImages) {
   EXPECT_GT(learnt, random + 100) << "student " << learnt << " vs random " << random;
 }
 
+TEST(TrainCommand, ATeacherThatOnlyGuidesExplorationLeavesADqnOfReturns) {
+  // --teacher-loss td: the oracle flies part of the episodes, but the network learns by TD from
+  // the flown actions and their rewards (prioritized replay allowed), so its outputs are returns.
+  const fs::path dir = fresh_dir("guided");
+  ASSERT_EQ(run(small_training(dir / "run", 10) + " --teacher oracle:discrete --teacher-loss td --per", dir / "train.txt"), 0)
+      << read(dir / "train.txt");
+  EXPECT_NE(read(dir / "run" / "command.txt").find("--teacher-loss td"), std::string::npos);
+  const nlohmann::json header = read_checkpoint_file(dir / "run" / "model.avtdqn").header;
+  EXPECT_NE(header["info"]["trained_by"].get<std::string>().find("DQN by TD"), std::string::npos) << header["info"];
+  const double learnt = mean_return("dqn:" + (dir / "run" / "model.avtdqn").string(), dir / "dqn", 4);
+  const double random = mean_return("random", dir / "random", 4);
+  EXPECT_GT(learnt, random + 100) << "guided dqn " << learnt << " vs random " << random;
+  // A loss without a teacher is refused, not ignored.
+  EXPECT_EQ(run(small_training(dir / "alone", 2) + " --teacher-loss td", dir / "alone.txt"), 2);
+  EXPECT_NE(read(dir / "alone.txt").find("--teacher"), std::string::npos) << read(dir / "alone.txt");
+}
+
 TEST(TrainCommand, ATeacherWithoutDiscreteActionsOrWithPrioritizedReplayExitsTwo) {
   const fs::path dir = fresh_dir("bad_teacher");
   // The PID oracle in velocity mode flies continuous commands: nothing to label the 11 actions
