@@ -1,10 +1,12 @@
 #include "engine/sensors/camera_model.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "engine/image/cv_image.h"
 #include "engine/sensors/noise_field.h"
+#include "engine/sensors/row_stripes.h"
 
 namespace avt {
 
@@ -17,32 +19,37 @@ void add_sensor_noise(const CameraSensorSpec& spec, const SensorState& state, Im
   const float shot_scale = spec.shot_noise ? static_cast<float>(1.0 / state.electrons_per_level) : 0.0f;
   const float read_var = static_cast<float>(state.read_noise_levels * state.read_noise_levels);
   const int count = signal.width_px() * 3;
-  for (int y = 0; y < signal.height_px(); ++y) {
-    float* s = signal.row(y);
-    const float* n = noise.row(y);
-    for (int i = 0; i < count; ++i) {
-      const float level = std::max(s[i], 0.0f);
-      s[i] = std::max(level + std::sqrt(level * shot_scale + read_var) * n[i], 0.0f);
+  for_row_stripes(signal.height_px(), [&](int y_begin, int y_end) {
+    for (int y = y_begin; y < y_end; ++y) {
+      float* s = signal.row(y);
+      const float* n = noise.row(y);
+      for (int i = 0; i < count; ++i) {
+        const float level = std::max(s[i], 0.0f);
+        s[i] = std::max(level + std::sqrt(level * shot_scale + read_var) * n[i], 0.0f);
+      }
     }
-  }
+  });
 }
 
 // One pass of the spill along every column, rows in `order` (+1 down, -1 up): each pixel
-// takes what it can hold of the charge carried from the pixels before it.
+// takes what it can hold of the charge carried from the pixels before it. Columns are
+// independent, so stripes of them run in parallel.
 void spill_pass(Image32f3& signal, const Image32f3& excess, float saturation, int order, std::vector<float>& carry) {
   const int count = signal.width_px() * 3;
   carry.assign(static_cast<std::size_t>(count), 0.0f);
-  for (int k = 0; k < signal.height_px(); ++k) {
-    const int y = order > 0 ? k : signal.height_px() - 1 - k;
-    float* s = signal.row(y);
-    const float* e = excess.row(y);
-    for (int i = 0; i < count; ++i) {
-      carry[i] += e[i];
-      const float take = std::min(carry[i], saturation - s[i]);
-      s[i] += take;
-      carry[i] -= take;
+  for_row_stripes(count, [&](int i_begin, int i_end) {
+    for (int k = 0; k < signal.height_px(); ++k) {
+      const int y = order > 0 ? k : signal.height_px() - 1 - k;
+      float* s = signal.row(y);
+      const float* e = excess.row(y);
+      for (int i = i_begin; i < i_end; ++i) {
+        carry[i] += e[i];
+        const float take = std::min(carry[i], saturation - s[i]);
+        s[i] += take;
+        carry[i] -= take;
+      }
     }
-  }
+  });
 }
 
 // Clips at saturation and spreads bloom_fraction of the excess, half up and half down; the
@@ -54,16 +61,20 @@ void saturate_and_bloom(const CameraSensorSpec& spec, CameraModelScratch& scratc
   const float half_share = static_cast<float>(spec.bloom_fraction / 2);
   excess.create(signal.width_px(), signal.height_px());
   const int count = signal.width_px() * 3;
-  int clipped = 0;
-  for (int y = 0; y < signal.height_px(); ++y) {
-    float* s = signal.row(y);
-    float* e = excess.row(y);
-    for (int i = 0; i < count; ++i) {
-      clipped |= s[i] > saturation;
-      e[i] = std::max(s[i] - saturation, 0.0f) * half_share;
-      s[i] = std::min(s[i], saturation);
+  std::atomic<bool> clipped = false;
+  for_row_stripes(signal.height_px(), [&](int y_begin, int y_end) {
+    int stripe_clipped = 0;
+    for (int y = y_begin; y < y_end; ++y) {
+      float* s = signal.row(y);
+      float* e = excess.row(y);
+      for (int i = 0; i < count; ++i) {
+        stripe_clipped |= s[i] > saturation;
+        e[i] = std::max(s[i] - saturation, 0.0f) * half_share;
+        s[i] = std::min(s[i], saturation);
+      }
     }
-  }
+    if (stripe_clipped) clipped = true;
+  });
   if (!clipped || half_share <= 0) return;
   spill_pass(signal, excess, saturation, +1, scratch.carry);
   spill_pass(signal, excess, saturation, -1, scratch.carry);
@@ -88,14 +99,19 @@ void apply_camera_model(const CameraSensorSpec& spec, SensorState& state, double
   const int w = rendered.width_px(), h = rendered.height_px();
   scratch.signal_levels.create(w, h);
   cv::Mat signal = cv_view(scratch.signal_levels);
-  in.convertTo(signal, CV_32FC3, state.gain);
+  // OpenCV's convertTo runs on one thread: stripes of rows here.
+  for_row_stripes(h, [&](int y_begin, int y_end) {
+    in.rowRange(y_begin, y_end).convertTo(signal.rowRange(y_begin, y_end), CV_32FC3, state.gain);
+  });
   scratch.noise.create(w, h);
   fill_standard_normal(state.rng, scratch.noise);
   add_sensor_noise(spec, state, scratch.signal_levels, scratch.noise);
   saturate_and_bloom(spec, scratch);
   out.create(w, h);
   cv::Mat read_out = cv_view(out);
-  signal.convertTo(read_out, CV_8UC3);  // rounds and saturates to [0, 255]
+  for_row_stripes(h, [&](int y_begin, int y_end) {  // rounds and saturates to [0, 255]
+    signal.rowRange(y_begin, y_end).convertTo(read_out.rowRange(y_begin, y_end), CV_8UC3);
+  });
 }
 
 }  // namespace avt

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/sensors/noise_field.h"
+#include "engine/sensors/row_stripes.h"
 
 namespace avt {
 
@@ -101,20 +102,23 @@ void apply_depth_model(const DepthSensorSpec& spec, SensorState& state, const In
   const float cos_limit_sq = static_cast<float>(cos_limit * cos_limit);
   const double sigma0 = spec.noise_floor_m, k = state.depth_k_per_m;
   const int dark_sum = static_cast<int>(std::ceil(3 * spec.min_brightness));  // mean < min <=> sum < 3 min
-  for (int y = 0; y < h; ++y) {
-    const float* depth_row = depth_m.row(y);
-    const std::uint8_t* rgb_row = rgb.row(y);
-    const float* noise = scratch.noise.row(y);
-    float* out_row = out.row(y);
-    for (int x = 0; x < w; ++x) {
-      const double z = depth_row[x];
-      const int brightness_sum = rgb_row[3 * x] + rgb_row[3 * x + 1] + rgb_row[3 * x + 2];
-      const bool returns = z > 0 && z <= spec.max_range_m && brightness_sum >= dark_sum &&
-                           faces_enough(rays, depth_m, x, y, cos_limit_sq);
-      // No return, or the true depth plus noise (never pushed through zero into "no return").
-      out_row[x] = returns ? static_cast<float>(std::max(z + (sigma0 + k * z * z) * noise[x], 1e-6)) : 0.0f;
+  // Each row's read-out depends on its own noise and the true depths around it: rows in stripes.
+  for_row_stripes(h, [&](int y_begin, int y_end) {
+    for (int y = y_begin; y < y_end; ++y) {
+      const float* depth_row = depth_m.row(y);
+      const std::uint8_t* rgb_row = rgb.row(y);
+      const float* noise = scratch.noise.row(y);
+      float* out_row = out.row(y);
+      for (int x = 0; x < w; ++x) {
+        const double z = depth_row[x];
+        const int brightness_sum = rgb_row[3 * x] + rgb_row[3 * x + 1] + rgb_row[3 * x + 2];
+        const bool returns = z > 0 && z <= spec.max_range_m && brightness_sum >= dark_sum &&
+                             faces_enough(rays, depth_m, x, y, cos_limit_sq);
+        // No return, or the true depth plus noise (never pushed through zero into "no return").
+        out_row[x] = returns ? static_cast<float>(std::max(z + (sigma0 + k * z * z) * noise[x], 1e-6)) : 0.0f;
+      }
     }
-  }
+  });
 }
 
 }  // namespace avt

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "engine/sensors/row_stripes.h"
+
 namespace avt {
 
 namespace {
@@ -42,8 +44,10 @@ const std::array<float, kQuantiles>& quantile_table() {
 }
 
 // splitmix64 (Steele, Lea and Flood 2014): one 64-bit output, four 16-bit quantile indices.
+constexpr std::uint64_t kSplitmixIncrement = 0x9e3779b97f4a7c15ULL;
+
 std::uint64_t next_splitmix(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  std::uint64_t z = (state += kSplitmixIncrement);
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
@@ -54,21 +58,28 @@ std::uint64_t next_splitmix(std::uint64_t& state) {
 template <int Channels>
 void fill_standard_normal(std::mt19937_64& rng, Image<float, Channels>& field) {
   const std::array<float, kQuantiles>& table = quantile_table();
-  std::uint64_t state = rng();
+  const std::uint64_t first_state = rng();
   const std::size_t row_values = std::size_t(field.width_px()) * Channels;
-  for (int y = 0; y < field.height_px(); ++y) {
-    float* out = field.row(y);
-    std::size_t i = 0;
-    for (; i + 4 <= row_values; i += 4) {
-      const std::uint64_t bits = next_splitmix(state);
-      out[i] = table[bits & 0xffff];
-      out[i + 1] = table[(bits >> 16) & 0xffff];
-      out[i + 2] = table[(bits >> 32) & 0xffff];
-      out[i + 3] = table[bits >> 48];
+  // splitmix64 advances its state by a constant per output, so each row's start is known in
+  // closed form and rows fill in parallel with the same values as one pass in order.
+  const std::uint64_t outputs_per_row = row_values / 4 + 1;
+  for_row_stripes(field.height_px(), [&](int y_begin, int y_end) {
+    std::uint64_t state = first_state + std::uint64_t(y_begin) * outputs_per_row * kSplitmixIncrement;
+    for (int y = y_begin; y < y_end; ++y) {
+      float* out = field.row(y);
+      std::size_t i = 0;
+      for (; i + 4 <= row_values; i += 4) {
+        const std::uint64_t bits = next_splitmix(state);
+        out[i] = table[bits & 0xffff];
+        out[i + 1] = table[(bits >> 16) & 0xffff];
+        out[i + 2] = table[(bits >> 32) & 0xffff];
+        out[i + 3] = table[bits >> 48];
+      }
+      // One more output for the row's tail, drawn even when there is none (as it always was).
+      for (const std::uint64_t bits = next_splitmix(state); i < row_values; ++i)
+        out[i] = table[(bits >> (16 * (i % 4))) & 0xffff];
     }
-    for (const std::uint64_t bits = next_splitmix(state); i < row_values; ++i)
-      out[i] = table[(bits >> (16 * (i % 4))) & 0xffff];
-  }
+  });
 }
 
 // The camera's colour and the depth image.

@@ -175,6 +175,29 @@ TEST(SensorReadout, ARestoredSnapshotGivesTheSameNoisyFrames) {
   EXPECT_EQ(first, second);
 }
 
+TEST(SensorReadout, OneEnvironmentReadsOutTheSameFramesOnOneThreadOrSeveral) {
+  // The read-out's rows run on OpenCV's pool (engine/sensors/row_stripes.h); a lone environment
+  // is where they really split (inside VectorEnv they run in turn).
+  SceneSpec scene = sensed_box_scene();
+  scene.sensors.camera.saturation_level = 40;  // clipping and blooming on every frame
+  const int threads_before = cv::getNumThreads();
+  std::vector<std::vector<std::uint64_t>> runs;
+  for (const int threads : {1, 2, 4}) {
+    cv::setNumThreads(threads);
+    Environment env(scene);
+    const StepResult* r = &env.reset(21);
+    std::vector<std::uint64_t> values;
+    for (int n = 0; n < 5; ++n) {
+      if (n > 0) r = &env.step(command_from_action(n % 11, scene.chaser));
+      values.insert(values.end(), {checksum(r->observation.rgb), checksum(r->observation.depth_m)});
+    }
+    runs.push_back(values);
+  }
+  cv::setNumThreads(threads_before);
+  EXPECT_EQ(runs[0], runs[1]);
+  EXPECT_EQ(runs[0], runs[2]);
+}
+
 TEST(SensorReadout, TheSameSeedGivesTheSameNoisyFramesForAnyThreadCount) {
   SceneSpec scene = sensed_box_scene();
   scene.targets[0].initial.random = true;

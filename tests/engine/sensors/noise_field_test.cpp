@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <opencv2/core/utility.hpp>
 
 namespace avt {
 namespace {
@@ -41,6 +44,36 @@ TEST(NoiseField, OneDrawOfTheStreamPerFieldAndTheSameStreamTheSameField) {
   EXPECT_EQ(a, c);
   fill_standard_normal(a, fa);
   EXPECT_NE(fa.data()[0], fb.data()[0]);  // the next field is a new draw
+}
+
+// FNV-1a over the values' bits.
+template <int C>
+std::uint64_t fnv1a(const Image<float, C>& field) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (std::size_t i = 0; i < field.value_count(); ++i) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &field.data()[i], sizeof bits);
+    h = (h ^ bits) * 1099511628211ULL;
+  }
+  return h;
+}
+
+// The rows fill in parallel, each from its own start of the splitmix sequence: the values are
+// those of the one pass in order that every committed result was drawn with (hashes of main's
+// noise_field.cpp at 1544e61, before the rows were split), for any thread count.
+TEST(NoiseField, ParallelRowsGiveTheFieldsOfOnePassInOrderForAnyThreadCount) {
+  const int threads_before = cv::getNumThreads();
+  for (const int threads : {1, 2, 3}) {
+    cv::setNumThreads(threads);
+    std::mt19937_64 a(9), b(4);
+    Image<float, 1> odd(37, 5);
+    Image<float, 3> frame(256, 256);
+    fill_standard_normal(a, odd);
+    fill_standard_normal(b, frame);
+    EXPECT_EQ(fnv1a(odd), 13642172027728385370ULL) << threads << " threads";
+    EXPECT_EQ(fnv1a(frame), 11899637423321371736ULL) << threads << " threads";
+  }
+  cv::setNumThreads(threads_before);
 }
 
 }  // namespace
