@@ -45,6 +45,7 @@ add_library(avt_engine
   orbit/propellant.cpp
   sensors/sensor_state.cpp
   sensors/noise_field.cpp
+  sensors/row_stripes.cpp
   sensors/camera_model.cpp
   sensors/depth_model.cpp
   orbit/relative_dynamics.cpp
