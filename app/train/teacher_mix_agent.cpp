@@ -5,9 +5,13 @@
 
 namespace avt {
 
-TeacherMixAgent::TeacherMixAgent(const std::string& teacher_spec, const DqnLearner& learner,
+TeacherMixAgent::TeacherMixAgent(const std::string& teacher_spec, bool labels, const DqnLearner& learner,
                                  const FrameHistory& history, std::mt19937_64& rng)
-    : EpsilonGreedyAgent(learner, history, rng), teacher_spec_(teacher_spec), teacher_(make_agent(teacher_spec)), rng_(rng) {}
+    : EpsilonGreedyAgent(learner, history, rng),
+      teacher_spec_(teacher_spec),
+      labels_(labels),
+      teacher_(make_agent(teacher_spec)),
+      rng_(rng) {}
 
 void TeacherMixAgent::reset(const AgentContext& context) {
   EpsilonGreedyAgent::reset(context);

@@ -58,6 +58,10 @@ struct TrainOptions {
                                            // action and its reward: the teacher only guides exploration)
   bool previous_action = false;       // --learner rtd3: the actor also reads the action it flew last
 
+  // True when the replay stores the teacher's label and the loss is imitation (DAgger); false
+  // for DQN by TD, with or without a teacher guiding part of the flying.
+  bool labels_from_teacher() const { return !teacher.empty() && teacher_loss == "imitation"; }
+
   // Bookkeeping.
   int checkpoint_every = 10;          // episodes between checkpoints (and curve redraws)
   int eval_every = 25;                // episodes between validation runs (0: never)

@@ -85,7 +85,7 @@ TrainingSetup checked_setup(const TrainOptions& o) {
   setup.trained_for = to_json(requirements_of(setup.scenes.front()));
   setup.config = learner_config(o);
   setup.conditions = parse_condition_draw(o.randomise);
-  if (!o.teacher.empty() && o.teacher_loss == "imitation" && o.prioritized)
+  if (o.labels_from_teacher() && o.prioritized)
     throw InputError("command line", "--per", "has no TD error to prioritise by under --teacher (imitation)");
   if (o.eval_every > 0) validation_targets(o.validate);  // a held-out target here is an error
   if (o.replay_capacity < o.batch + 2 * setup.spec.history)
@@ -165,7 +165,7 @@ TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
               ReplayOptions{o.n_step, o.gamma, o.prioritized, o.per_alpha}),
       history_(setup.spec),
       agent_(o.teacher.empty() ? std::make_unique<EpsilonGreedyAgent>(learner_, history_, rng_)
-                               : std::make_unique<TeacherMixAgent>(o.teacher, learner_, history_, rng_)),
+                               : std::make_unique<TeacherMixAgent>(o.teacher, o.labels_from_teacher(), learner_, history_, rng_)),
       recorder_(learner_, history_, replay_, rng_, o.update_every, o.batch),
       envs_(setup.scenes.size()),
       log_(out_, restored_.episode),
@@ -177,7 +177,7 @@ TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
     student_ = static_cast<TeacherMixAgent*>(agent_.get());
     // Under --teacher-loss td the replay keeps the flown action and the TD loss: the teacher
     // only guides exploration, and the outputs stay returns.
-    if (o.teacher_loss == "imitation")
+    if (o.labels_from_teacher())
       recorder_.set_imitation([student = student_] { return student->teacher_action(); });
   }
   if (!o.quiet)
@@ -199,7 +199,7 @@ Environment& TrainingRun::env_for(long index, std::uint64_t seed) {
 
 nlohmann::json TrainingRun::model_info() const {
   nlohmann::json info = {{"episodes", episode_}, {"command", command_}, {"randomise", o_.randomise}};
-  if (student_ && o_.teacher_loss == "imitation")
+  if (o_.labels_from_teacher())
     info["trained_by"] = "imitation (DAgger) of " + o_.teacher + "; the outputs are logits, not returns";
   else if (student_)
     info["trained_by"] = "DQN by TD (reinforcement); " + o_.teacher + " flew a share of the training decisions";

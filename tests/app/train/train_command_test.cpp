@@ -117,6 +117,19 @@ TEST(TrainCommand, ATeacherThatOnlyGuidesExplorationLeavesADqnOfReturns) {
   EXPECT_NE(read(dir / "alone.txt").find("--teacher"), std::string::npos) << read(dir / "alone.txt");
 }
 
+TEST(TrainCommand, AGuidedRunResumesAsADqnOfReturns) {
+  // --resume under --teacher-loss td carries the log on from the checkpoint's episode, and the
+  // resumed model still says it learnt by TD, not by imitation of the teacher.
+  const fs::path dir = fresh_dir("guided_resume");
+  const std::string guided = " --teacher oracle:discrete --teacher-loss td --teacher-end 0.5";
+  ASSERT_EQ(run(small_training(dir / "run", 4) + guided, dir / "first.txt"), 0) << read(dir / "first.txt");
+  ASSERT_EQ(run(small_training(dir / "run", 6) + guided + " --resume", dir / "second.txt"), 0) << read(dir / "second.txt");
+  EXPECT_EQ(data_rows(dir / "run" / "log.csv"), 6);
+  const nlohmann::json header = read_checkpoint_file(dir / "run" / "model.avtdqn").header;
+  EXPECT_EQ(header["info"]["episodes"], 6) << header["info"];
+  EXPECT_NE(header["info"]["trained_by"].get<std::string>().find("DQN by TD"), std::string::npos) << header["info"];
+}
+
 TEST(TrainCommand, ATeacherWithoutDiscreteActionsOrWithPrioritizedReplayExitsTwo) {
   const fs::path dir = fresh_dir("bad_teacher");
   // The PID oracle in velocity mode flies continuous commands: nothing to label the 11 actions
