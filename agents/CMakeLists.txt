@@ -58,6 +58,7 @@ add_library(avt_torch SHARED
   dqn/convnet.cpp
   dqn/resnet.cpp
   dqn/td_target.cpp
+  dqn/state_augmentation.cpp
   dqn/torch_module_impl.cpp
   rtd3/recurrent_actor.cpp
   rtd3/rtd3_torch.cpp

@@ -26,6 +26,8 @@ struct LearnerConfig {
   double max_grad_norm = 10.0;  // gradient norm clip (0: off)
   bool double_dqn = false;      // the online network picks a', the target network values it (van Hasselt 2016)
   int augment_shift_px = 0;     // px, random shift of every replayed state, pad and crop (DrQ, Kostrikov 2021); 0: off
+  double augment_brightness = 0;  // unitless, half-range of each replayed state's colour scale U(1 - b, 1 + b); 0: off
+  double augment_noise = 0;     // std of the Gaussian noise on each replayed colour pixel, [0, 1] intensity units; 0: off
 };
 
 struct UpdateStats {

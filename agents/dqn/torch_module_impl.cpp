@@ -1,9 +1,10 @@
 // The LibTorch side of agents/dqn/torch_module.h, built into libavt_torch.so. The numerics
 // are those of the paper's learner: TD target from the frozen network (Eq. 12), Huber or
-// squared loss, Adam, gradient clipping, optional Double DQN and DrQ random shift.
+// squared loss, Adam, gradient clipping, optional Double DQN and the augmentations of state_augmentation.h.
 #include <sstream>
 
 #include "agents/dqn/q_network.h"
+#include "agents/dqn/state_augmentation.h"
 #include "agents/dqn/td_target.h"
 #include "agents/dqn/torch_module.h"
 #include "agents/dqn/torch_runtime.h"
@@ -52,21 +53,6 @@ class NetworkTorch : public NetworkBackend {
 template <typename T>
 torch::Tensor vector_tensor(const std::vector<T>& values, torch::ScalarType type) {
   return torch::from_blob(const_cast<T*>(values.data()), {static_cast<std::int64_t>(values.size())}, type).clone();
-}
-
-// DrQ's random shift: each state is padded by `pad` px (edge pixels repeated) and cropped
-// back at a random offset, so the network cannot key on exact pixel positions.
-torch::Tensor random_shift(const torch::Tensor& states, int pad) {
-  const std::int64_t n = states.size(0), side = states.size(2);
-  const torch::Tensor padded = torch::replication_pad2d(states, {pad, pad, pad, pad});
-  const torch::Tensor offsets = torch::randint(0, 2 * pad + 1, {n, 2}, torch::kInt64);
-  std::vector<torch::Tensor> crops;
-  crops.reserve(static_cast<std::size_t>(n));
-  for (std::int64_t i = 0; i < n; ++i) {
-    const std::int64_t dy = offsets[i][0].item<std::int64_t>(), dx = offsets[i][1].item<std::int64_t>();
-    crops.push_back(padded[i].narrow(1, dy, side).narrow(2, dx, side));
-  }
-  return torch::stack(crops);
 }
 
 class LearnerTorch : public LearnerBackend {
@@ -152,9 +138,8 @@ class LearnerTorch : public LearnerBackend {
   }
 
  private:
-  // The configured random shift (DrQ), or the states as they are.
   torch::Tensor augmented(const torch::Tensor& states) const {
-    return config_.augment_shift_px > 0 ? random_shift(states, config_.augment_shift_px) : states;
+    return augment_states(states, spec_, {config_.augment_shift_px, config_.augment_brightness, config_.augment_noise});
   }
   // One Adam step on `loss`, its gradient norm clipped as configured.
   void adam_step(const torch::Tensor& loss) {

@@ -47,6 +47,8 @@ struct TrainOptions {
   double per_alpha = 0.6;             // unitless, priority exponent
   double per_beta = 0.4;              // unitless, importance exponent at episode 0, annealed to 1
   int augment_shift_px = 0;           // px, random-shift augmentation of replayed states (0: off)
+  double augment_brightness = 0;      // unitless, half-range of the replayed states' colour scale (0: off)
+  double augment_noise = 0;           // std of the noise on replayed colour pixels, [0, 1] units (0: off)
 
   // What a training episode looks like and who labels it (app/train/training_conditions.h,
   // app/train/teacher_mix_agent.h).

@@ -60,6 +60,8 @@ LearnerConfig learner_config(const TrainOptions& o) {
   config.huber_loss = o.loss == "huber";
   config.double_dqn = o.double_dqn;
   config.augment_shift_px = o.augment_shift_px;
+  config.augment_brightness = o.augment_brightness;
+  config.augment_noise = o.augment_noise;
   return config;
 }
 
