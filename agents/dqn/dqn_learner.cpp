@@ -47,4 +47,14 @@ nlohmann::json DqnLearner::load_checkpoint(const std::filesystem::path& path) {
   return file.header.at("state");
 }
 
+void DqnLearner::initialise_from(const std::filesystem::path& path) {
+  const CheckpointFile file = read_checkpoint_file(path);
+  const std::string where = path.string();
+  if (!file.header.contains("network") || file.header.at("network") != to_json(spec_))
+    throw InputError(where, "network", "was trained with network " + file.header.value("network", nlohmann::json()).dump() +
+                                           ", not the requested " + to_json(spec_).dump() + " (--init needs the same)");
+  torch_->load("online", checkpoint_section(file, "online", path), where);
+  torch_->sync_target();
+}
+
 }  // namespace avt

@@ -41,6 +41,10 @@ class DqnLearner {
   // Restores a training checkpoint of the same network; returns its `state`. InputError on
   // a missing, corrupt or differently shaped file.
   nlohmann::json load_checkpoint(const std::filesystem::path& file);
+  // Starts from the online network of a model file or checkpoint of the same network spec
+  // (fine-tuning): online and target both get its weights, Adam starts fresh. InputError on a
+  // missing, corrupt or differently shaped file.
+  void initialise_from(const std::filesystem::path& file);
 
  private:
   NetworkSpec spec_;

@@ -28,7 +28,7 @@ std::string train_command_line(const TrainOptions& o) {
     << o.checkpoint_every << " --eval-every " << o.eval_every << " --validate " << o.validate << " --eval-repeats " << o.eval_repeats
     << " --eval-max-steps " << o.eval_max_steps << (o.test_selected ? " --test-selected" : "")
     << (o.wall_budget_min > 0 ? " --wall-budget-min " + std::to_string(o.wall_budget_min) : "") << " --seed " << o.seed
-    << " --out " << o.out;
+    << " --out " << o.out << (o.init.empty() ? "" : " --init " + o.init);
   if (!o.teacher.empty())
     c << " --teacher " << o.teacher << " --teacher-start " << o.teacher_start << " --teacher-end " << o.teacher_end
       << " --teacher-loss " << o.teacher_loss;
@@ -56,6 +56,9 @@ void add_subject_options(CLI::App* t, TrainOptions& o) {
   t->add_option("--scene", o.scene, "Base scene (chaser, camera, episode rules)")->capture_default_str();
   t->add_option("--out", o.out, "Run folder")->capture_default_str();
   t->add_flag("--resume", o.resume, "Continue the run in --out from its checkpoint (the replay is refilled)");
+  t->add_option("--init", o.init,
+                "Start from this model's (or checkpoint's) network, same architecture, instead of random weights: "
+                "fine-tuning, e.g. of a DAgger student by TD; a --resume run ignores it (its checkpoint holds the weights)");
 }
 
 // Paper Table 4 and SNCOAT.

@@ -17,6 +17,8 @@ struct TrainOptions {
   std::string scene = "scenes/experiments/base.json"; // base scene: chaser, camera, episode rules
   std::string out = "runs/dqn";                       // run folder
   bool resume = false;                                // continue from out/checkpoint.avtdqn
+  std::string init;                                   // model or checkpoint whose online network starts a fresh
+                                                      // run (fine-tuning); empty: random weights from --seed
 
   // Paper Table 4 and SNCOAT.
   int episodes = 300;                 // training episodes

@@ -175,6 +175,8 @@ TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
       episode_(restored_.episode),
       best_(restored_.best) {
   recorder_.restore_counts(restored_.env_steps, restored_.updates);
+  // Fine-tuning starts from another run's network; a resumed run's checkpoint already holds it.
+  if (!o.init.empty() && !o.resume) learner_.initialise_from(o.init);
   if (!o.teacher.empty()) {
     student_ = static_cast<TeacherMixAgent*>(agent_.get());
     // Under --teacher-loss td the replay keeps the flown action and the TD loss: the teacher

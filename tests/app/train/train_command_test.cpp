@@ -132,6 +132,25 @@ TEST(TrainCommand, AGuidedRunResumesAsADqnOfReturns) {
   EXPECT_NE(header["info"]["trained_by"].get<std::string>().find("DQN by TD"), std::string::npos) << header["info"];
 }
 
+TEST(TrainCommand, InitStartsARunFromAnotherRunsNetwork) {
+  // --init loads a trained network into a fresh run: with a learning rate too small to move it,
+  // the new model flies exactly as the one it started from. Another network shape exits 2.
+  const fs::path dir = fresh_dir("init");
+  ASSERT_EQ(run(small_training(dir / "base", 10), dir / "base.txt"), 0) << read(dir / "base.txt");
+  const std::string base_model = (dir / "base" / "model.avtdqn").string();
+  std::string tuning = small_training(dir / "tuned", 1) + " --init " + base_model;
+  tuning.replace(tuning.find("--lr 0.001"), 10, "--lr 1e-8");
+  ASSERT_EQ(run(tuning, dir / "tuned.txt"), 0) << read(dir / "tuned.txt");
+  EXPECT_NE(read(dir / "tuned" / "command.txt").find("--init " + base_model), std::string::npos);
+  const double base = mean_return("dqn:" + base_model, dir / "base_runs", 3);
+  const double tuned = mean_return("dqn:" + (dir / "tuned" / "model.avtdqn").string(), dir / "tuned_runs", 3);
+  EXPECT_NEAR(tuned, base, 1e-6);
+  std::string other_shape = small_training(dir / "other", 1) + " --init " + base_model;
+  other_shape.replace(other_shape.find("--resolution 32"), 15, "--resolution 48");
+  EXPECT_EQ(run(other_shape, dir / "other.txt"), 2);
+  EXPECT_NE(read(dir / "other.txt").find(base_model), std::string::npos) << read(dir / "other.txt");
+}
+
 TEST(TrainCommand, ATeacherWithoutDiscreteActionsOrWithPrioritizedReplayExitsTwo) {
   const fs::path dir = fresh_dir("bad_teacher");
   // The PID oracle in velocity mode flies continuous commands: nothing to label the 11 actions
