@@ -144,6 +144,7 @@ avt_test_module(agents_tests agents
     agents/dqn/replay_buffer_test.cpp
     agents/dqn/td_target_test.cpp
     agents/dqn/state_augmentation_test.cpp
+    agents/dqn/auxiliary_head_test.cpp
     agents/dqn/imitation_test.cpp
     agents/dqn/checkpoint_test.cpp
     agents/dqn/frame_encoder_test.cpp

@@ -25,18 +25,30 @@ ConvNetImpl::ConvNetImpl(const NetworkSpec& spec) {
   fc2 = register_module("fc2", torch::nn::Linear(kFc1Units, kFc2Units));
   head = register_module("head", torch::nn::Linear(kFc2Units, spec.actions));
   if (spec.dueling) value = register_module("value", torch::nn::Linear(kFc2Units, 1));
+  if (spec.aux_outputs > 0) aux = register_module("aux", torch::nn::Linear(kFc2Units, spec.aux_outputs));
   dropout = register_module("dropout", torch::nn::Dropout(spec.dropout));
 }
 
-torch::Tensor ConvNetImpl::forward(torch::Tensor x) {
+torch::Tensor ConvNetImpl::forward(torch::Tensor x) { return q_from(features(std::move(x))); }
+
+std::pair<torch::Tensor, torch::Tensor> ConvNetImpl::forward_with_aux(torch::Tensor x) {
+  if (!aux) return QNetworkImpl::forward_with_aux(x);
+  const torch::Tensor f = features(std::move(x));
+  return {q_from(f), aux(f)};
+}
+
+torch::Tensor ConvNetImpl::features(torch::Tensor x) {
   // Merge channels per pixel, then conv -> ReLU -> max-pool three times.
   x = torch::relu(merge(x));
   x = torch::max_pool2d(torch::relu(conv1(x)), 2);
   x = torch::max_pool2d(torch::relu(conv2(x)), 2);
   x = torch::max_pool2d(torch::relu(conv3(x)), 2);
-  // Two hidden FC layers (dropout after the first) and the action values.
+  // Two hidden FC layers, dropout after the first.
   x = dropout(torch::relu(fc1(x.flatten(1))));
-  x = torch::relu(fc2(x));
+  return torch::relu(fc2(x));
+}
+
+torch::Tensor ConvNetImpl::q_from(const torch::Tensor& x) {
   if (!value) return head(x);
   // Dueling: Q = V + A - mean_a A, so V is identifiable and learns from every action.
   const torch::Tensor advantage = head(x);

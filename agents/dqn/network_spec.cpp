@@ -38,6 +38,7 @@ nlohmann::json to_json(const NetworkSpec& s) {
                          {"actions", s.actions}};
   // Only when on, so files written before the dueling head read and compare as before.
   if (s.dueling) json["dueling"] = true;
+  if (s.aux_outputs > 0) json["aux_outputs"] = s.aux_outputs;
   return json;
 }
 
@@ -52,6 +53,7 @@ NetworkSpec network_spec_from_json(const nlohmann::json& j, const std::string& f
     s.dropout = j.at("dropout").get<double>();
     s.actions = j.at("actions").get<int>();
     s.dueling = j.value("dueling", false);
+    s.aux_outputs = j.value("aux_outputs", 0);
   } catch (const InputError& e) {
     throw InputError(file, e.field(), "unknown value in the checkpoint header");
   } catch (const nlohmann::json::exception& e) {
@@ -65,6 +67,8 @@ NetworkSpec network_spec_from_json(const nlohmann::json& j, const std::string& f
   if (s.dropout < 0 || s.dropout >= 1) throw InputError(file, "network.dropout", "must be in [0, 1)");
   if (s.actions != 11) throw InputError(file, "network.actions", "must be 11 (the discrete action set)");
   if (s.dueling && s.net != QNetKind::ConvNet) throw InputError(file, "network.dueling", "applies to the convnet only");
+  if (s.aux_outputs != 0 && (s.aux_outputs != 3 || s.net != QNetKind::ConvNet))
+    throw InputError(file, "network.aux_outputs", "must be 0, or 3 on the convnet");
   return s;
 }
 

@@ -20,6 +20,7 @@ struct NetworkSpec {
   double dropout = 0.1;       // unitless, ConvNet dropout after its first FC layer
   int actions = 11;           // outputs: the discrete action set
   bool dueling = false;       // ConvNet head: Q = V + A - mean(A) (Wang et al. 2016)
+  int aux_outputs = 0;        // ConvNet's auxiliary head, trained only: 3 predicts (p_C_T - r*) / 5 m; 0: none
 
   int channels_per_frame() const { return input == QInput::Rgbd ? 4 : 3; }
   int input_channels() const { return history * channels_per_frame(); }

@@ -31,6 +31,10 @@ QNetworkPtr make_q_network(const NetworkSpec& spec) {
   return nullptr;
 }
 
+std::pair<torch::Tensor, torch::Tensor> QNetworkImpl::forward_with_aux(torch::Tensor) {
+  throw std::logic_error("this Q-network has no auxiliary head");
+}
+
 torch::Tensor states_to_tensor(const std::uint8_t* states, int n, const NetworkSpec& spec) {
   // from_blob only views the bytes; the float conversion makes the tensor's own copy.
   const torch::Tensor bytes = torch::from_blob(const_cast<std::uint8_t*>(states),

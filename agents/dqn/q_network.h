@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "agents/dqn/network_spec.h"
 
@@ -14,6 +15,9 @@ namespace avt {
 // A Q-network: a batch of states (B x C x H x W, floats in [0, 1]) -> Q-values (B x 11).
 struct QNetworkImpl : torch::nn::Module {
   virtual torch::Tensor forward(torch::Tensor states) = 0;
+  // The Q-values and the auxiliary head's outputs (B x spec.aux_outputs) of one pass; only a
+  // network built with an auxiliary head has it (the ConvNet), others throw std::logic_error.
+  virtual std::pair<torch::Tensor, torch::Tensor> forward_with_aux(torch::Tensor states);
 };
 using QNetworkPtr = std::shared_ptr<QNetworkImpl>;
 

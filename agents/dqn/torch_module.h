@@ -28,12 +28,17 @@ struct LearnerConfig {
   int augment_shift_px = 0;     // px, random shift of every replayed state, pad and crop (DrQ, Kostrikov 2021); 0: off
   double augment_brightness = 0;  // unitless, half-range of each replayed state's colour scale U(1 - b, 1 + b); 0: off
   double augment_noise = 0;     // std of the Gaussian noise on each replayed colour pixel, [0, 1] intensity units; 0: off
+  // Weight of the auxiliary head's squared error against the batch's frame_floats (the scaled
+  // p_C_T - r* of each state's newest frame), added to the TD or imitation loss; needs a
+  // network with spec.aux_outputs.
+  double aux_weight = 0;
 };
 
 struct UpdateStats {
   double loss = 0;                // mean (importance-weighted) TD loss of the minibatch
   double mean_q = 0;              // mean Q(s, a) of the replayed actions
   std::vector<float> td_errors;   // y - Q(s, a) per transition, for prioritized replay
+  double aux_loss = 0;            // mean squared error of the auxiliary head, unweighted (0 without one)
 };
 
 // One Q-network for acting.

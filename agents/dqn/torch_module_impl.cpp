@@ -94,15 +94,16 @@ class LearnerTorch : public LearnerBackend {
                      next_q, discounts, next_q_online);
     }
     // Q(s, a) of the replayed actions and one Adam step on the (importance-weighted) TD loss.
-    const torch::Tensor q = online_->forward(states).gather(1, actions.unsqueeze(1)).squeeze(1);
+    torch::Tensor aux_error;
+    const torch::Tensor q = online_outputs(states, batch, aux_error).gather(1, actions.unsqueeze(1)).squeeze(1);
     const torch::Tensor per_sample = config_.huber_loss ? torch::smooth_l1_loss(q, y, torch::Reduction::None)
                                                         : torch::mse_loss(q, y, torch::Reduction::None);
-    const torch::Tensor loss = batch.weights.empty()
-                                   ? per_sample.mean()
-                                   : (per_sample * vector_tensor(batch.weights, torch::kFloat32)).mean();
-    adam_step(loss);
+    const torch::Tensor td_loss = batch.weights.empty()
+                                      ? per_sample.mean()
+                                      : (per_sample * vector_tensor(batch.weights, torch::kFloat32)).mean();
+    adam_step(td_loss + config_.aux_weight * aux_error);
     const torch::Tensor td_error = (y - q.detach()).contiguous();
-    UpdateStats stats{loss.item<double>(), q.mean().item<double>(), {}};
+    UpdateStats stats{td_loss.item<double>(), q.mean().item<double>(), {}, aux_error.item<double>()};
     stats.td_errors.assign(td_error.data_ptr<float>(), td_error.data_ptr<float>() + td_error.numel());
     return stats;
   }
@@ -112,11 +113,12 @@ class LearnerTorch : public LearnerBackend {
     online_->train();
     const torch::Tensor states = augmented(states_to_tensor(batch.states.data(), batch.size, spec_));
     const torch::Tensor labels = vector_tensor(batch.actions, torch::kInt64);
-    const torch::Tensor logits = online_->forward(states);
+    torch::Tensor aux_error;
+    const torch::Tensor logits = online_outputs(states, batch, aux_error);
     const torch::Tensor loss = torch::nn::functional::cross_entropy(logits, labels);
-    adam_step(loss);
+    adam_step(loss + config_.aux_weight * aux_error);
     const double agreement = logits.detach().argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>();
-    return UpdateStats{loss.item<double>(), agreement, {}};
+    return UpdateStats{loss.item<double>(), agreement, {}, aux_error.item<double>()};
   }
 
   void sync_target() override { copy_network(online_, target_); }
@@ -138,6 +140,18 @@ class LearnerTorch : public LearnerBackend {
   }
 
  private:
+  // The online network's outputs for training; with an auxiliary head, `aux_error` is its mean
+  // squared error against the batch's frame floats (else 0), from the same forward pass.
+  torch::Tensor online_outputs(const torch::Tensor& states, const ReplayBatch& batch, torch::Tensor& aux_error) {
+    if (spec_.aux_outputs == 0) {
+      aux_error = torch::zeros({});
+      return online_->forward(states);
+    }
+    auto [q, aux] = online_->forward_with_aux(states);
+    const torch::Tensor wanted = vector_tensor(batch.frame_floats, torch::kFloat32).view({batch.size, spec_.aux_outputs});
+    aux_error = torch::mse_loss(aux, wanted);
+    return q;
+  }
   torch::Tensor augmented(const torch::Tensor& states) const {
     return augment_states(states, spec_, {config_.augment_shift_px, config_.augment_brightness, config_.augment_noise});
   }

@@ -17,15 +17,21 @@ ExperienceRecorder::ExperienceRecorder(DqnLearner& learner, FrameHistory& histor
 
 void ExperienceRecorder::observe(const StepResult& result, const ChaserCommand* command) {
   encoder_.encode(result.observation, frame_);
+  // The auxiliary target of this frame: the true tracking error, which the images only show.
+  float aux[3];
+  const Eigen::Vector3d error = (result.info.p_C_T_m - aux_r_star_m_) / kAuxiliaryScaleM;
+  for (int i = 0; i < 3; ++i) aux[i] = static_cast<float>(error[i]);
+  const float* floats = aux_ ? aux : nullptr;
   // First frame: a new episode in both the history and the replay.
   if (!command) {
     history_.reset(frame_);
-    replay_.begin_episode(frame_);
+    replay_.begin_episode(frame_, floats);
     return;
   }
   assert(command->action >= 0);
   history_.push(frame_);
-  replay_.add_step(label_ ? label_() : command->action, static_cast<float>(result.reward), result.terminated, frame_);
+  replay_.add_step(label_ ? label_() : command->action, static_cast<float>(result.reward), result.terminated, frame_,
+                   nullptr, floats);
   ++env_steps_;
   // Learning: one minibatch update every update_every steps.
   if (!learning_ || env_steps_ % update_every_ != 0) return;

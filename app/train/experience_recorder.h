@@ -3,7 +3,9 @@
 // acting history and to the replay buffer with the step that led to it, and runs one Adam
 // step every `update_every` environment steps once learning is on. Under imitation the
 // replay stores a teacher's label in place of the flown action, and the Adam step is the
-// learner's imitation loss instead of the TD loss.
+// learner's imitation loss instead of the TD loss. With an auxiliary head, each frame is
+// stored with its true tracking error (p_C_T - r*) / kAuxiliaryScaleM, the head's target.
+#include <Eigen/Core>
 #include <functional>
 #include <random>
 
@@ -16,6 +18,9 @@
 
 namespace avt {
 
+// m, the scale of the auxiliary target: the tracking error in units of r*'s 5 m range.
+inline constexpr double kAuxiliaryScaleM = 5.0;
+
 class ExperienceRecorder {
  public:
   ExperienceRecorder(DqnLearner& learner, FrameHistory& history, ReplayBuffer& replay, std::mt19937_64& rng,
@@ -26,6 +31,9 @@ class ExperienceRecorder {
   void set_learning(bool learning) { learning_ = learning; }
   // Imitation: `label` gives the teacher's action for the step just taken.
   void set_imitation(std::function<int()> label) { label_ = std::move(label); }
+  // The auxiliary head's target from now on: every frame stored with (p_C_T - r_star) / kAuxiliaryScaleM,
+  // for a replay made with three frame floats.
+  void set_auxiliary(const Eigen::Vector3d& r_star_m) { aux_r_star_m_ = r_star_m, aux_ = true; }
   // Prioritized replay's importance exponent for the coming updates.
   void set_per_beta(double beta) { per_beta_ = beta; }
   // Mean loss of the updates since the last call (NaN when none ran); per episode.
@@ -47,6 +55,8 @@ class ExperienceRecorder {
   int batch_size_;
   bool learning_ = false;
   std::function<int()> label_;  // the teacher's label of each step (imitation), or empty
+  bool aux_ = false;            // frames carry the auxiliary target
+  Eigen::Vector3d aux_r_star_m_ = Eigen::Vector3d::Zero();  // m, r* of the auxiliary target
   double per_beta_ = 0.4;
   long env_steps_ = 0;      // steps recorded over the run
   long updates_ = 0;        // Adam steps over the run

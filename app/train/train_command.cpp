@@ -23,6 +23,7 @@ std::string train_command_line(const TrainOptions& o) {
     << (o.dueling ? " --dueling" : "") << " --n-step " << o.n_step << (o.prioritized ? " --per" : "")
     << " --per-alpha " << o.per_alpha << " --per-beta " << o.per_beta << " --augment-shift " << o.augment_shift_px
     << " --augment-brightness " << o.augment_brightness << " --augment-noise " << o.augment_noise
+    << " --aux-position " << o.aux_position_weight
     << " --randomise " << o.randomise << (o.previous_action ? " --previous-action" : "")
     << " --checkpoint-every "
     << o.checkpoint_every << " --eval-every " << o.eval_every << " --validate " << o.validate << " --eval-repeats " << o.eval_repeats
@@ -108,6 +109,10 @@ void add_learner_options(CLI::App* t, TrainOptions& o) {
   t->add_option("--augment-brightness", o.augment_brightness,
                 "Each replayed state's colour scaled by one factor from U(1-B, 1+B), depth untouched (0: off)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  t->add_option("--aux-position", o.aux_position_weight,
+                "An auxiliary head on the ConvNet predicts the true p_C_T - r* from the images during training; "
+                "its squared error, times this weight, joins the loss (0: no head)")
+      ->check(CLI::Range(0.0, 100.0))->capture_default_str();
   t->add_option("--augment-noise", o.augment_noise,
                 "Gaussian noise of this std on each replayed colour pixel, intensity 0-1 (0: off)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();

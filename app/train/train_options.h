@@ -51,6 +51,7 @@ struct TrainOptions {
   int augment_shift_px = 0;           // px, random-shift augmentation of replayed states (0: off)
   double augment_brightness = 0;      // unitless, half-range of the replayed states' colour scale (0: off)
   double augment_noise = 0;           // std of the noise on replayed colour pixels, [0, 1] units (0: off)
+  double aux_position_weight = 0;     // unitless, weight of the auxiliary p_C_T head's loss (0: no head)
 
   // What a training episode looks like and who labels it (app/train/training_conditions.h,
   // app/train/teacher_mix_agent.h).

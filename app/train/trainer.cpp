@@ -48,6 +48,9 @@ NetworkSpec network_spec(const TrainOptions& o, const SceneSpec& scene) {
   spec.dueling = o.dueling;
   if (spec.dueling && spec.net != QNetKind::ConvNet)
     throw InputError("command line", "--dueling", "applies to --net convnet only (got " + o.net + ")");
+  spec.aux_outputs = o.aux_position_weight > 0 ? 3 : 0;
+  if (spec.aux_outputs > 0 && spec.net != QNetKind::ConvNet)
+    throw InputError("command line", "--aux-position", "applies to --net convnet only (got " + o.net + ")");
   return spec;
 }
 
@@ -62,6 +65,7 @@ LearnerConfig learner_config(const TrainOptions& o) {
   config.augment_shift_px = o.augment_shift_px;
   config.augment_brightness = o.augment_brightness;
   config.augment_noise = o.augment_noise;
+  config.aux_weight = o.aux_position_weight;
   return config;
 }
 
@@ -164,7 +168,7 @@ TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
       restored_(resumed_counters(o, learner_, rng_)),
       command_(prepared_run_folder(o)),
       replay_(setup.spec, static_cast<std::size_t>(o.replay_capacity),
-              ReplayOptions{o.n_step, o.gamma, o.prioritized, o.per_alpha}),
+              ReplayOptions{o.n_step, o.gamma, o.prioritized, o.per_alpha, 1e-3, setup.spec.aux_outputs}),
       history_(setup.spec),
       agent_(o.teacher.empty() ? std::make_unique<EpsilonGreedyAgent>(learner_, history_, rng_)
                                : std::make_unique<TeacherMixAgent>(o.teacher, o.labels_from_teacher(), learner_, history_, rng_)),
@@ -175,6 +179,7 @@ TrainingRun::TrainingRun(const TrainOptions& o, const TrainingSetup& setup)
       episode_(restored_.episode),
       best_(restored_.best) {
   recorder_.restore_counts(restored_.env_steps, restored_.updates);
+  if (setup.spec.aux_outputs > 0) recorder_.set_auxiliary(setup.scenes.front().episode.r_star_m);
   // Fine-tuning starts from another run's network; a resumed run's checkpoint already holds it.
   if (!o.init.empty() && !o.resume) learner_.initialise_from(o.init);
   if (!o.teacher.empty()) {

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/io/input_error.h"
+
 namespace avt {
 namespace {
 
@@ -60,6 +62,29 @@ TEST(QNetwork, DuelingHeadIsRecordedInTheSpecAndKeepsOlderFilesReadable) {
   const torch::Tensor q = network->forward(torch::rand({2, spec.input_channels(), 32, 32}));
   EXPECT_EQ(q.sizes(), (std::vector<std::int64_t>{2, 11}));
   EXPECT_GT(network->named_parameters().size(), make_q_network(plain)->named_parameters().size());
+}
+
+TEST(QNetwork, AuxiliaryHeadSharesTheFeaturesAndLeavesTheActionValuesAlone) {
+  NetworkSpec spec;
+  spec.resolution_px = 32;
+  spec.aux_outputs = 3;
+  EXPECT_EQ(to_json(spec).at("aux_outputs"), 3);
+  EXPECT_EQ(network_spec_from_json(to_json(spec), "test").aux_outputs, 3);
+  NetworkSpec plain = spec;
+  plain.aux_outputs = 0;
+  EXPECT_FALSE(to_json(plain).contains("aux_outputs"));  // older files compare as before
+  nlohmann::json resnet = to_json(spec);
+  resnet["net"] = "resnet18";
+  EXPECT_THROW(network_spec_from_json(resnet, "test"), InputError);
+  // One pass gives both outputs, and its Q-values are those of the acting forward.
+  const QNetworkPtr network = make_q_network(spec);
+  network->eval();
+  const torch::Tensor states = torch::rand({2, spec.input_channels(), 32, 32});
+  const auto [q, aux] = network->forward_with_aux(states);
+  EXPECT_EQ(q.sizes(), (std::vector<std::int64_t>{2, 11}));
+  EXPECT_EQ(aux.sizes(), (std::vector<std::int64_t>{2, 3}));
+  EXPECT_TRUE(torch::allclose(q, network->forward(states)));
+  EXPECT_THROW(make_q_network(plain)->forward_with_aux(states), std::logic_error);
 }
 
 TEST(QNetwork, StatesAreScaledFromStoredBytes) {

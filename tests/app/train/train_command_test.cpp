@@ -71,11 +71,11 @@ TEST(TrainCommand, ShortTrainingOnANearlyStillTargetBeatsRandom) {
 }
 
 TEST(TrainCommand, EveryLearnerExtensionTogetherStillLearns) {
-  // Double DQN, the dueling head, 3-step returns, prioritized replay, random shifts and the
-  // photometric jitter at once.
+  // Double DQN, the dueling head, 3-step returns, prioritized replay, random shifts, the
+  // photometric jitter and the auxiliary p_C_T head at once.
   const fs::path dir = fresh_dir("extensions");
   ASSERT_EQ(run(small_training(dir / "run", 12) + " --double --dueling --n-step 3 --per --augment-shift 2 "
-                "--augment-brightness 0.3 --augment-noise 0.02",
+                "--augment-brightness 0.3 --augment-noise 0.02 --aux-position 1",
                 dir / "train.txt"),
             0)
       << read(dir / "train.txt");
